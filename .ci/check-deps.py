@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""Fails when a semcell crate depends on a crate above its layer (see ARCHITECTURE.md).
+
+Two rules, checked over the full resolved graph of normal (non-dev) dependencies:
+1. A workspace crate may depend only on the workspace crates listed for it below.
+2. Low layers never pull in inference or HTTP stacks, even transitively
+   (rerun checks that its SDK never pulls in GUI crates; we check the same for ONNX/HTTP).
+"""
+import json
+import subprocess
+import sys
+
+ALLOWED = {
+    "semcell-core": set(),
+    "semcell-io": {"semcell-core"},
+    "semcell-map": {"semcell-core", "semcell-io"},
+    "semcell-ontology": {"semcell-core", "semcell-io"},
+    "semcell-perception": {"semcell-core", "semcell-io"},
+    "semcell-recon": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception"},
+    "semcell-eval": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-recon"},
+    "semcell-server": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-recon"},
+    "semcell": None,  # the binary may depend on everything
+}
+HEAVY = {"tract-onnx", "tract-core", "tract-hir", "ort", "ort-sys", "axum", "hyper", "tokio", "reqwest", "plotters"}
+NO_HEAVY = {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology"}
+
+
+def main() -> int:
+    meta = json.loads(subprocess.check_output(["cargo", "metadata", "--format-version", "1", "--locked"]))
+    names = {p["id"]: p["name"] for p in meta["packages"]}
+    members = {pid for pid in meta["workspace_members"]}
+    graph = {}
+    for node in meta["resolve"]["nodes"]:
+        deps = []
+        for d in node["deps"]:
+            if any(k["kind"] is None for k in d["dep_kinds"]):
+                deps.append(d["pkg"])
+        graph[node["id"]] = deps
+
+    errors = []
+    for pid in members:
+        name = names[pid]
+        if name not in ALLOWED:
+            errors.append(f"{name}: not in .ci/check-deps.py; add it with its allowed dependencies")
+            continue
+        allowed = ALLOWED[name]
+        direct_ws = {names[d] for d in graph[pid] if d in members}
+        if allowed is not None and not direct_ws <= allowed:
+            errors.append(f"{name} depends on {sorted(direct_ws - allowed)}, above its layer")
+        if name in NO_HEAVY:
+            seen, stack = set(), [pid]
+            while stack:
+                cur = stack.pop()
+                for d in graph[cur]:
+                    if d not in seen:
+                        seen.add(d)
+                        stack.append(d)
+            heavy = sorted({names[d] for d in seen} & HEAVY)
+            if heavy:
+                errors.append(f"{name} pulls in {heavy} (inference/HTTP/plotting stacks belong higher up)")
+    for e in errors:
+        print(f"check-deps: {e}", file=sys.stderr)
+    if not errors:
+        print(f"check-deps: {len(members)} workspace crates, dependency direction holds")
+    return 1 if errors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,15 @@
+//! One module per subcommand; each has `Args` (clap) and `run`.
+
+pub mod bench;
+pub mod cloud;
+pub mod demo;
+pub mod detect;
+pub mod eval;
+pub mod map;
+pub mod models;
+pub mod offline;
+pub mod online;
+pub mod ontology;
+pub mod segment;
+pub mod serve;
+pub mod synth;

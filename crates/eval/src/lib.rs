@@ -1,0 +1,1 @@
+//! semcell-eval: Evaluation: COCO detection AP, segmentation PA/mPA/mIoU/fwIoU, timing trials and plots.

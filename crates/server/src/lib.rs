@@ -1,0 +1,1 @@
+//! semcell-server: HTTP API and web GUI for semcell (axum).
