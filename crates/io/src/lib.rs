@@ -1,1 +1,5 @@
-//! semcell-io: Input and output for semcell: images, intrinsics, RGB-D datasets (TUM, 3DMatch, Redwood), PLY and PCD, atomic writes.
+//! Input and output for semcell: image files, intrinsics JSON, RGB-D dataset readers
+//! (TUM, 3DMatch/7-Scenes, Redwood), PLY and PCD, atomic writes, and where to find the
+//! shared real data and models used by tests and benchmarks.
+
+pub mod shared;

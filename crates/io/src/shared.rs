@@ -1,0 +1,79 @@
+//! Where the real data and models live, and how tests that need them (or a reference
+//! tool such as Open3D) skip when they are absent.
+//!
+//! The shared folder is `$SEMCELL_SHARED`, else `../shared` next to the workspace root.
+//! Tests call [`require`] (or [`require_tool`]): on a developer machine a missing folder
+//! or tool prints a message and the test returns early; with
+//! `SEMCELL_REQUIRE_REFERENCES=1` (set by `.ci/run`) it fails the test instead, so CI
+//! can never pass by skipping.
+
+use std::path::{Path, PathBuf};
+
+/// The shared folder holding `data/` and `models/`, if it exists.
+pub fn shared_dir() -> Option<PathBuf> {
+    if let Some(dir) = std::env::var_os("SEMCELL_SHARED") {
+        let dir = PathBuf::from(dir);
+        return dir.is_dir().then_some(dir);
+    }
+    // crates/io -> workspace root -> ../shared
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let dir = root.join("../shared");
+    dir.is_dir().then(|| dir.canonicalize().unwrap_or(dir))
+}
+
+/// `shared_dir()/rel` if it exists.
+pub fn shared_path(rel: impl AsRef<Path>) -> Option<PathBuf> {
+    let p = shared_dir()?.join(rel);
+    p.exists().then_some(p)
+}
+
+/// True when `SEMCELL_REQUIRE_REFERENCES=1`: missing data or tools are failures.
+pub fn references_required() -> bool {
+    std::env::var("SEMCELL_REQUIRE_REFERENCES").is_ok_and(|v| v == "1")
+}
+
+/// The shared path `rel`, or `None` after printing why the calling test skips.
+/// Panics instead of skipping when [`references_required`].
+pub fn require(rel: impl AsRef<Path>, test: &str) -> Option<PathBuf> {
+    let rel = rel.as_ref();
+    match shared_path(rel) {
+        Some(p) => Some(p),
+        None => {
+            skip(
+                test,
+                &format!("shared data {rel:?} not found (set SEMCELL_SHARED)"),
+            );
+            None
+        }
+    }
+}
+
+/// `Some(())` when `probe` (e.g. `python3 -c "import open3d"`) exits 0; otherwise skips
+/// (or panics when references are required) naming `what`.
+pub fn require_tool(program: &str, args: &[&str], what: &str, test: &str) -> Option<()> {
+    let ok = std::process::Command::new(program)
+        .args(args)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if ok {
+        Some(())
+    } else {
+        skip(test, &format!("{what} not available (run .ci/setup)"));
+        None
+    }
+}
+
+fn skip(test: &str, why: &str) {
+    if references_required() {
+        panic!("{test}: {why}, and SEMCELL_REQUIRE_REFERENCES=1");
+    }
+    eprintln!("SKIP {test}: {why}");
+}
+
+/// The workspace root (for tests that run scripts kept in the repo).
+pub fn workspace_root() -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    root.canonicalize().unwrap_or(root)
+}
