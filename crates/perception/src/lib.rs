@@ -1,1 +1,1 @@
-//! semcell-perception: Two-stage perception: ONNX detectors and segmenters (tract, ONNX Runtime), decoders, NMS, per-box segmentation, depth-based segmentation.
+//! semcell-perception: two-stage perception with real ONNX models (being written).

@@ -1,0 +1,1 @@
+//! RGB-D to point cloud (being written).

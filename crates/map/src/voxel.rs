@@ -1,0 +1,1 @@
+//! Voxel-grid downsampling (being written).
