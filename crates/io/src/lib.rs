@@ -2,4 +2,5 @@
 //! (TUM, 3DMatch/7-Scenes, Redwood), PLY and PCD, atomic writes, and where to find the
 //! shared real data and models used by tests and benchmarks.
 
+pub mod coco;
 pub mod shared;

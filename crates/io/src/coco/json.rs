@@ -1,0 +1,240 @@
+//! COCO instances and results files: the serde types and their readers and writers.
+
+use std::path::Path;
+
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use serde_json::{Map, Value};
+
+use super::{write_atomic, CocoError, Segmentation};
+
+/// A COCO instances file (ground truth): images, categories, annotations.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Dataset {
+    /// The `info` block, kept as is.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub info: Option<Value>,
+    /// The `licenses` block, kept as is.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub licenses: Option<Value>,
+    /// The images.
+    #[serde(default)]
+    pub images: Vec<ImageInfo>,
+    /// The object annotations.
+    #[serde(default)]
+    pub annotations: Vec<Annotation>,
+    /// The categories (COCO's original ids, 1..=90 for the 80 classes).
+    #[serde(default)]
+    pub categories: Vec<Category>,
+}
+
+/// One image of a [`Dataset`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ImageInfo {
+    /// Image id.
+    #[serde(deserialize_with = "de_id")]
+    pub id: i64,
+    /// Width in pixels (needed to rasterise polygons).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub width: Option<u32>,
+    /// Height in pixels (needed to rasterise polygons).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height: Option<u32>,
+    /// File name, relative to the image folder.
+    #[serde(default)]
+    pub file_name: String,
+    /// Other fields (`coco_url`, `license`, ...), written back unchanged.
+    #[serde(flatten)]
+    pub extra: Map<String, Value>,
+}
+
+/// One category of a [`Dataset`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Category {
+    /// Category id.
+    #[serde(deserialize_with = "de_id")]
+    pub id: i64,
+    /// Name (`"dining table"`).
+    pub name: String,
+    /// Super-category (`"furniture"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub supercategory: Option<String>,
+    /// Other fields, written back unchanged.
+    #[serde(flatten)]
+    pub extra: Map<String, Value>,
+}
+
+/// One ground-truth object of a [`Dataset`].
+///
+/// # Units
+/// `bbox` is `[x, y, w, h]` in pixels; `area` in square pixels (COCO's is the mask area,
+/// and it is what the evaluation's area ranges use).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Annotation {
+    /// Annotation id.
+    #[serde(deserialize_with = "de_id")]
+    pub id: i64,
+    /// The image it belongs to.
+    #[serde(deserialize_with = "de_id")]
+    pub image_id: i64,
+    /// Its category.
+    #[serde(deserialize_with = "de_id")]
+    pub category_id: i64,
+    /// Its mask, when annotated.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub segmentation: Option<Segmentation>,
+    /// Its area in square pixels.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub area: Option<f64>,
+    /// Its box `[x, y, w, h]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bbox: Option<[f64; 4]>,
+    /// True for a crowd region (written as COCO's `0`/`1`).
+    #[serde(
+        default,
+        deserialize_with = "de_crowd",
+        serialize_with = "ser_crowd",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub iscrowd: Option<bool>,
+    /// Other fields, written back unchanged.
+    #[serde(flatten)]
+    pub extra: Map<String, Value>,
+}
+
+/// One detection of a COCO results file (a JSON array of these).
+///
+/// # Units
+/// `bbox` is `[x, y, w, h]` in pixels; an empty `bbox` (`[]`) reads as `None`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DetectionResult {
+    /// The image it was found in.
+    #[serde(deserialize_with = "de_id")]
+    pub image_id: i64,
+    /// Its category (an id of the ground truth's categories).
+    #[serde(deserialize_with = "de_id")]
+    pub category_id: i64,
+    /// Confidence.
+    pub score: f64,
+    /// Its box, if any.
+    #[serde(
+        default,
+        deserialize_with = "de_opt_box",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub bbox: Option<[f64; 4]>,
+    /// Its mask, if any (compressed RLE as pycocotools expects, or polygons).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub segmentation: Option<Segmentation>,
+}
+
+/// Reads a COCO instances file.
+pub fn read_dataset(path: impl AsRef<Path>) -> Result<Dataset, CocoError> {
+    let path = path.as_ref();
+    let bytes = read(path)?;
+    serde_json::from_slice(&bytes).map_err(|source| CocoError::Json {
+        path: path.to_path_buf(),
+        what: "instances",
+        source,
+    })
+}
+
+/// Reads a COCO results file: a JSON array of detections (possibly empty; pycocotools'
+/// `loadRes` rejects an empty array, so evaluators should too).
+pub fn read_results(path: impl AsRef<Path>) -> Result<Vec<DetectionResult>, CocoError> {
+    let path = path.as_ref();
+    let bytes = read(path)?;
+    let value: Value = serde_json::from_slice(&bytes).map_err(|source| CocoError::Json {
+        path: path.to_path_buf(),
+        what: "results",
+        source,
+    })?;
+    let Value::Array(items) = value else {
+        return Err(CocoError::Invalid {
+            path: path.to_path_buf(),
+            reason: "a results file must be a JSON array of detections".into(),
+        });
+    };
+    items
+        .into_iter()
+        .enumerate()
+        .map(|(i, item)| {
+            serde_json::from_value(item).map_err(|e| CocoError::Invalid {
+                path: path.to_path_buf(),
+                reason: format!("detection {i}: {e}"),
+            })
+        })
+        .collect()
+}
+
+/// Writes a COCO instances file atomically.
+pub fn write_dataset(path: impl AsRef<Path>, dataset: &Dataset) -> Result<(), CocoError> {
+    write_json(path.as_ref(), dataset)
+}
+
+/// Writes a COCO results file atomically.
+pub fn write_results(path: impl AsRef<Path>, results: &[DetectionResult]) -> Result<(), CocoError> {
+    write_json(path.as_ref(), results)
+}
+
+fn write_json<T: Serialize + ?Sized>(path: &Path, value: &T) -> Result<(), CocoError> {
+    let bytes = serde_json::to_vec(value).map_err(|e| CocoError::Write {
+        path: path.to_path_buf(),
+        source: std::io::Error::other(e),
+    })?;
+    write_atomic(path, &bytes)
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, CocoError> {
+    std::fs::read(path).map_err(|source| CocoError::Read {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// An id: an integer, or a float with an integral value (Python hashes `3.0 == 3`).
+fn de_id<'de, D: Deserializer<'de>>(d: D) -> Result<i64, D::Error> {
+    use serde::de::Error;
+    let v = Value::deserialize(d)?;
+    if let Some(i) = v.as_i64() {
+        return Ok(i);
+    }
+    match v.as_f64() {
+        Some(f) if f.fract() == 0.0 && f.abs() < 9.0e15 => Ok(f as i64),
+        _ => Err(D::Error::custom(format!("id {v} is not an integer"))),
+    }
+}
+
+/// `iscrowd`: 0/1 (also as float) or a boolean.
+fn de_crowd<'de, D: Deserializer<'de>>(d: D) -> Result<Option<bool>, D::Error> {
+    use serde::de::Error;
+    let v = Value::deserialize(d)?;
+    match &v {
+        Value::Null => Ok(None),
+        Value::Bool(b) => Ok(Some(*b)),
+        Value::Number(n) => match n.as_f64() {
+            Some(f) if f == 0.0 || f == 1.0 => Ok(Some(f == 1.0)),
+            _ => Err(D::Error::custom(format!("iscrowd {v} is not 0 or 1"))),
+        },
+        _ => Err(D::Error::custom(format!("iscrowd {v} is not 0 or 1"))),
+    }
+}
+
+fn ser_crowd<S: Serializer>(v: &Option<bool>, s: S) -> Result<S::Ok, S::Error> {
+    match v {
+        Some(b) => s.serialize_u8(*b as u8),
+        None => s.serialize_none(),
+    }
+}
+
+/// A result box: `[x, y, w, h]`, or `[]` / `null` for none.
+fn de_opt_box<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f64; 4]>, D::Error> {
+    use serde::de::Error;
+    let v: Option<Vec<f64>> = Option::deserialize(d)?;
+    match v {
+        None => Ok(None),
+        Some(b) if b.is_empty() => Ok(None),
+        Some(b) => <[f64; 4]>::try_from(b.as_slice())
+            .map(Some)
+            .map_err(|_| D::Error::custom(format!("bbox has {} numbers, not 4", b.len()))),
+    }
+}
