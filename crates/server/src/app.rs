@@ -1,0 +1,168 @@
+//! The shared server state ([`App`]) and the router.
+
+use std::sync::{Arc, Mutex, MutexGuard, RwLock};
+
+use axum::extract::DefaultBodyLimit;
+use axum::routing::{delete, get, post};
+use axum::Router;
+use tokio::sync::watch;
+
+use crate::api;
+use crate::assets;
+use crate::config::ServerConfig;
+use crate::dto::{OnlineResult, SurveyResult};
+use crate::error::ServiceError;
+use crate::roots::Roots;
+use crate::service::{CellService, Progress};
+use crate::state::{JobKind, Machine};
+
+/// The last results the server serves.
+#[derive(Debug, Default, Clone)]
+pub struct Results {
+    /// The last survey (from this run or the cell store).
+    pub survey: Option<Arc<SurveyResult>>,
+    /// The last online reconstruction.
+    pub online: Option<Arc<OnlineResult>>,
+}
+
+/// The job that runs now.
+#[derive(Debug, Clone)]
+pub struct RunningJob {
+    /// Survey or reconstruction.
+    pub kind: JobKind,
+    /// The object asked for.
+    pub object: Option<String>,
+    /// When it started.
+    pub started: std::time::Instant,
+    /// Its progress.
+    pub progress: Progress,
+}
+
+/// Everything a request handler sees. One per server.
+pub struct App {
+    service: Arc<dyn CellService>,
+    config: ServerConfig,
+    roots: Roots,
+    machine: Mutex<Machine>,
+    job: Mutex<Option<RunningJob>>,
+    results: RwLock<Results>,
+    /// Serialises ontology writes.
+    pub(crate) ontology_writes: tokio::sync::Mutex<()>,
+    /// Counts finished jobs; `?wait=true` requests wait on it.
+    pub(crate) jobs_finished: watch::Sender<u64>,
+}
+
+impl App {
+    /// Builds the server state; asks the service for a stored survey so that the state
+    /// machine starts in `ready` when the cell has one.
+    pub fn new(
+        service: Arc<dyn CellService>,
+        config: ServerConfig,
+    ) -> Result<Arc<Self>, ServiceError> {
+        let stored = service.stored_survey()?;
+        let mut dirs = vec![config.cell_dir.clone()];
+        dirs.extend(config.data_roots.iter().cloned());
+        let roots = Roots::new(dirs);
+        tracing::info!(
+            "roots: {:?}; stored survey: {}",
+            roots.dirs(),
+            if stored.is_some() { "yes" } else { "no" }
+        );
+        Ok(Arc::new(Self {
+            service,
+            config,
+            roots,
+            machine: Mutex::new(Machine::new(stored.is_some())),
+            job: Mutex::new(None),
+            results: RwLock::new(Results {
+                survey: stored.map(Arc::new),
+                online: None,
+            }),
+            ontology_writes: tokio::sync::Mutex::new(()),
+            jobs_finished: watch::Sender::new(0),
+        }))
+    }
+
+    /// The service.
+    pub fn service(&self) -> &Arc<dyn CellService> {
+        &self.service
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &ServerConfig {
+        &self.config
+    }
+
+    /// The roots request paths must lie in.
+    pub fn roots(&self) -> &Roots {
+        &self.roots
+    }
+
+    /// The state machine (locked briefly; never held across an await).
+    pub fn machine(&self) -> MutexGuard<'_, Machine> {
+        self.machine.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The running job, if any.
+    pub fn job(&self) -> MutexGuard<'_, Option<RunningJob>> {
+        self.job.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// A copy of the last results.
+    pub fn results(&self) -> Results {
+        self.results
+            .read()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
+    }
+
+    pub(crate) fn set_survey(&self, r: SurveyResult) {
+        self.results
+            .write()
+            .unwrap_or_else(|e| e.into_inner())
+            .survey = Some(Arc::new(r));
+    }
+
+    pub(crate) fn set_online(&self, r: OnlineResult) {
+        self.results
+            .write()
+            .unwrap_or_else(|e| e.into_inner())
+            .online = Some(Arc::new(r));
+    }
+}
+
+/// The full router: the JSON API under `/api`, the page at `/`.
+pub fn router(app: Arc<App>) -> Router {
+    let limit = app.config.body_limit_bytes;
+    Router::new()
+        .route("/api/state", get(api::jobs::state))
+        .route("/api/survey", post(api::jobs::survey))
+        .route("/api/reconstruct", post(api::jobs::reconstruct))
+        .route("/api/labels", get(api::ontology::labels))
+        .route("/api/frames", get(api::ontology::frames))
+        .route(
+            "/api/ontology",
+            get(api::ontology::list).put(api::ontology::set),
+        )
+        .route("/api/ontology/{dynamic}", delete(api::ontology::remove))
+        .route("/api/results/{kind}", get(api::results::json))
+        .route("/api/results/{kind}/{file}", get(api::results::file))
+        .route("/api/openapi.yaml", get(assets::openapi))
+        .route("/", get(assets::index))
+        .route("/assets/{file}", get(assets::asset))
+        .fallback(api::no_route)
+        .layer(axum::middleware::map_response(api::json_errors))
+        .layer(DefaultBodyLimit::max(limit))
+        .with_state(app)
+}
+
+/// Serves `app` on `listener` until the process ends (or `shutdown` resolves).
+pub async fn serve(
+    listener: tokio::net::TcpListener,
+    app: Arc<App>,
+    shutdown: impl std::future::Future<Output = ()> + Send + 'static,
+) -> std::io::Result<()> {
+    axum::serve(listener, router(app))
+        .with_graceful_shutdown(shutdown)
+        .await
+}

@@ -1,0 +1,195 @@
+//! Binary encodings of a [`Scene3d`] for the API: the semantic cloud as binary PLY and
+//! the octree leaves as packed little-endian records, plus the JSON summary (legend).
+//!
+//! # Coordinate system
+//! Camera frame of the processed frame (x right, y down, z forward).
+//!
+//! # Units
+//! Metres, written as 32-bit floats (sub-micrometre precision at cell scale).
+
+use semcell_core::ClassTable;
+use serde::Serialize;
+
+use crate::dto::Scene3d;
+
+/// Bytes per record of [`octree_bin`]: `f32 x, y, z, size`, `u16 label`, `u16` zero.
+pub const OCTREE_RECORD_BYTES: usize = 20;
+
+/// The cloud as a binary little-endian PLY with `x y z` (float), `red green blue`
+/// (uchar) and `label` (ushort). Points without colours get their class colour.
+pub fn cloud_ply(scene: &Scene3d) -> Vec<u8> {
+    let cloud = &scene.cloud;
+    let n = cloud.len();
+    let header = format!(
+        "ply\nformat binary_little_endian 1.0\n\
+         comment semcell semantic cloud, camera frame (x right, y down, z forward), metres\n\
+         element vertex {n}\nproperty float x\nproperty float y\nproperty float z\n\
+         property uchar red\nproperty uchar green\nproperty uchar blue\n\
+         property ushort label\nend_header\n"
+    );
+    let mut out = Vec::with_capacity(header.len() + n * 17);
+    out.extend_from_slice(header.as_bytes());
+    for i in 0..n {
+        let p = cloud.positions[i];
+        let label = if cloud.has_labels() {
+            cloud.labels[i]
+        } else {
+            0
+        };
+        let color = if cloud.has_colors() {
+            cloud.colors[i]
+        } else {
+            ClassTable::color(label)
+        };
+        for v in [p.x as f32, p.y as f32, p.z as f32] {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.extend_from_slice(&color);
+        out.extend_from_slice(&label.to_le_bytes());
+    }
+    out
+}
+
+/// The leaves as packed records of [`OCTREE_RECORD_BYTES`] bytes, little-endian.
+pub fn octree_bin(scene: &Scene3d) -> Vec<u8> {
+    let mut out = Vec::with_capacity(scene.leaves.len() * OCTREE_RECORD_BYTES);
+    for leaf in &scene.leaves {
+        for v in [
+            leaf.center_m[0],
+            leaf.center_m[1],
+            leaf.center_m[2],
+            leaf.size_m,
+        ] {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.extend_from_slice(&leaf.label.to_le_bytes());
+        out.extend_from_slice(&[0, 0]);
+    }
+    out
+}
+
+/// One legend entry.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LegendEntry {
+    /// Class id (as in the PLY `label` and the leaves).
+    pub id: u16,
+    /// Class name.
+    pub name: String,
+    /// Display colour, `[r, g, b]`.
+    pub color: [u8; 3],
+    /// Points of this class in the cloud.
+    pub points: usize,
+    /// Leaves of this class in the octree.
+    pub leaves: usize,
+}
+
+/// What the JSON of a result says about its 3D scene.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SceneSummary {
+    /// Points in the cloud.
+    pub points: usize,
+    /// Occupied leaves.
+    pub leaves: usize,
+    /// Octree resolution, metres.
+    pub resolution_m: f64,
+    /// Classes present in the cloud or the octree, by id.
+    pub classes: Vec<LegendEntry>,
+}
+
+/// Counts per class for the legend (classes with no point and no leaf are left out).
+pub fn summary(scene: &Scene3d) -> SceneSummary {
+    let n = scene.classes.len() + 1;
+    let mut points = vec![0usize; n];
+    let mut leaves = vec![0usize; n];
+    for &l in &scene.cloud.labels {
+        if let Some(c) = points.get_mut(l as usize) {
+            *c += 1;
+        }
+    }
+    for leaf in &scene.leaves {
+        if let Some(c) = leaves.get_mut(leaf.label as usize) {
+            *c += 1;
+        }
+    }
+    let classes = scene
+        .classes
+        .iter()
+        .filter(|(id, _)| points[*id as usize] + leaves[*id as usize] > 0)
+        .map(|(id, name)| LegendEntry {
+            id,
+            name: name.to_string(),
+            color: ClassTable::color(id),
+            points: points[id as usize],
+            leaves: leaves[id as usize],
+        })
+        .collect();
+    SceneSummary {
+        points: scene.cloud.len(),
+        leaves: scene.leaves.len(),
+        resolution_m: scene.resolution_m,
+        classes,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dto::OctreeLeaf;
+    use semcell_core::glam::DVec3;
+    use semcell_core::PointCloud;
+
+    fn scene() -> Scene3d {
+        Scene3d {
+            classes: ClassTable::from_names(["table", "screwdriver", "shelf"]),
+            cloud: PointCloud {
+                positions: vec![DVec3::new(0.5, -0.25, 1.0), DVec3::new(0.0, 0.0, 2.0)],
+                colors: vec![],
+                labels: vec![1, 2],
+            },
+            resolution_m: 0.05,
+            leaves: vec![OctreeLeaf {
+                center_m: [0.025, 0.075, 1.025],
+                size_m: 0.05,
+                label: 2,
+            }],
+        }
+    }
+
+    #[test]
+    fn ply_layout_is_exact() {
+        let s = scene();
+        let bytes = cloud_ply(&s);
+        let text = String::from_utf8_lossy(&bytes);
+        let end = text.find("end_header\n").unwrap() + "end_header\n".len();
+        assert!(text.contains("element vertex 2\n"));
+        let body = &bytes[end..];
+        assert_eq!(body.len(), 2 * 17);
+        // First vertex: exact f32 values (0.5, -0.25, 1.0 are representable).
+        assert_eq!(f32::from_le_bytes(body[0..4].try_into().unwrap()), 0.5);
+        assert_eq!(f32::from_le_bytes(body[4..8].try_into().unwrap()), -0.25);
+        assert_eq!(body[12..15], ClassTable::color(1));
+        assert_eq!(u16::from_le_bytes([body[15], body[16]]), 1);
+        assert_eq!(u16::from_le_bytes([body[32], body[33]]), 2);
+    }
+
+    #[test]
+    fn octree_records_and_legend() {
+        let s = scene();
+        let bin = octree_bin(&s);
+        assert_eq!(bin.len(), OCTREE_RECORD_BYTES);
+        assert_eq!(f32::from_le_bytes(bin[12..16].try_into().unwrap()), 0.05);
+        assert_eq!(u16::from_le_bytes([bin[16], bin[17]]), 2);
+        let sum = summary(&s);
+        assert_eq!((sum.points, sum.leaves), (2, 1));
+        let names: Vec<_> = sum
+            .classes
+            .iter()
+            .map(|c| (c.name.as_str(), c.points, c.leaves))
+            .collect();
+        assert_eq!(
+            names,
+            [("table", 1, 0), ("screwdriver", 1, 1)],
+            "shelf has nothing: left out"
+        );
+    }
+}
