@@ -1,0 +1,369 @@
+//! Depth-based box segmentation: the object inside a detection box, separated from its
+//! support and the background by depth alone. For classes the segmenter does not know
+//! (cup, laptop, keyboard, mouse, scissors...) and for users with a detector only.
+//!
+//! Inside the box grown by [`DepthSegConfig::context_frac`]:
+//! 1. back-project the valid depth pixels (subsampled) and find up to
+//!    [`DepthSegConfig::max_planes`] dominant planes by RANSAC ([`crate::plane`]);
+//! 2. a plane is the object's own face (a monitor's screen, a table top) when it covers
+//!    at least [`DepthSegConfig::own_face_frac`] of the valid pixels of the box's central
+//!    third; it is kept. Every other plane is support or background (desk, floor, wall):
+//!    its inliers, and every point behind it, are removed;
+//! 3. the remaining pixels of the box are split into connected regions, 4-connected
+//!    where neighbouring depths differ by at most `max_step_frac * z` (so background
+//!    beyond a depth gap is a separate region); the region covering most of the central
+//!    third is the object (else the region nearest the box centre);
+//! 4. holes of missing depth enclosed by the object are filled.
+//!
+//! # Coordinate system
+//! Camera frame (x right, y down, z forward); pixel `(i, j)` back-projects from its
+//! centre at `(i, j)`, as in [`semcell_core::Intrinsics::unproject`].
+//!
+//! # Units
+//! Metres; raw depth divided by the depth scale in `f32`, as [`RgbdFrame::depth_m`].
+
+use std::collections::VecDeque;
+
+use semcell_core::glam::DVec3;
+use semcell_core::{BBox, DepthImage, Intrinsics, Mask, RgbdFrame};
+use serde::{Deserialize, Serialize};
+
+use super::CropWindow;
+use crate::plane::{extract_planes, Plane, RansacConfig};
+
+/// Parameters of depth-based box segmentation. The defaults suit Kinect-class depth of
+/// tabletop objects at 0.5-3 m.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DepthSegConfig {
+    /// Plane fitting; `ransac.distance_m` is also the band around a plane that is
+    /// removed (1 cm: above Kinect noise at 1-2 m, below most objects' height).
+    pub ransac: RansacConfig,
+    /// Planes are fitted in the box grown by this fraction of its size on every side,
+    /// so the support around the object outweighs the object's own faces.
+    pub context_frac: f32,
+    /// At most this many points (a regular pixel subsample) go into RANSAC.
+    pub max_plane_points: usize,
+    /// At most this many planes are fitted (support and a background wall).
+    pub max_planes: usize,
+    /// A plane is considered only when it holds at least this fraction of the points.
+    pub min_plane_frac: f32,
+    /// A plane covering this fraction of the central third's valid pixels is the
+    /// object's own face and is kept.
+    pub own_face_frac: f32,
+    /// Neighbouring pixels are connected when their depths differ by at most this
+    /// fraction of the depth (0.02: 2 cm at 1 m).
+    pub max_step_frac: f32,
+    /// Fill holes of missing depth that the object encloses.
+    pub fill_holes: bool,
+}
+
+impl Default for DepthSegConfig {
+    fn default() -> Self {
+        Self {
+            ransac: RansacConfig {
+                distance_m: 0.01,
+                max_iterations: 500,
+                ..RansacConfig::default()
+            },
+            context_frac: 0.25,
+            max_plane_points: 3000,
+            max_planes: 2,
+            min_plane_frac: 0.15,
+            own_face_frac: 0.5,
+            max_step_frac: 0.02,
+            fill_holes: true,
+        }
+    }
+}
+
+/// A depth image with what is needed to back-project it.
+#[derive(Debug, Clone, Copy)]
+pub struct DepthView<'a> {
+    /// Raw depth, registered to the colour image the boxes refer to.
+    pub depth: &'a DepthImage,
+    /// Raw units per metre.
+    pub depth_scale: f64,
+    /// Intrinsics of the depth image.
+    pub intrinsics: &'a Intrinsics,
+}
+
+impl<'a> DepthView<'a> {
+    /// The depth of an RGB-D frame.
+    pub fn from_frame(frame: &'a RgbdFrame) -> Self {
+        Self {
+            depth: &frame.depth,
+            depth_scale: frame.depth_scale,
+            intrinsics: &frame.intrinsics,
+        }
+    }
+
+    /// Depth in metres at `(x, y)`, `None` for no measurement.
+    #[inline]
+    fn z(&self, x: u32, y: u32) -> Option<f32> {
+        // 0 and 65535 mean "no measurement" (as RgbdFrame::depth_m).
+        match self.depth.get(x, y) {
+            0 | u16::MAX => None,
+            raw => Some(raw as f32 / self.depth_scale as f32),
+        }
+    }
+
+    /// The camera-frame point of pixel `(x, y)` at depth `z`.
+    #[inline]
+    fn point(&self, x: u32, y: u32, z: f32) -> DVec3 {
+        self.intrinsics.unproject(x as f64, y as f64, z as f64)
+    }
+}
+
+/// The result of [`segment_box`].
+#[derive(Debug, Clone)]
+pub struct DepthSegment {
+    /// Full-image mask of the object.
+    pub mask: Mask,
+    /// The planes removed as support or background (oriented towards the camera).
+    pub removed_planes: Vec<Plane>,
+}
+
+/// Segments the object in `bbox` from depth alone (see the module docs). `None` when
+/// the box holds no valid depth pixel outside the removed planes.
+pub fn segment_box(view: &DepthView, bbox: &BBox, config: &DepthSegConfig) -> Option<DepthSegment> {
+    let (w, h) = view.depth.size();
+    let window = CropWindow::from_box(bbox, 0.0, w, h)?;
+    let context = CropWindow::from_box(bbox, config.context_frac, w, h)?;
+    let planes = fit_planes(view, &context, config);
+    let grid = WindowDepth::new(view, &window);
+    let centre = central_third(&window);
+    let tau = config.ransac.distance_m;
+    // A plane covering the central third is the object's own face: keep it.
+    let removed: Vec<Plane> = planes
+        .into_iter()
+        .filter(|p| grid.fraction_on(p, &centre, tau) < config.own_face_frac as f64)
+        .collect();
+    let candidate: Vec<bool> = (0..grid.len())
+        .map(|i| {
+            grid.points[i].is_some_and(|p| removed.iter().all(|pl| pl.signed_distance(p) > tau))
+        })
+        .collect();
+    let regions = grid.regions(&candidate, config.max_step_frac);
+    let object = pick_region(&regions, &grid, &centre, bbox)?;
+    let mut local: Vec<bool> = regions.iter().map(|&r| r == Some(object)).collect();
+    if config.fill_holes {
+        fill_missing_depth_holes(&mut local, &grid);
+    }
+    let mut mask = Mask::filled(w, h, false);
+    for (i, &m) in local.iter().enumerate() {
+        if m {
+            let (x, y) = grid.pixel(i);
+            mask.set(x, y, true);
+        }
+    }
+    Some(DepthSegment {
+        mask,
+        removed_planes: removed,
+    })
+}
+
+/// Up to `max_planes` planes among a regular subsample of the context's valid pixels,
+/// each with at least `min_plane_frac` of them, oriented towards the camera.
+fn fit_planes(view: &DepthView, context: &CropWindow, config: &DepthSegConfig) -> Vec<Plane> {
+    let area = context.width as usize * context.height as usize;
+    let stride = ((area as f64 / config.max_plane_points.max(1) as f64)
+        .sqrt()
+        .ceil() as u32)
+        .max(1);
+    let mut points = Vec::new();
+    for y in (context.y0..context.y0 + context.height).step_by(stride as usize) {
+        for x in (context.x0..context.x0 + context.width).step_by(stride as usize) {
+            if let Some(z) = view.z(x, y) {
+                points.push(view.point(x, y, z));
+            }
+        }
+    }
+    let min_inliers = ((points.len() as f32 * config.min_plane_frac).ceil() as usize).max(3);
+    extract_planes(&points, &config.ransac, config.max_planes, min_inliers)
+        .into_iter()
+        .map(|fit| fit.plane.oriented_towards(DVec3::ZERO))
+        .collect()
+}
+
+/// The middle third of the window in each direction (at least one pixel).
+fn central_third(window: &CropWindow) -> CropWindow {
+    let (w3, h3) = ((window.width / 3).max(1), (window.height / 3).max(1));
+    CropWindow {
+        x0: window.x0 + (window.width - w3) / 2,
+        y0: window.y0 + (window.height - h3) / 2,
+        width: w3,
+        height: h3,
+    }
+}
+
+/// Depths and camera-frame points of the pixels of a window, row-major.
+struct WindowDepth {
+    window: CropWindow,
+    z: Vec<f32>,
+    points: Vec<Option<DVec3>>,
+}
+
+impl WindowDepth {
+    fn new(view: &DepthView, window: &CropWindow) -> Self {
+        let n = window.width as usize * window.height as usize;
+        let (mut z, mut points) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for y in window.y0..window.y0 + window.height {
+            for x in window.x0..window.x0 + window.width {
+                let d = view.z(x, y);
+                z.push(d.unwrap_or(0.0));
+                points.push(d.map(|d| view.point(x, y, d)));
+            }
+        }
+        Self {
+            window: *window,
+            z,
+            points,
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.z.len()
+    }
+
+    /// Full-image pixel of local index `i`.
+    fn pixel(&self, i: usize) -> (u32, u32) {
+        let w = self.window.width as usize;
+        (
+            self.window.x0 + (i % w) as u32,
+            self.window.y0 + (i / w) as u32,
+        )
+    }
+
+    /// Local index of full-image pixel `(x, y)` (inside the window).
+    fn index(&self, x: u32, y: u32) -> usize {
+        (y - self.window.y0) as usize * self.window.width as usize + (x - self.window.x0) as usize
+    }
+
+    /// Fraction of the valid pixels of `region` within `tau` of `plane` (0 if none).
+    fn fraction_on(&self, plane: &Plane, region: &CropWindow, tau: f64) -> f64 {
+        let (mut on, mut valid) = (0usize, 0usize);
+        for y in region.y0..region.y0 + region.height {
+            for x in region.x0..region.x0 + region.width {
+                if let Some(p) = self.points[self.index(x, y)] {
+                    valid += 1;
+                    on += (plane.signed_distance(p).abs() <= tau) as usize;
+                }
+            }
+        }
+        if valid == 0 {
+            0.0
+        } else {
+            on as f64 / valid as f64
+        }
+    }
+
+    /// Connected regions of the candidate pixels (4-connected, depth steps of at most
+    /// `max_step_frac * z`): region index per pixel, `None` for non-candidates.
+    fn regions(&self, candidate: &[bool], max_step_frac: f32) -> Vec<Option<usize>> {
+        let (w, h) = (self.window.width as usize, self.window.height as usize);
+        let mut label = vec![None; self.len()];
+        let mut queue = VecDeque::new();
+        let mut next = 0;
+        for start in 0..self.len() {
+            if !candidate[start] || label[start].is_some() {
+                continue;
+            }
+            label[start] = Some(next);
+            queue.push_back(start);
+            while let Some(i) = queue.pop_front() {
+                let (x, y) = (i % w, i / w);
+                let neighbours = [
+                    (x > 0).then(|| i - 1),
+                    (x + 1 < w).then(|| i + 1),
+                    (y > 0).then(|| i - w),
+                    (y + 1 < h).then(|| i + w),
+                ];
+                for j in neighbours.into_iter().flatten() {
+                    if candidate[j]
+                        && label[j].is_none()
+                        && (self.z[i] - self.z[j]).abs() <= max_step_frac * self.z[i].min(self.z[j])
+                    {
+                        label[j] = Some(next);
+                        queue.push_back(j);
+                    }
+                }
+            }
+            next += 1;
+        }
+        label
+    }
+}
+
+/// The region covering most of the central third; else the region of the candidate
+/// pixel nearest the box centre. `None` when there is no region at all.
+fn pick_region(
+    regions: &[Option<usize>],
+    grid: &WindowDepth,
+    centre: &CropWindow,
+    bbox: &BBox,
+) -> Option<usize> {
+    let count = regions.iter().flatten().max()? + 1;
+    let mut in_centre = vec![0usize; count];
+    for y in centre.y0..centre.y0 + centre.height {
+        for x in centre.x0..centre.x0 + centre.width {
+            if let Some(r) = regions[grid.index(x, y)] {
+                in_centre[r] += 1;
+            }
+        }
+    }
+    // Most central pixels; ties to the lower region index (the first in scan order).
+    let (best, &n) = in_centre
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(&a.0)))?;
+    if n > 0 {
+        return Some(best);
+    }
+    let [cx, cy] = bbox.center();
+    let dist = |i: usize| {
+        let (x, y) = grid.pixel(i);
+        let (dx, dy) = (x as f32 + 0.5 - cx, y as f32 + 0.5 - cy);
+        dx * dx + dy * dy
+    };
+    (0..regions.len())
+        .filter(|&i| regions[i].is_some())
+        .min_by(|&a, &b| dist(a).total_cmp(&dist(b)))
+        .and_then(|i| regions[i])
+}
+
+/// Adds to `mask` the pixels without depth that the mask encloses: those not reachable
+/// from the window border through pixels outside the mask.
+fn fill_missing_depth_holes(mask: &mut [bool], grid: &WindowDepth) {
+    let (w, h) = (grid.window.width as usize, grid.window.height as usize);
+    let mut outside = vec![false; mask.len()];
+    let mut queue: VecDeque<usize> = (0..mask.len())
+        .filter(|&i| {
+            let (x, y) = (i % w, i / w);
+            (x == 0 || y == 0 || x + 1 == w || y + 1 == h) && !mask[i]
+        })
+        .collect();
+    for &i in &queue {
+        outside[i] = true;
+    }
+    while let Some(i) = queue.pop_front() {
+        let (x, y) = (i % w, i / w);
+        let neighbours = [
+            (x > 0).then(|| i - 1),
+            (x + 1 < w).then(|| i + 1),
+            (y > 0).then(|| i - w),
+            (y + 1 < h).then(|| i + w),
+        ];
+        for j in neighbours.into_iter().flatten() {
+            if !mask[j] && !outside[j] {
+                outside[j] = true;
+                queue.push_back(j);
+            }
+        }
+    }
+    for i in 0..mask.len() {
+        if !mask[i] && !outside[i] && grid.points[i].is_none() {
+            mask[i] = true;
+        }
+    }
+}

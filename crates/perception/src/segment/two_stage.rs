@@ -1,0 +1,385 @@
+//! The two-stage pipeline: a [`Segmenter`] run on each detection's crop, masks mapped
+//! back to the full image, with depth or box masks for the classes it does not know.
+
+use std::time::{Duration, Instant};
+
+use semcell_core::{BBox, Detection, Image, LabelImage, Mask, RgbImage, SegmentedObject};
+
+use super::remap::{argmax_mask, probability_mask};
+use super::{
+    depth, CropWindow, DepthView, MaskRule, Method, ResizeMap, ScoreMap, SegmentConfig,
+    SegmentError,
+};
+use crate::backend::{BackendOptions, Tensor};
+use crate::preprocess::prepare;
+use crate::spec::{Layout, ResizeMode, SegmenterSpec, Task};
+use crate::{Model, ResolvedModel};
+
+/// A semantic segmentation model: an image in, per-cell class scores out.
+pub struct Segmenter {
+    model: Model,
+    output: SegmenterSpec,
+}
+
+/// The class scores of one segmenter run: a `height x width` grid of `classes` scores.
+#[derive(Debug, Clone)]
+pub struct SegmenterOutput {
+    tensor: Tensor,
+    width: usize,
+    height: usize,
+    classes: usize,
+    layout: Layout,
+}
+
+impl SegmenterOutput {
+    /// The scores as a grid view.
+    pub fn scores(&self) -> ScoreMap<'_> {
+        let (d, w, h, c) = (self.tensor.data(), self.width, self.height, self.classes);
+        let view = match self.layout {
+            Layout::Nhwc => ScoreMap::nhwc(d, w, h, c),
+            Layout::Nchw => ScoreMap::nchw(d, w, h, c),
+        };
+        // The shape was checked against the data when the output was built.
+        view.expect("segmenter output shape checked in Segmenter::run_tensor")
+    }
+}
+
+impl Segmenter {
+    /// Loads a segmentation model (a spec with `task = "segment"` and a stretch resize).
+    pub fn load(model: &ResolvedModel, options: &BackendOptions) -> Result<Self, SegmentError> {
+        let bad = |message: String| SegmentError::Segmenter {
+            path: model.spec_path.clone(),
+            message,
+        };
+        if model.spec.task != Task::Segment {
+            return Err(bad("this model is a detector, not a segmenter".into()));
+        }
+        if model.spec.input.resize != ResizeMode::Stretch {
+            return Err(bad(
+                "a segmenter must use `resize = \"stretch\"` (crops are stretched, Eq. 4.1-4.2)"
+                    .into(),
+            ));
+        }
+        Self::from_model(Model::load(model, options)?)
+    }
+
+    /// Wraps a loaded model, checking that its declared output fits the spec's layout
+    /// and label count.
+    pub fn from_model(model: Model) -> Result<Self, SegmentError> {
+        let output = model.spec.segmenter_or_default();
+        let seg = Self { model, output };
+        let info = seg
+            .model
+            .backend
+            .outputs()
+            .iter()
+            .find(|o| seg.output.output.is_empty() || o.name == seg.output.output)
+            .cloned();
+        if let Some(info) = info {
+            let class_dim = match seg.output.layout {
+                Layout::Nhwc => info.shape.get(3),
+                Layout::Nchw => info.shape.get(1),
+            };
+            if info.shape.len() != 4 {
+                return Err(seg.bad(format!(
+                    "output {:?} has rank {}, expected 4 ({:?} layout)",
+                    info.name,
+                    info.shape.len(),
+                    seg.output.layout
+                )));
+            }
+            if let Some(Some(c)) = class_dim {
+                if *c != seg.model.labels.len() {
+                    return Err(seg.bad(format!(
+                        "output {:?} has {c} classes but the label file has {}",
+                        info.name,
+                        seg.model.labels.len()
+                    )));
+                }
+            }
+        }
+        Ok(seg)
+    }
+
+    /// Class names, index = output channel (0 is the background).
+    pub fn labels(&self) -> &[String] {
+        &self.model.labels
+    }
+
+    /// The loaded model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The fixed input size `(W_resized, H_resized)`.
+    pub fn input_size(&self) -> (u32, u32) {
+        (self.model.spec.input.width, self.model.spec.input.height)
+    }
+
+    /// True when the output holds logits (softmax not applied in the graph).
+    pub fn outputs_logits(&self) -> bool {
+        self.output.logits
+    }
+
+    /// Stretches `image` to the input size and normalises it (the spec's preprocessing).
+    pub fn prepare(&self, image: &RgbImage) -> Tensor {
+        prepare(image, &self.model.spec.input).0
+    }
+
+    /// Runs the model on a prepared tensor.
+    pub fn run_tensor(&self, input: Tensor) -> Result<SegmenterOutput, SegmentError> {
+        let outputs = self.model.backend.run(input)?;
+        let t = outputs
+            .get_or_first(&self.output.output)
+            .ok_or_else(|| self.bad(format!("no output {:?}", self.output.output)))?;
+        let shape = t.shape().to_vec();
+        let (h, w, c) = match (self.output.layout, shape.as_slice()) {
+            (Layout::Nhwc, &[1, h, w, c]) => (h, w, c),
+            (Layout::Nchw, &[1, c, h, w]) => (h, w, c),
+            _ => {
+                return Err(self.bad(format!(
+                    "output has shape {shape:?}, expected {:?} [1, ...] of rank 4",
+                    self.output.layout
+                )))
+            }
+        };
+        if c != self.labels().len() || w == 0 || h == 0 {
+            return Err(self.bad(format!(
+                "output has shape {shape:?}: {c} classes for {} labels",
+                self.labels().len()
+            )));
+        }
+        Ok(SegmenterOutput {
+            tensor: t.clone(),
+            width: w,
+            height: h,
+            classes: c,
+            layout: self.output.layout,
+        })
+    }
+
+    /// [`Segmenter::prepare`] then [`Segmenter::run_tensor`].
+    pub fn run(&self, image: &RgbImage) -> Result<SegmenterOutput, SegmentError> {
+        self.run_tensor(self.prepare(image))
+    }
+
+    fn bad(&self, message: String) -> SegmentError {
+        SegmentError::Segmenter {
+            path: self.model.path.clone(),
+            message,
+        }
+    }
+}
+
+/// One detection with its mask and how the mask was made.
+#[derive(Debug, Clone)]
+pub struct SegmentedDetection {
+    /// The detection, its full-image mask and the mask centroid.
+    pub object: SegmentedObject,
+    /// The method that produced the mask.
+    pub method: Method,
+}
+
+/// Wall time of the segmentation stages, summed over the objects.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct SegmentTimings {
+    /// Cropping each box and stretching/normalising it to the segmenter input.
+    pub crop_resize: Duration,
+    /// Segmenter runs.
+    pub inference: Duration,
+    /// Thresholding and mapping masks back to the full image (Eq. 4.1-4.4).
+    pub remap: Duration,
+    /// Depth-based and box masks.
+    pub depth: Duration,
+}
+
+impl SegmentTimings {
+    /// Sum of the stages.
+    pub fn total(&self) -> Duration {
+        self.crop_resize + self.inference + self.remap + self.depth
+    }
+}
+
+/// The masks of one frame's detections.
+#[derive(Debug, Clone, Default)]
+pub struct Segmented {
+    /// One entry per input detection, in input order.
+    pub objects: Vec<SegmentedDetection>,
+    /// Per-stage wall time.
+    pub timings: SegmentTimings,
+}
+
+/// The two-stage pipeline on one image: a full-image mask for every detection.
+///
+/// Each detection's method is `config.methods[label]` when set; otherwise
+/// [`Method::Segmenter`] when a segmenter is given and knows the class (through
+/// `config.label_map`), else `config.unknown_class`. An automatic [`Method::Depth`]
+/// without a depth image, or one that finds no valid depth in the box, falls back to
+/// [`Method::Box`] (logged); an explicitly requested method that cannot run is an error.
+pub fn segment_detections(
+    image: &RgbImage,
+    depth: Option<&DepthView>,
+    detections: &[Detection],
+    segmenter: Option<&Segmenter>,
+    config: &SegmentConfig,
+) -> Result<Segmented, SegmentError> {
+    let (w, h) = image.size();
+    if let Some(d) = depth {
+        if d.depth.size() != (w, h) {
+            return Err(SegmentError::DepthSize {
+                width: w,
+                height: h,
+                depth_width: d.depth.width(),
+                depth_height: d.depth.height(),
+            });
+        }
+    }
+    let mut out = Segmented::default();
+    for det in detections {
+        let explicit = config.methods.get(&det.label).copied();
+        let seg_class = segmenter.and_then(|s| config.label_map.resolve(&det.label, s.labels()));
+        let mut method = explicit.unwrap_or(if seg_class.is_some() {
+            Method::Segmenter
+        } else {
+            config.unknown_class
+        });
+        let mask = match (method, seg_class, segmenter) {
+            (Method::Segmenter, Some(class), Some(seg)) => {
+                segmenter_mask(image, det, seg, class, config, &mut out.timings)?
+            }
+            (Method::Segmenter, _, _) => {
+                return Err(SegmentError::SegmenterClass {
+                    label: det.label.clone(),
+                    reason: if segmenter.is_some() {
+                        "does not know it (see label_map)".into()
+                    } else {
+                        "was not given".into()
+                    },
+                })
+            }
+            (Method::Depth, _, _) => {
+                let t0 = Instant::now();
+                let found = match depth {
+                    Some(d) => depth::segment_box(d, &det.bbox, &config.depth).map(|s| s.mask),
+                    None if explicit == Some(Method::Depth) => {
+                        return Err(SegmentError::NoDepth {
+                            label: det.label.clone(),
+                        })
+                    }
+                    None => None,
+                };
+                let mask = found.unwrap_or_else(|| {
+                    if depth.is_some() {
+                        tracing::warn!(label = %det.label, "no valid depth in the box; using the box as mask");
+                    }
+                    method = Method::Box;
+                    box_mask(&det.bbox, w, h)
+                });
+                out.timings.depth += t0.elapsed();
+                mask
+            }
+            (Method::Box, _, _) => {
+                let t0 = Instant::now();
+                let mask = box_mask(&det.bbox, w, h);
+                out.timings.depth += t0.elapsed();
+                mask
+            }
+        };
+        tracing::debug!(label = %det.label, method = method.name(), pixels = mask.count(), "segmented");
+        out.objects.push(SegmentedDetection {
+            object: SegmentedObject::new(det.clone(), mask),
+            method,
+        });
+    }
+    Ok(out)
+}
+
+/// Crop, stretch, run, threshold and map back one detection (Eq. 4.1-4.4).
+fn segmenter_mask(
+    image: &RgbImage,
+    det: &Detection,
+    seg: &Segmenter,
+    class: usize,
+    config: &SegmentConfig,
+    timings: &mut SegmentTimings,
+) -> Result<Mask, SegmentError> {
+    let (w, h) = image.size();
+    let Some(window) = CropWindow::from_box(&det.bbox, config.margin_frac, w, h) else {
+        return Ok(Mask::filled(w, h, false));
+    };
+    let t0 = Instant::now();
+    let crop = image.crop(window.x0, window.y0, window.width, window.height)?;
+    let input = seg.prepare(&crop);
+    let t1 = Instant::now();
+    let output = seg.run_tensor(input)?;
+    let t2 = Instant::now();
+    let scores = output.scores();
+    let map = ResizeMap::new(window, scores.width() as u32, scores.height() as u32);
+    let mut mask = match config.mask_rule {
+        MaskRule::Argmax => argmax_mask(&scores, class, &map, config.sampling, w, h),
+        MaskRule::Probability => {
+            let grid = if seg.outputs_logits() {
+                scores.probability_grid(class)
+            } else {
+                scores.channel_grid(class)
+            };
+            probability_mask(
+                &scores,
+                &grid,
+                config.min_probability,
+                &map,
+                config.sampling,
+                w,
+                h,
+            )
+        }
+    };
+    if config.clip_to_box {
+        clip_to_box(&mut mask, &det.bbox, &window);
+    }
+    timings.crop_resize += t1 - t0;
+    timings.inference += t2 - t1;
+    timings.remap += t2.elapsed();
+    Ok(mask)
+}
+
+/// Clears the mask pixels of `window` whose centre lies outside `bbox`.
+fn clip_to_box(mask: &mut Mask, bbox: &BBox, window: &CropWindow) {
+    for y in window.y0..window.y0 + window.height {
+        for x in window.x0..window.x0 + window.width {
+            if !bbox.contains_pixel(x, y) {
+                mask.set(x, y, false);
+            }
+        }
+    }
+}
+
+/// The pixels whose centre lies inside `bbox`.
+pub(crate) fn box_mask(bbox: &BBox, width: u32, height: u32) -> Mask {
+    Mask::from_fn(width, height, |x, y| bbox.contains_pixel(x, y))
+}
+
+/// A label image of the objects: id `class_index + 1` of the detector's labels (0 =
+/// none, as [`semcell_core::LABEL_NONE`]); where masks overlap, the higher score wins.
+pub fn label_image(objects: &[SegmentedDetection], width: u32, height: u32) -> LabelImage {
+    let mut labels = Image::filled(width, height, semcell_core::LABEL_NONE);
+    let mut order: Vec<&SegmentedDetection> = objects.iter().collect();
+    order.sort_by(|a, b| {
+        a.object
+            .detection
+            .score
+            .total_cmp(&b.object.detection.score)
+    });
+    for o in order {
+        if o.object.mask.size() != (width, height) {
+            continue;
+        }
+        let id = o.object.detection.class_index as u16 + 1;
+        for (l, &m) in labels.pixels_mut().iter_mut().zip(o.object.mask.pixels()) {
+            if m {
+                *l = id;
+            }
+        }
+    }
+    labels
+}
