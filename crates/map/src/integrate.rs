@@ -1,0 +1,279 @@
+//! Integrators: point clouds and posed frames into an [`Octree`].
+//!
+//! [`insert_point_cloud`] follows OctoMap's `insertPointCloud` step for step: each end
+//! point within the maximum range marks its cell occupied and the cells its ray
+//! traverses free ([`compute_ray_keys`]); a ray longer than the range is cut there and
+//! its end is not marked; a cell hit by any point of the scan is not also cleared
+//! (occupied wins); each cell is updated once per scan. With `ray_casting` off only
+//! the hits are integrated: the cheap insertion for single views.
+//!
+//! # Precision
+//! Points are rounded to `f32` before keys and rays are computed, because OctoMap
+//! stores a scan as float `point3d` (pyoctomap converts its input the same way). The
+//! rounding moves a point by at most half an f32 ulp (0.12 um at 2 m, 4 um at 60 m),
+//! which only matters for points within that distance of a cell boundary, and it
+//! makes our free and occupied cells equal OctoMap's for the same cloud, cell for
+//! cell (checked against pyoctomap in `tests/octree_octomap.rs`).
+//!
+//! # Speed
+//! Rays are traced in parallel (rayon); each worker filters repeated cells through a
+//! small direct-mapped cache before collecting them, the survivors are sorted in
+//! Morton order and deduplicated (OctoMap hashes every traversed key into a `KeySet`),
+//! and the sorted keys are applied in one tree walk ([`Octree::apply_scan`]).
+
+use std::collections::HashMap;
+
+use rayon::prelude::*;
+use semcell_core::glam::DVec3;
+use semcell_core::{PointCloud, Pose};
+use serde::{Deserialize, Serialize};
+
+use crate::octree::{compute_ray_keys, Hit, KeyCoder, OcTreeKey, Octree, Payload};
+
+/// How a cloud is inserted.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct InsertConfig {
+    /// Rays longer than this are cut here and their end point is not marked occupied
+    /// (OctoMap `maxrange`); `None` for unlimited. Metres.
+    pub max_range_m: Option<f64>,
+    /// Clear the cells between the sensor and each end point; `false` integrates the
+    /// hits only.
+    pub ray_casting: bool,
+    /// OctoMap `discretize`: cast one ray per distinct end cell, from its centre.
+    pub discretize: bool,
+}
+
+impl Default for InsertConfig {
+    fn default() -> Self {
+        Self {
+            max_range_m: None,
+            ray_casting: true,
+            discretize: false,
+        }
+    }
+}
+
+/// What one insertion did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct InsertStats {
+    /// Points in the input cloud.
+    pub points: usize,
+    /// Points skipped: outside the tree's range or not finite.
+    pub points_rejected: usize,
+    /// Distinct cells updated as free.
+    pub free_cells: usize,
+    /// Distinct cells updated as occupied.
+    pub occupied_cells: usize,
+}
+
+/// Inserts `cloud` (map frame) measured from `origin` (map frame), OctoMap
+/// `insertPointCloud` semantics; colours and labels of the points go into the hit
+/// cells' payloads.
+///
+/// # Units
+/// Metres.
+pub fn insert_point_cloud<P: Payload>(
+    tree: &mut Octree<P>,
+    cloud: &PointCloud,
+    origin: DVec3,
+    config: &InsertConfig,
+) -> InsertStats {
+    let points: Vec<[f32; 3]> = cloud
+        .positions
+        .iter()
+        .map(|p| p.as_vec3().to_array())
+        .collect();
+    insert_f32(tree, &points, cloud, origin.as_vec3().to_array(), config)
+}
+
+/// Hits only (no ray casting): the cheaper insertion for a single view.
+pub fn insert_hits<P: Payload>(
+    tree: &mut Octree<P>,
+    cloud: &PointCloud,
+    origin: DVec3,
+    max_range_m: Option<f64>,
+) -> InsertStats {
+    let config = InsertConfig {
+        max_range_m,
+        ray_casting: false,
+        discretize: false,
+    };
+    insert_point_cloud(tree, cloud, origin, &config)
+}
+
+/// Inserts a cloud given in the camera frame, posed by `world_from_camera`: points are
+/// transformed in double precision, the sensor origin is the camera centre.
+pub fn insert_posed_cloud<P: Payload>(
+    tree: &mut Octree<P>,
+    cloud_camera: &PointCloud,
+    world_from_camera: &Pose,
+    config: &InsertConfig,
+) -> InsertStats {
+    let points: Vec<[f32; 3]> = cloud_camera
+        .positions
+        .iter()
+        .map(|&p| (*world_from_camera * p).as_vec3().to_array())
+        .collect();
+    let origin = world_from_camera.translation.as_vec3().to_array();
+    insert_f32(tree, &points, cloud_camera, origin, config)
+}
+
+/// The shared insertion on single-precision points (attributes from `attrs`).
+fn insert_f32<P: Payload>(
+    tree: &mut Octree<P>,
+    points: &[[f32; 3]],
+    attrs: &PointCloud,
+    origin: [f32; 3],
+    config: &InsertConfig,
+) -> InsertStats {
+    let coder = *tree.coder();
+    let colors = attrs.has_colors().then_some(&attrs.colors[..]);
+    let labels = attrs.has_labels().then_some(&attrs.labels[..]);
+    let max_range = config.max_range_m.filter(|r| *r >= 0.0);
+
+    // OctoMap computeDiscreteUpdate: one end point per distinct cell, at its centre.
+    let mut rejected = 0;
+    let discrete: Vec<[f32; 3]>;
+    let ends: &[[f32; 3]] = if config.discretize && config.ray_casting {
+        let mut seen = std::collections::HashSet::new();
+        let mut v = Vec::new();
+        for &p in points {
+            match coder.key_checked_f32(p) {
+                Some(k) if seen.insert(k) => v.push(coder.center(k).map(|c| c as f32)),
+                Some(_) => {}
+                None => rejected += 1,
+            }
+        }
+        discrete = v;
+        &discrete
+    } else {
+        points
+    };
+
+    let chunk = (ends.len() / (4 * rayon::current_num_threads().max(1))).max(1024);
+    let parts: Vec<ScanPart> = ends
+        .par_chunks(chunk)
+        .map(|c| scan_part(&coder, c, origin, max_range, config.ray_casting))
+        .collect();
+
+    // Occupied cells with their attributes. With `discretize`, attributes still come
+    // from every original point of the cell.
+    let mut occupied: HashMap<OcTreeKey, P::Hit> = HashMap::new();
+    let mut free: Vec<u64> = Vec::new();
+    for part in parts {
+        rejected += part.rejected;
+        free.extend(part.free);
+        for k in part.hit_keys {
+            occupied.entry(k).or_default();
+        }
+    }
+    for (i, p) in points.iter().enumerate() {
+        if occupied.is_empty() {
+            break;
+        }
+        let Some(k) = coder.key_checked_f32(*p) else {
+            continue;
+        };
+        if let Some(h) = occupied.get_mut(&k) {
+            h.add_point(colors.map(|c| c[i]), labels.map(|l| l[i]));
+        }
+    }
+    free.par_sort_unstable();
+    free.dedup();
+    let mut occ: Vec<(u64, u32)> = Vec::with_capacity(occupied.len());
+    let mut hits: Vec<P::Hit> = Vec::with_capacity(occupied.len());
+    for (k, h) in occupied {
+        occ.push((k.morton(), hits.len() as u32));
+        hits.push(h);
+    }
+    occ.sort_unstable();
+    let free_only = count_free_only(&free, &occ);
+    tree.apply_sorted(&free, &occ, &hits);
+    let stats = InsertStats {
+        points: points.len(),
+        points_rejected: rejected,
+        free_cells: free_only,
+        occupied_cells: occ.len(),
+    };
+    tracing::debug!(?stats, "inserted scan");
+    stats
+}
+
+/// Free codes that are not also occupied.
+fn count_free_only(free: &[u64], occ: &[(u64, u32)]) -> usize {
+    let mut j = 0;
+    let mut both = 0;
+    for &f in free {
+        while j < occ.len() && occ[j].0 < f {
+            j += 1;
+        }
+        if j < occ.len() && occ[j].0 == f {
+            both += 1;
+        }
+    }
+    free.len() - both
+}
+
+/// One worker's share of a scan.
+struct ScanPart {
+    free: Vec<u64>,
+    hit_keys: Vec<OcTreeKey>,
+    rejected: usize,
+}
+
+/// Entries of the per-worker cache of recently collected free cells.
+const RECENT: usize = 1 << 13;
+
+fn scan_part(
+    coder: &KeyCoder,
+    ends: &[[f32; 3]],
+    origin: [f32; 3],
+    max_range: Option<f64>,
+    ray_casting: bool,
+) -> ScanPart {
+    let mut part = ScanPart {
+        free: Vec::new(),
+        hit_keys: Vec::new(),
+        rejected: 0,
+    };
+    let mut recent = vec![u64::MAX; RECENT];
+    let mut ray = Vec::new();
+    for &p in ends {
+        let d = [p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]];
+        // OctoMap: (p - origin).norm(), a float sum of float squares, in double.
+        let norm = ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) as f64).sqrt();
+        let within = max_range.is_none_or(|r| norm <= r);
+        let end = if within {
+            match coder.key_checked_f32(p) {
+                Some(k) => part.hit_keys.push(k),
+                None => {
+                    part.rejected += 1;
+                    continue;
+                }
+            }
+            p
+        } else {
+            // OctoMap: origin + (p - origin).normalized() * (float) maxrange.
+            let r = max_range.unwrap_or(f64::INFINITY) as f32;
+            let len = norm as f32;
+            [0, 1, 2].map(|a| origin[a] + (d[a] / len) * r)
+        };
+        if !ray_casting {
+            continue;
+        }
+        if !compute_ray_keys(coder, origin, end, &mut ray) {
+            part.rejected += usize::from(!within);
+            continue;
+        }
+        for k in &ray {
+            let m = k.morton();
+            let slot = &mut recent[(m.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 51) as usize];
+            if *slot != m {
+                *slot = m;
+                part.free.push(m);
+            }
+        }
+    }
+    part
+}
