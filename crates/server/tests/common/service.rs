@@ -1,0 +1,408 @@
+//! `TestService`: a realistic [`CellService`] for the server's tests. It reads frames
+//! (current, uploaded, files, datasets), "detects" by colour on synthetic frames,
+//! reports progress in steps that take real time, keeps its ontology in
+//! `<cell>/ontology.json` (written atomically), searches only the regions the ontology
+//! gives, and fails like an engine does (unreadable frames, missing relations).
+
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::Duration;
+
+use semcell_core::Intrinsics;
+use semcell_server::dto::*;
+use semcell_server::{CellService, FrameSource, Progress, ServiceError};
+
+use super::perceive::{self, measure, pixels};
+use super::scene::{self, Frame, CLASSES, UNSEEN_DYNAMIC, UNSEEN_STATIC};
+
+/// Margin around a static object's box when searching it, pixels.
+pub const ROI_MARGIN_PX: f32 = 6.0;
+
+/// The test service.
+pub struct TestService {
+    cell: PathBuf,
+    step_delay: Duration,
+    survey: Mutex<Option<SurveyResult>>,
+    ontology: Mutex<Vec<Relation>>,
+}
+
+impl TestService {
+    /// A service over `cell` whose jobs take 5 steps of `step_delay` each.
+    pub fn new(cell: &Path, step_delay: Duration) -> Self {
+        let ontology = std::fs::read(cell.join("ontology.json"))
+            .ok()
+            .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
+            .and_then(|v| serde_json::from_value(v["ontologies"].clone()).ok())
+            .unwrap_or_default();
+        Self {
+            cell: cell.to_path_buf(),
+            step_delay,
+            survey: Mutex::new(None),
+            ontology: Mutex::new(ontology),
+        }
+    }
+
+    fn step(&self, progress: &Progress, fraction: f32, stage: &str) {
+        progress.report(fraction, stage);
+        std::thread::sleep(self.step_delay);
+    }
+
+    fn save(&self, relations: &[Relation]) -> Result<(), ServiceError> {
+        let path = self.cell.join("ontology.json");
+        let tmp = self.cell.join(".ontology.json.tmp");
+        let text = serde_json::to_string_pretty(&serde_json::json!({ "ontologies": relations }))
+            .map_err(|e| ServiceError::Failed(e.to_string()))?;
+        std::fs::write(&tmp, text)
+            .and_then(|_| std::fs::rename(&tmp, &path))
+            .map_err(|e| ServiceError::Failed(format!("{}: {e}", path.display())))
+    }
+
+    fn load(&self, frame: &FrameSource) -> Result<Frame, ServiceError> {
+        match frame {
+            FrameSource::Current => Ok(scene::render("current", &[])),
+            FrameSource::Upload {
+                color_png,
+                depth_png,
+                intrinsics,
+                name,
+                ..
+            } => decode(name, color_png, depth_png, None, *intrinsics),
+            FrameSource::Files {
+                color,
+                depth,
+                intrinsics,
+                ..
+            } => {
+                let k = intrinsics
+                    .as_ref()
+                    .map(|p| read_intrinsics(p))
+                    .transpose()?;
+                decode(&stem(color), &read(color)?, &read(depth)?, Some(color), k)
+            }
+            FrameSource::Dataset { dir, index } => {
+                let c = dir.join(format!("color/{index:06}.png"));
+                let d = dir.join(format!("depth/{index:06}.png"));
+                if !c.exists() {
+                    return Err(ServiceError::NotFound {
+                        what: format!("frame {index} of dataset {}", dir.display()),
+                    });
+                }
+                decode(
+                    &format!("{}#{index}", stem(dir)),
+                    &read(&c)?,
+                    &read(&d)?,
+                    Some(&c),
+                    None,
+                )
+            }
+            other => Err(ServiceError::BadInput {
+                path: None,
+                message: format!("unsupported frame source {other:?}"),
+            }),
+        }
+    }
+}
+
+impl CellService for TestService {
+    fn labels(&self) -> Result<Labels, ServiceError> {
+        let pick = |s: bool| CLASSES.iter().filter(move |c| c.2 == s).map(|c| c.0.to_string());
+        Ok(Labels {
+            static_objects: pick(true).chain(UNSEEN_STATIC.map(String::from)).collect(),
+            dynamic_objects: pick(false)
+                .chain(UNSEEN_DYNAMIC.map(String::from))
+                .collect(),
+        })
+    }
+
+    fn frames(&self) -> Result<Vec<FrameOption>, ServiceError> {
+        Ok(vec![FrameOption {
+            title: "current camera frame".into(),
+            frame: FrameRef::Current,
+        }])
+    }
+
+    fn stored_survey(&self) -> Result<Option<SurveyResult>, ServiceError> {
+        Ok(self.survey.lock().unwrap().clone())
+    }
+
+    fn ontology(&self) -> Result<Vec<Relation>, ServiceError> {
+        Ok(self.ontology.lock().unwrap().clone())
+    }
+
+    fn set_relation(&self, relation: &Relation) -> Result<Vec<Relation>, ServiceError> {
+        let mut o = self.ontology.lock().unwrap();
+        let mut next = o.clone();
+        match next
+            .iter_mut()
+            .find(|r| r.dynamic_object == relation.dynamic_object)
+        {
+            Some(r) => *r = relation.clone(),
+            None => next.push(relation.clone()),
+        }
+        self.save(&next)?;
+        *o = next.clone();
+        Ok(next)
+    }
+
+    fn remove_relation(&self, dynamic_object: &str) -> Result<Vec<Relation>, ServiceError> {
+        let mut o = self.ontology.lock().unwrap();
+        if !o.iter().any(|r| r.dynamic_object == dynamic_object) {
+            return Err(ServiceError::NotFound {
+                what: format!("relation for {dynamic_object:?}"),
+            });
+        }
+        let next: Vec<Relation> = o
+            .iter()
+            .filter(|r| r.dynamic_object != dynamic_object)
+            .cloned()
+            .collect();
+        self.save(&next)?;
+        *o = next.clone();
+        Ok(next)
+    }
+
+    fn survey(
+        &self,
+        frame: &FrameSource,
+        progress: &Progress,
+    ) -> Result<SurveyResult, ServiceError> {
+        self.step(progress, 0.05, "reading frame");
+        let f = self.load(frame)?;
+        self.step(progress, 0.3, "detecting static objects");
+        let labels = perceive::labels_of(&f.color);
+        let mut objects = Vec::new();
+        let mut static_labels = image::ImageBuffer::new(f.k.width, f.k.height);
+        for (i, (label, _, is_static)) in CLASSES.iter().enumerate() {
+            let id = i as u16 + 1;
+            let px = pixels(&labels, id, None);
+            let Some(found) = measure(&px, &f.depth, &f.k).filter(|_| *is_static) else {
+                continue;
+            };
+            for &(x, y) in &px {
+                static_labels.put_pixel(x, y, image::Luma([id]));
+            }
+            objects.push(StaticObject {
+                label: label.to_string(),
+                score: 0.95 - 0.05 * i as f32,
+                bbox: found.bbox,
+                centroid_px: Some(found.centroid_px),
+                centroid_m: found.centroid_m,
+                aabb_m: found.aabb_m,
+            });
+        }
+        self.step(progress, 0.6, "segmenting static objects");
+        let boxes: Vec<_> = objects
+            .iter()
+            .map(|o| (scene::class_id(&o.label).unwrap_or(0), o.bbox))
+            .collect();
+        let images = Images {
+            detections_png: scene::png_rgb(&perceive::draw_boxes(&f.color, &boxes)),
+            masks_png: scene::png_rgb(&perceive::blend_labels(&f.color, &static_labels)),
+            labels_png: scene::png_u16(&static_labels),
+        };
+        self.step(progress, 0.9, "storing the survey");
+        let result = SurveyResult {
+            frame: FrameInfo {
+                name: f.name.clone(),
+                width: f.k.width,
+                height: f.k.height,
+            },
+            objects,
+            images,
+            scene: Some(perceive::scene3d(&f.color, &f.depth, &static_labels, &f.k)),
+        };
+        *self.survey.lock().unwrap() = Some(result.clone());
+        Ok(result)
+    }
+
+    fn reconstruct(
+        &self,
+        frame: &FrameSource,
+        object: Option<&str>,
+        progress: &Progress,
+    ) -> Result<OnlineResult, ServiceError> {
+        let survey = self
+            .survey
+            .lock()
+            .unwrap()
+            .clone()
+            .ok_or(ServiceError::NoSurvey)?;
+        let ontology = self.ontology()?;
+        let wanted: Vec<Relation> = match object {
+            Some(o) => vec![ontology
+                .iter()
+                .find(|r| r.dynamic_object == o)
+                .cloned()
+                .ok_or_else(|| ServiceError::NotFound {
+                    what: format!("ontology relation for {o:?}"),
+                })?],
+            None => ontology.clone(),
+        };
+        self.step(progress, 0.05, "reading frame");
+        let f = self.load(frame)?;
+        let labels = perceive::labels_of(&f.color);
+        self.step(progress, 0.25, "searching the ontology's regions");
+        let mut merged = image::ImageBuffer::from_fn(f.k.width, f.k.height, |x, y| {
+            let l = labels.get_pixel(x, y).0[0];
+            image::Luma([if CLASSES.get(l as usize - 1).is_some_and(|c| c.2) {
+                l
+            } else {
+                0
+            }])
+        });
+        let mut answers = Vec::new();
+        let mut detections: Vec<Detected> = survey
+            .objects
+            .iter()
+            .map(|o| Detected {
+                label: o.label.clone(),
+                score: o.score,
+                bbox: o.bbox,
+                kind: ObjectKind::Static,
+            })
+            .collect();
+        for rel in &wanted {
+            let regions: Vec<_> = survey
+                .objects
+                .iter()
+                .filter(|o| o.label == rel.static_object)
+                .map(|o| o.bbox.expanded(ROI_MARGIN_PX))
+                .collect();
+            let id = scene::class_id(&rel.dynamic_object).unwrap_or(u16::MAX);
+            let px: Vec<_> = regions
+                .iter()
+                .flat_map(|r| pixels(&labels, id, Some(*r)))
+                .collect();
+            let found = measure(&px, &f.depth, &f.k);
+            if found.is_some() {
+                for &(x, y) in &px {
+                    merged.put_pixel(x, y, image::Luma([id]));
+                }
+            }
+            answers.push(answer(rel, found.as_ref(), &regions));
+            if let Some(fd) = &found {
+                detections.push(Detected {
+                    label: rel.dynamic_object.clone(),
+                    score: 0.9,
+                    bbox: fd.bbox,
+                    kind: ObjectKind::Dynamic,
+                });
+            }
+        }
+        self.step(progress, 0.6, "projecting labels into 3D");
+        let boxes: Vec<_> = detections
+            .iter()
+            .map(|d| (scene::class_id(&d.label).unwrap_or(0), d.bbox))
+            .collect();
+        let images = Images {
+            detections_png: scene::png_rgb(&perceive::draw_boxes(&f.color, &boxes)),
+            masks_png: scene::png_rgb(&perceive::blend_labels(&f.color, &merged)),
+            labels_png: scene::png_u16(&merged),
+        };
+        self.step(progress, 0.9, "building the octree");
+        Ok(OnlineResult {
+            frame: FrameInfo {
+                name: f.name.clone(),
+                width: f.k.width,
+                height: f.k.height,
+            },
+            request: object.map(str::to_string),
+            answers,
+            detections,
+            images,
+            scene: perceive::scene3d(&f.color, &f.depth, &merged, &f.k),
+        })
+    }
+}
+
+fn answer(
+    rel: &Relation,
+    found: Option<&perceive::Found>,
+    regions: &[semcell_core::BBox],
+) -> Answer {
+    let searched = if regions.is_empty() {
+        vec![]
+    } else {
+        vec![rel.static_object.clone()]
+    };
+    let summary = match found.and_then(|f| f.centroid_m) {
+        Some(c) => format!(
+            "{} on {} at ({:.2}, {:.2}, {:.2}) m, for {}",
+            rel.dynamic_object, rel.static_object, c[0], c[1], c[2], rel.task
+        ),
+        None if regions.is_empty() => format!(
+            "{} not searched: no {} in the survey",
+            rel.dynamic_object, rel.static_object
+        ),
+        None => format!("{} not found on {}", rel.dynamic_object, rel.static_object),
+    };
+    Answer {
+        object: rel.dynamic_object.clone(),
+        found: found.is_some(),
+        score: found.map(|_| 0.9),
+        bbox: found.map(|f| f.bbox),
+        centroid_m: found.and_then(|f| f.centroid_m),
+        aabb_m: found.and_then(|f| f.aabb_m),
+        on: found.map(|_| rel.static_object.clone()),
+        task: Some(rel.task.clone()),
+        searched,
+        summary,
+    }
+}
+
+fn decode(
+    name: &str,
+    color: &[u8],
+    depth: &[u8],
+    path: Option<&Path>,
+    k: Option<Intrinsics>,
+) -> Result<Frame, ServiceError> {
+    let bad = |what: &str, e: image::ImageError| ServiceError::BadInput {
+        path: path.map(Path::to_path_buf),
+        message: format!("{what}: {e}"),
+    };
+    let color = image::load_from_memory(color)
+        .map_err(|e| bad("colour image", e))?
+        .to_rgb8();
+    let depth = image::load_from_memory(depth)
+        .map_err(|e| bad("depth image", e))?
+        .to_luma16();
+    if color.dimensions() != depth.dimensions() {
+        return Err(ServiceError::BadInput {
+            path: path.map(Path::to_path_buf),
+            message: "colour and depth sizes differ".into(),
+        });
+    }
+    let cam = scene::camera();
+    let k = k.unwrap_or_else(|| {
+        cam.scaled(
+            color.width() as f64 / cam.width as f64,
+            color.height() as f64 / cam.height as f64,
+        )
+    });
+    Ok(Frame {
+        name: name.to_string(),
+        color,
+        depth,
+        k,
+    })
+}
+
+fn read(p: &Path) -> Result<Vec<u8>, ServiceError> {
+    std::fs::read(p).map_err(|e| ServiceError::BadInput {
+        path: Some(p.to_path_buf()),
+        message: e.to_string(),
+    })
+}
+
+fn read_intrinsics(p: &Path) -> Result<Intrinsics, ServiceError> {
+    serde_json::from_slice(&read(p)?).map_err(|e| ServiceError::BadInput {
+        path: Some(p.to_path_buf()),
+        message: e.to_string(),
+    })
+}
+
+fn stem(p: &Path) -> String {
+    p.file_stem()
+        .map_or_else(|| "frame".into(), |s| s.to_string_lossy().into_owned())
+}
