@@ -1,3 +1,42 @@
-//! semcell-perception: two-stage perception with real ONNX models (being written).
+//! semcell-perception: two-stage perception with real ONNX models.
+//!
+//! - [`ModelSpec`] (TOML, in `models/`): the model file, input tensor and preprocessing
+//!   ([`InputSpec`]), output decoder ([`DecoderSpec`]), labels and thresholds;
+//!   [`ModelDirs`] finds specs and files on the models search path.
+//! - [`backend`]: the [`Backend`] trait with tract (always built) and ONNX Runtime
+//!   (feature `ort`, loaded at run time) implementations; [`Model`] loads and checks a
+//!   spec's model.
+//! - [`preprocess`]: OpenCV-exact bilinear resize, stretch or letterbox, normalisation,
+//!   layout; [`Letterbox`] maps input pixels back to the image.
+//! - [`decode`] (ultralytics, YOLOX, Darknet, FastestDet, Yolo-FastestV2, GFL) and
+//!   [`nms`]; [`Detector`] runs the whole chain and times each stage.
+//! - [`fetch`]: obtaining registry-hosted models (yolov12n from crates.io).
+//!
+//! ```
+//! use semcell_perception::{nms::nms, decode::Candidate};
+//! use semcell_core::BBox;
+//! let a = Candidate { bbox: BBox::new(0.0, 0.0, 10.0, 10.0), class_index: 0, score: 0.9 };
+//! let b = Candidate { bbox: BBox::new(1.0, 0.0, 11.0, 10.0), ..a };
+//! let kept = nms(&[b, a], 0.5, false, 100);
+//! assert_eq!(kept, vec![a]);
+//! ```
 
+pub mod backend;
+pub mod decode;
+mod detector;
+mod error;
+pub mod labels;
+mod model_dirs;
+pub mod nms;
 pub mod plane;
+pub mod preprocess;
+pub mod segment;
+pub mod spec;
+
+pub use backend::{Backend, BackendKind, BackendOptions, Outputs, Tensor, TensorInfo};
+pub use decode::DecoderSpec;
+pub use detector::{Detections, Detector, Model, StageTimings};
+pub use error::PerceptionError;
+pub use model_dirs::{ModelDirs, ResolvedModel};
+pub use preprocess::{prepare, resize_bilinear, Letterbox};
+pub use spec::{InputSpec, ModelSpec, SegmenterSpec, Task, Thresholds};

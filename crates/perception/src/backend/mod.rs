@@ -1,0 +1,214 @@
+//! Inference backends behind one small trait: [`tract`](TractBackend) (pure Rust, always
+//! built, the default) and ONNX Runtime (cargo feature `ort`, loaded at run time from
+//! `ORT_DYLIB_PATH` or the PyPI `onnxruntime` package).
+//!
+//! A backend is loaded for one model file with a fixed input shape (the spec's), then
+//! runs one `f32` tensor in and returns the model's outputs by name.
+
+#[cfg(feature = "ort")]
+mod ort;
+mod tensor;
+mod tract;
+
+use std::path::Path;
+use std::str::FromStr;
+
+#[cfg(feature = "ort")]
+pub use self::ort::{find_onnxruntime, OrtBackend};
+pub use self::tensor::{Outputs, Tensor, TensorInfo};
+pub use self::tract::TractBackend;
+
+use crate::PerceptionError;
+
+/// Which inference runtime to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BackendKind {
+    /// tract-onnx, pure Rust.
+    #[default]
+    Tract,
+    /// ONNX Runtime through the `ort` crate (feature `ort`).
+    Ort,
+}
+
+impl BackendKind {
+    /// `"tract"` or `"ort"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Tract => "tract",
+            Self::Ort => "ort",
+        }
+    }
+
+    /// True when this backend was compiled in.
+    pub fn is_compiled(self) -> bool {
+        match self {
+            Self::Tract => true,
+            Self::Ort => cfg!(feature = "ort"),
+        }
+    }
+}
+
+impl std::fmt::Display for BackendKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for BackendKind {
+    type Err = PerceptionError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "tract" => Ok(Self::Tract),
+            "ort" | "onnxruntime" => Ok(Self::Ort),
+            other => Err(PerceptionError::InvalidInput(format!(
+                "unknown backend {other:?} (expected tract or ort)"
+            ))),
+        }
+    }
+}
+
+/// How to load a backend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BackendOptions {
+    /// The runtime.
+    pub kind: BackendKind,
+    /// Threads for one inference; 0 means all available cores.
+    pub threads: usize,
+}
+
+impl Default for BackendOptions {
+    fn default() -> Self {
+        Self {
+            kind: BackendKind::Tract,
+            threads: 0,
+        }
+    }
+}
+
+impl BackendOptions {
+    /// The thread count with 0 resolved to the number of available cores.
+    pub fn effective_threads(&self) -> usize {
+        match self.threads {
+            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+            n => n,
+        }
+    }
+}
+
+/// An ONNX model loaded into a runtime, ready to run.
+///
+/// Implementations are `Send + Sync`; `run` takes `&self`, so one loaded model can serve
+/// several threads (ONNX Runtime sessions are internally locked).
+pub trait Backend: Send + Sync {
+    /// Which runtime this is.
+    fn kind(&self) -> BackendKind;
+    /// The model's (single) image input, with the fixed shape it was loaded with.
+    fn input(&self) -> &TensorInfo;
+    /// The model's outputs, in the model's order, with shapes where known.
+    fn outputs(&self) -> &[TensorInfo];
+    /// Threads used for one inference.
+    fn threads(&self) -> usize;
+    /// Runs the model on `input` (shape must equal [`Backend::input`]'s).
+    fn run(&self, input: Tensor) -> Result<Outputs, PerceptionError>;
+}
+
+/// Loads `model_path` into the backend `options.kind`, fixing its image input
+/// (`input_name`, empty for the first input) to `shape` (`[1, 3, h, w]` or
+/// `[1, h, w, 3]`).
+///
+/// Errors: [`PerceptionError::NotOnnx`] when the file is not an ONNX model,
+/// [`PerceptionError::InputRank`] / [`PerceptionError::InputMismatch`] when the model's
+/// declared input disagrees with `shape`, [`PerceptionError::BackendUnavailable`] when
+/// ONNX Runtime is asked for but not compiled in or not found.
+pub fn load(
+    model_path: &Path,
+    input_name: &str,
+    shape: &[usize],
+    options: &BackendOptions,
+) -> Result<Box<dyn Backend>, PerceptionError> {
+    check_onnx_header(model_path)?;
+    match options.kind {
+        BackendKind::Tract => Ok(Box::new(TractBackend::load(
+            model_path, input_name, shape, options,
+        )?)),
+        #[cfg(feature = "ort")]
+        BackendKind::Ort => Ok(Box::new(OrtBackend::load(
+            model_path, input_name, shape, options,
+        )?)),
+        #[cfg(not(feature = "ort"))]
+        BackendKind::Ort => Err(PerceptionError::BackendUnavailable {
+            backend: "ort".into(),
+            reason: "this build has no ONNX Runtime support (rebuild with `--features ort`)".into(),
+        }),
+    }
+}
+
+/// A cheap check that `path` holds a protobuf `ModelProto` before handing it to a
+/// runtime (whose messages for arbitrary files are obscure): the first field of every
+/// ONNX file written by an exporter is `ir_version` (field 1, varint: byte `0x08`).
+fn check_onnx_header(path: &Path) -> Result<(), PerceptionError> {
+    use std::io::Read;
+    let mut first = [0u8; 1];
+    let mut f = std::fs::File::open(path).map_err(|e| PerceptionError::io(path, e))?;
+    let n = f
+        .read(&mut first)
+        .map_err(|e| PerceptionError::io(path, e))?;
+    if n == 0 {
+        return Err(PerceptionError::NotOnnx {
+            path: path.to_path_buf(),
+            reason: "the file is empty".into(),
+        });
+    }
+    if first[0] != 0x08 {
+        return Err(PerceptionError::NotOnnx {
+            path: path.to_path_buf(),
+            reason: format!(
+                "it does not start with an ONNX ModelProto (first byte {:#04x}, expected 0x08)",
+                first[0]
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Checks the model's declared input against the requested fixed shape: same rank,
+/// and every dimension the model fixes equals the requested one.
+pub(crate) fn check_input_shape(
+    path: &Path,
+    name: &str,
+    declared: &[Option<usize>],
+    requested: &[usize],
+) -> Result<(), PerceptionError> {
+    let fmt = |d: &[Option<usize>]| {
+        let parts: Vec<String> = d
+            .iter()
+            .map(|v| v.map_or("?".to_string(), |v| v.to_string()))
+            .collect();
+        format!("[{}]", parts.join(", "))
+    };
+    if declared.len() != requested.len() {
+        return Err(PerceptionError::InputRank {
+            path: path.to_path_buf(),
+            input: name.to_string(),
+            expected: requested.len(),
+            got: declared.len(),
+            shape: fmt(declared),
+        });
+    }
+    let fixed_differs = declared
+        .iter()
+        .zip(requested)
+        .any(|(d, r)| d.is_some_and(|d| d != *r));
+    if fixed_differs {
+        return Err(PerceptionError::InputMismatch {
+            path: path.to_path_buf(),
+            input: name.to_string(),
+            expected: format!("{requested:?}"),
+            got: fmt(declared),
+        });
+    }
+    Ok(())
+}

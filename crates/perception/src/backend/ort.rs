@@ -1,0 +1,229 @@
+//! The ONNX Runtime backend (cargo feature `ort`).
+//!
+//! The library is not linked at build time: it is opened at run time (`ort`'s
+//! `load-dynamic`) from `ORT_DYLIB_PATH`, or else from the PyPI `onnxruntime` package
+//! (`pip install onnxruntime` ships `onnxruntime/capi/libonnxruntime.so.*`), found by
+//! asking `python3` where the package lives. Nothing is downloaded.
+
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, OnceLock};
+
+use ::ort::environment::Environment;
+use ::ort::session::builder::GraphOptimizationLevel;
+use ::ort::session::Session;
+use ::ort::value::Tensor as OrtTensor;
+
+use super::{check_input_shape, Backend, BackendKind, BackendOptions, Outputs, TensorInfo};
+use crate::PerceptionError;
+
+/// The process-wide ONNX Runtime environment (ONNX Runtime allows one per process).
+static ENVIRONMENT: OnceLock<Result<Environment, String>> = OnceLock::new();
+
+/// Where the ONNX Runtime shared library is: `ORT_DYLIB_PATH` if set, else the
+/// `libonnxruntime.so*` inside the Python `onnxruntime` package. The error says where
+/// it looked.
+pub fn find_onnxruntime() -> Result<PathBuf, String> {
+    if let Some(p) = std::env::var_os("ORT_DYLIB_PATH").filter(|p| !p.is_empty()) {
+        let p = PathBuf::from(p);
+        return if p.is_file() {
+            Ok(p)
+        } else {
+            Err(format!("ORT_DYLIB_PATH={p:?} is not a file"))
+        };
+    }
+    let probe = std::process::Command::new("python3")
+        .args([
+            "-c",
+            "import onnxruntime, os; print(os.path.dirname(onnxruntime.__file__))",
+        ])
+        .output();
+    let dir = match probe {
+        Ok(out) if out.status.success() => {
+            PathBuf::from(String::from_utf8_lossy(&out.stdout).trim()).join("capi")
+        }
+        _ => {
+            return Err(
+                "ORT_DYLIB_PATH is not set and python3 has no onnxruntime package \
+                 (pip install onnxruntime, or set ORT_DYLIB_PATH to libonnxruntime.so)"
+                    .into(),
+            )
+        }
+    };
+    let mut found: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("{dir:?}: {e}"))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with("libonnxruntime.so") || n == "libonnxruntime.dylib")
+        })
+        .collect();
+    found.sort();
+    found
+        .pop()
+        .ok_or_else(|| format!("no libonnxruntime.so* in {dir:?} (set ORT_DYLIB_PATH)"))
+}
+
+/// The environment, loading the library on first use.
+fn environment() -> Result<&'static Environment, PerceptionError> {
+    let env = ENVIRONMENT.get_or_init(|| {
+        let lib = find_onnxruntime()?;
+        tracing::info!(?lib, "loading ONNX Runtime");
+        ::ort::init_from(&lib)
+            .map_err(|e| format!("{lib:?}: {e}"))?
+            .with_name("semcell")
+            .build()
+            .map_err(|e| format!("{lib:?}: {e}"))
+    });
+    env.as_ref()
+        .map_err(|reason| PerceptionError::BackendUnavailable {
+            backend: "ort".into(),
+            reason: reason.clone(),
+        })
+}
+
+/// A model loaded into ONNX Runtime.
+pub struct OrtBackend {
+    path: PathBuf,
+    session: Mutex<Session>,
+    input: TensorInfo,
+    outputs: Vec<TensorInfo>,
+    threads: usize,
+}
+
+impl std::fmt::Debug for OrtBackend {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("OrtBackend")
+            .field("path", &self.path)
+            .field("input", &self.input)
+            .field("outputs", &self.outputs)
+            .field("threads", &self.threads)
+            .finish()
+    }
+}
+
+/// An `ort` shape (`-1` = dynamic) as ours.
+fn dims(shape: &[i64]) -> Vec<Option<usize>> {
+    shape
+        .iter()
+        .map(|&d| usize::try_from(d).ok().filter(|_| d >= 0))
+        .collect()
+}
+
+impl OrtBackend {
+    /// Loads `path` into an ONNX Runtime session with `options.threads` intra-op threads.
+    pub fn load(
+        path: &Path,
+        input_name: &str,
+        shape: &[usize],
+        options: &BackendOptions,
+    ) -> Result<Self, PerceptionError> {
+        let env = environment()?;
+        let threads = options.effective_threads();
+        let not_onnx = |e: String| PerceptionError::NotOnnx {
+            path: path.to_path_buf(),
+            reason: e.replace('\n', " "),
+        };
+        let session = Session::builder(env)
+            .map_err(|e| not_onnx(e.to_string()))?
+            .with_optimization_level(GraphOptimizationLevel::Level3)
+            .map_err(|e| not_onnx(e.to_string()))?
+            .with_intra_threads(threads)
+            .map_err(|e| not_onnx(e.to_string()))?
+            .commit_from_file(path)
+            .map_err(|e| not_onnx(e.to_string()))?;
+        let names: Vec<String> = session
+            .inputs()
+            .iter()
+            .map(|i| i.name().to_string())
+            .collect();
+        let input = if input_name.is_empty() {
+            session.inputs().first()
+        } else {
+            session.inputs().iter().find(|i| i.name() == input_name)
+        }
+        .ok_or_else(|| PerceptionError::InputMismatch {
+            path: path.to_path_buf(),
+            input: input_name.to_string(),
+            expected: format!("an input named {input_name:?}"),
+            got: format!("inputs {names:?}"),
+        })?;
+        if let Some(declared) = input.dtype().tensor_shape() {
+            check_input_shape(path, input.name(), &dims(declared), shape)?;
+        }
+        let input = TensorInfo {
+            name: input.name().to_string(),
+            shape: shape.iter().map(|&d| Some(d)).collect(),
+        };
+        let outputs = session
+            .outputs()
+            .iter()
+            .map(|o| TensorInfo {
+                name: o.name().to_string(),
+                shape: o
+                    .dtype()
+                    .tensor_shape()
+                    .map(|s| dims(s))
+                    .unwrap_or_default(),
+            })
+            .collect();
+        tracing::debug!(?path, threads, "ONNX Runtime session ready");
+        Ok(Self {
+            path: path.to_path_buf(),
+            session: Mutex::new(session),
+            input,
+            outputs,
+            threads,
+        })
+    }
+}
+
+impl Backend for OrtBackend {
+    fn kind(&self) -> BackendKind {
+        BackendKind::Ort
+    }
+
+    fn input(&self) -> &TensorInfo {
+        &self.input
+    }
+
+    fn outputs(&self) -> &[TensorInfo] {
+        &self.outputs
+    }
+
+    fn threads(&self) -> usize {
+        self.threads
+    }
+
+    fn run(&self, input: super::Tensor) -> Result<Outputs, PerceptionError> {
+        let fail = |message: String| PerceptionError::Inference {
+            path: self.path.clone(),
+            backend: "ort".into(),
+            message,
+        };
+        let (shape, data) = input.into_parts();
+        let value = OrtTensor::from_array((shape, data)).map_err(|e| fail(e.to_string()))?;
+        let mut session = self
+            .session
+            .lock()
+            .map_err(|_| fail("a previous run panicked".into()))?;
+        let results = session
+            .run(::ort::inputs![self.input.name.as_str() => value])
+            .map_err(|e| fail(e.to_string()))?;
+        let mut named = Vec::with_capacity(self.outputs.len());
+        for info in &self.outputs {
+            let value = results
+                .get(&info.name)
+                .ok_or_else(|| fail(format!("output {:?} missing from the run", info.name)))?;
+            let (shape, data) = value
+                .try_extract_tensor::<f32>()
+                .map_err(|e| fail(format!("output {:?}: {e}", info.name)))?;
+            let shape: Vec<usize> = shape.iter().map(|&d| d.max(0) as usize).collect();
+            named.push((
+                info.name.clone(),
+                super::Tensor::from_parts(shape, data.to_vec()),
+            ));
+        }
+        Ok(Outputs::new(named))
+    }
+}
