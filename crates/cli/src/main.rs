@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 mod commands;
 mod exit;
+mod frame_args;
 
 use commands::*;
 

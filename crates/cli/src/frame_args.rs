@@ -1,0 +1,418 @@
+//! Where a command's RGB-D frames come from: `--dataset DIR` (with `--frame N` or
+//! `--frames A..B`) or explicit `--color F --depth F --intrinsics F`, plus overrides.
+//!
+//! Commands flatten [`FrameArgs`] into their own arguments and call
+//! [`FrameArgs::open`]; the returned [`FrameSource`] has [`FrameSource::len`] and
+//! [`FrameSource::frame`]. Every error it returns is marked as bad input (exit code 2).
+//!
+//! ```ignore
+//! #[derive(clap::Args)]
+//! struct Args {
+//!     #[command(flatten)]
+//!     frames: FrameArgs,
+//! }
+//! let source = args.frames.open()?;
+//! for i in 0..source.len() {
+//!     let frame = source.frame(i)?;
+//!     let cloud = cloud_from_rgbd(&frame, None, &source.cloud_config())?;
+//! }
+//! ```
+
+// Shared API for every frame-reading command; not each one uses every method.
+#![allow(dead_code)]
+
+use std::ops::Range;
+use std::path::PathBuf;
+
+use anyhow::bail;
+use semcell_core::RgbdFrame;
+use semcell_io::{Dataset, DatasetOptions, IntrinsicsSource, Layout};
+use semcell_map::cloud::CloudConfig;
+
+use crate::exit::{bad_input, ResultExt};
+
+/// Depth units per metre for explicit `--color/--depth` files (millimetres).
+const FILES_DEFAULT_DEPTH_SCALE: f64 = 1000.0;
+
+/// RGB-D input arguments, shared by every command that reads frames.
+#[derive(Debug, Clone, Default, clap::Args)]
+#[command(next_help_heading = "Input frames")]
+pub struct FrameArgs {
+    /// RGB-D dataset folder: TUM, 3DMatch/7-Scenes, Redwood or slambook (detected; a
+    /// single dataset below the folder is found too).
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["color", "depth"])]
+    pub dataset: Option<PathBuf>,
+    /// Dataset layout, when detection is not wanted.
+    #[arg(long, value_enum, requires = "dataset")]
+    pub layout: Option<LayoutArg>,
+    /// One frame of the dataset, by index from 0 [default: 0 for single-frame commands].
+    #[arg(
+        long,
+        value_name = "N",
+        requires = "dataset",
+        conflicts_with = "frames"
+    )]
+    pub frame: Option<usize>,
+    /// Frames of the dataset: `A..B` (B excluded), `A..=B`, `A..` [default: all].
+    #[arg(long, value_name = "A..B", requires = "dataset")]
+    pub frames: Option<FrameRange>,
+    /// Colour image (PNG/JPEG, 8-bit), with --depth and --intrinsics.
+    #[arg(long, value_name = "FILE", requires = "depth")]
+    pub color: Option<PathBuf>,
+    /// Depth image (16-bit PNG or PGM), with --color and --intrinsics.
+    #[arg(long, value_name = "FILE", requires = "color")]
+    pub depth: Option<PathBuf>,
+    /// 4x4 `world_from_camera` pose file for --color/--depth (row-major text).
+    #[arg(long, value_name = "FILE", requires = "color")]
+    pub pose: Option<PathBuf>,
+    /// Intrinsics: Open3D or plain JSON, a 3x3 matrix text file, or `fx,fy,cx,cy`;
+    /// overrides the dataset's.
+    #[arg(long, value_name = "FILE|fx,fy,cx,cy", allow_hyphen_values = true)]
+    pub intrinsics: Option<String>,
+    /// Depth units per metre (1000 = mm, 5000 = TUM); overrides the dataset's
+    /// [default: the layout's; 1000 for --depth files].
+    #[arg(long, value_name = "UNITS")]
+    pub depth_scale: Option<f64>,
+    /// Depth truncation in metres: pixels at or beyond it are dropped [default: 3.0,
+    /// Open3D's].
+    #[arg(long, value_name = "M")]
+    pub max_depth: Option<f64>,
+}
+
+/// `--layout` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum LayoutArg {
+    /// TUM RGB-D (rgb.txt, depth.txt, groundtruth.txt).
+    Tum,
+    /// 3DMatch / 7-Scenes / tsdf-fusion (frame-NNNNNN.*).
+    #[value(name = "3dmatch")]
+    ThreeDMatch,
+    /// Redwood / Open3D (color/, depth/, trajectory.log).
+    Redwood,
+    /// slambook (color/, depth/, pose.txt).
+    Slambook,
+}
+
+impl From<LayoutArg> for Layout {
+    fn from(l: LayoutArg) -> Self {
+        match l {
+            LayoutArg::Tum => Layout::Tum,
+            LayoutArg::ThreeDMatch => Layout::ThreeDMatch,
+            LayoutArg::Redwood => Layout::Redwood,
+            LayoutArg::Slambook => Layout::Slambook,
+        }
+    }
+}
+
+/// A frame range `A..B`, `A..=B` or `A..` (end open: to the last frame).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FrameRange {
+    /// First frame.
+    pub start: usize,
+    /// One past the last frame, `None` for "to the end".
+    pub end: Option<usize>,
+}
+
+impl std::str::FromStr for FrameRange {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let bad = || format!("{s:?} is not a frame range (A..B, A..=B or A..)");
+        let (a, b) = s.split_once("..").ok_or_else(bad)?;
+        let start = if a.is_empty() {
+            0
+        } else {
+            a.parse().map_err(|_| bad())?
+        };
+        let end = match b.strip_prefix('=') {
+            Some(b) => Some(b.parse::<usize>().map_err(|_| bad())? + 1),
+            None if b.is_empty() => None,
+            None => Some(b.parse().map_err(|_| bad())?),
+        };
+        if end.is_some_and(|e| e <= start) {
+            return Err(format!("frame range {s:?} is empty"));
+        }
+        Ok(Self { start, end })
+    }
+}
+
+/// Opened frame input: a dataset with a selection of frames, or one frame from files.
+#[derive(Debug)]
+pub struct FrameSource {
+    kind: Kind,
+    max_depth_m: f64,
+    /// True when the user selected several frames explicitly (`--frames`).
+    ranged: bool,
+}
+
+#[derive(Debug)]
+enum Kind {
+    Dataset {
+        dataset: Dataset,
+        indices: Range<usize>,
+    },
+    Files {
+        color: PathBuf,
+        depth: PathBuf,
+        pose: Option<PathBuf>,
+        intrinsics: IntrinsicsSource,
+        depth_scale: f64,
+    },
+}
+
+impl FrameArgs {
+    /// Checks the arguments and opens the input (a dataset's index and poses are read
+    /// now, images by [`FrameSource::frame`]). Errors are bad input.
+    pub fn open(&self) -> anyhow::Result<FrameSource> {
+        let max_depth_m = self.max_depth.unwrap_or(CloudConfig::default().max_depth_m);
+        if max_depth_m.is_nan() || max_depth_m <= 0.0 {
+            return Err(bad_input(anyhow::anyhow!(
+                "--max-depth must be positive, got {max_depth_m}"
+            )));
+        }
+        if let Some(s) = self.depth_scale {
+            if !(s.is_finite() && s > 0.0) {
+                return Err(bad_input(anyhow::anyhow!(
+                    "--depth-scale must be a positive number, got {s}"
+                )));
+            }
+        }
+        let intrinsics = self.intrinsics.as_deref().map(IntrinsicsSource::parse_arg);
+        let kind = match (&self.dataset, &self.color, &self.depth) {
+            (Some(dir), None, None) => {
+                let options = DatasetOptions {
+                    layout: self.layout.map(Layout::from),
+                    depth_scale: self.depth_scale,
+                    intrinsics,
+                };
+                let dataset = Dataset::open_with(dir, &options).bad_input()?;
+                let indices = self.selection(dataset.len()).bad_input()?;
+                Kind::Dataset { dataset, indices }
+            }
+            (None, Some(color), Some(depth)) => {
+                let Some(intrinsics) = intrinsics else {
+                    return Err(bad_input(anyhow::anyhow!(
+                        "--color/--depth need --intrinsics (a JSON or 3x3 text file, or fx,fy,cx,cy)"
+                    )));
+                };
+                Kind::Files {
+                    color: color.clone(),
+                    depth: depth.clone(),
+                    pose: self.pose.clone(),
+                    intrinsics,
+                    depth_scale: self.depth_scale.unwrap_or(FILES_DEFAULT_DEPTH_SCALE),
+                }
+            }
+            _ => {
+                return Err(bad_input(anyhow::anyhow!(
+                    "no input frames: give --dataset DIR, or --color FILE --depth FILE --intrinsics FILE"
+                )))
+            }
+        };
+        Ok(FrameSource {
+            kind,
+            max_depth_m,
+            ranged: self.frames.is_some(),
+        })
+    }
+
+    fn selection(&self, len: usize) -> anyhow::Result<Range<usize>> {
+        let range = match (self.frame, self.frames) {
+            (Some(n), _) => n..n + 1,
+            (None, Some(r)) => r.start..r.end.unwrap_or(len),
+            (None, None) => 0..len,
+        };
+        if range.end > len {
+            bail!(
+                "frame{} {} requested, but the dataset has {len} frames (0..{len})",
+                if range.len() > 1 { "s" } else { "" },
+                if range.len() > 1 {
+                    format!("{}..{}", range.start, range.end)
+                } else {
+                    range.start.to_string()
+                }
+            );
+        }
+        Ok(range)
+    }
+}
+
+impl FrameSource {
+    /// Number of selected frames.
+    pub fn len(&self) -> usize {
+        match &self.kind {
+            Kind::Dataset { indices, .. } => indices.len(),
+            Kind::Files { .. } => 1,
+        }
+    }
+
+    /// True when no frame is selected (never, for an opened source).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Loads the `i`-th selected frame (0-based within the selection). Bad input on
+    /// unreadable files, sizes that disagree and the like.
+    pub fn frame(&self, i: usize) -> anyhow::Result<RgbdFrame> {
+        match &self.kind {
+            Kind::Dataset { dataset, indices } => {
+                let Some(index) = indices.clone().nth(i) else {
+                    return Err(bad_input(anyhow::anyhow!(
+                        "frame {i} of {} selected requested",
+                        indices.len()
+                    )));
+                };
+                dataset.frame(index).bad_input()
+            }
+            Kind::Files {
+                color,
+                depth,
+                pose,
+                intrinsics,
+                depth_scale,
+            } => {
+                if i != 0 {
+                    return Err(bad_input(anyhow::anyhow!(
+                        "frame {i} requested from a single --color/--depth pair"
+                    )));
+                }
+                let mut frame = semcell_io::read_rgbd_frame(color, depth, intrinsics, *depth_scale)
+                    .bad_input()?;
+                if let Some(p) = pose {
+                    frame.world_from_camera = Some(semcell_io::read_pose_txt(p).bad_input()?);
+                }
+                Ok(frame)
+            }
+        }
+    }
+
+    /// The one frame of a single-frame command: the selected frame, or frame 0 when no
+    /// selection was given. Bad input when `--frames` selected several.
+    pub fn single(&self) -> anyhow::Result<RgbdFrame> {
+        if self.ranged && self.len() > 1 {
+            return Err(bad_input(anyhow::anyhow!(
+                "this command takes one frame; --frames selected {} (use --frame N)",
+                self.len()
+            )));
+        }
+        self.frame(0)
+    }
+
+    /// The dataset, when the input is one.
+    pub fn dataset(&self) -> Option<&Dataset> {
+        match &self.kind {
+            Kind::Dataset { dataset, .. } => Some(dataset),
+            Kind::Files { .. } => None,
+        }
+    }
+
+    /// Depth truncation in metres (`--max-depth`, else Open3D's 3.0).
+    pub fn max_depth_m(&self) -> f64 {
+        self.max_depth_m
+    }
+
+    /// The default [`CloudConfig`] with this input's truncation.
+    pub fn cloud_config(&self) -> CloudConfig {
+        CloudConfig {
+            max_depth_m: self.max_depth_m,
+            ..CloudConfig::default()
+        }
+    }
+
+    /// A one-line description of the input for logs and provenance records.
+    pub fn describe(&self) -> String {
+        match &self.kind {
+            Kind::Dataset { dataset, indices } => format!(
+                "{} ({} layout, frames {}..{}, depth scale {}, intrinsics {})",
+                dataset.root().display(),
+                dataset.layout(),
+                indices.start,
+                indices.end,
+                dataset.depth_scale(),
+                dataset.intrinsics_source().describe()
+            ),
+            Kind::Files {
+                color,
+                depth,
+                intrinsics,
+                depth_scale,
+                ..
+            } => format!(
+                "{} + {} (depth scale {depth_scale}, intrinsics {})",
+                color.display(),
+                depth.display(),
+                intrinsics.describe()
+            ),
+        }
+    }
+
+    /// Index into the dataset of the `i`-th selected frame (`i` for explicit files).
+    pub fn dataset_index(&self, i: usize) -> usize {
+        match &self.kind {
+            Kind::Dataset { indices, .. } => indices.start + i,
+            Kind::Files { .. } => i,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frame_ranges_parse() {
+        let r = |s: &str| s.parse::<FrameRange>();
+        assert_eq!(
+            r("2..5"),
+            Ok(FrameRange {
+                start: 2,
+                end: Some(5)
+            })
+        );
+        assert_eq!(
+            r("2..=5"),
+            Ok(FrameRange {
+                start: 2,
+                end: Some(6)
+            })
+        );
+        assert_eq!(
+            r("3.."),
+            Ok(FrameRange {
+                start: 3,
+                end: None
+            })
+        );
+        assert_eq!(
+            r("..4"),
+            Ok(FrameRange {
+                start: 0,
+                end: Some(4)
+            })
+        );
+        assert!(r("5..5").unwrap_err().contains("empty"));
+        assert!(r("a..b").unwrap_err().contains("not a frame range"));
+        assert!(r("7").is_err());
+    }
+
+    #[test]
+    fn missing_input_is_bad_input() {
+        let err = FrameArgs::default().open().unwrap_err();
+        assert!(err.to_string().contains("no input frames"));
+        assert!(err.chain().any(|e| e.is::<crate::exit::BadInput>()));
+        let args = FrameArgs {
+            color: Some("c.png".into()),
+            depth: Some("d.png".into()),
+            ..Default::default()
+        };
+        assert!(args
+            .open()
+            .unwrap_err()
+            .to_string()
+            .contains("need --intrinsics"));
+        let args = FrameArgs {
+            max_depth: Some(-1.0),
+            ..Default::default()
+        };
+        assert!(args.open().unwrap_err().to_string().contains("--max-depth"));
+    }
+}
