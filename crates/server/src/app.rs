@@ -131,6 +131,24 @@ impl App {
     }
 }
 
+/// Every route as `(method, path)`, exactly as `api/openapi.yaml` lists them (a test
+/// checks both directions, and that each one is routed).
+pub const ROUTES: [(&str, &str); 13] = [
+    ("get", "/api/state"),
+    ("post", "/api/survey"),
+    ("post", "/api/reconstruct"),
+    ("get", "/api/labels"),
+    ("get", "/api/frames"),
+    ("get", "/api/ontology"),
+    ("put", "/api/ontology"),
+    ("delete", "/api/ontology/{dynamic}"),
+    ("get", "/api/results/{kind}"),
+    ("get", "/api/results/{kind}/{file}"),
+    ("get", "/api/openapi.yaml"),
+    ("get", "/"),
+    ("get", "/assets/{file}"),
+];
+
 /// The full router: the JSON API under `/api`, the page at `/`.
 pub fn router(app: Arc<App>) -> Router {
     let limit = app.config.body_limit_bytes;

@@ -162,9 +162,15 @@ async fn read_multipart(req: Request, limit: usize) -> Result<JobBody, ApiError>
                 if let Some(f) = field.file_name() {
                     name = f.rsplit_once('.').map_or(f, |(stem, _)| stem).to_string();
                 }
-                color = Some(field.bytes().await.map_err(malformed)?.to_vec());
+                let bytes = field.bytes().await.map_err(malformed)?.to_vec();
+                png::PngHeader::parse(&bytes, "color")?;
+                color = Some(bytes);
             }
-            "depth" => depth = Some(field.bytes().await.map_err(malformed)?.to_vec()),
+            "depth" => {
+                let bytes = field.bytes().await.map_err(malformed)?.to_vec();
+                png::PngHeader::parse(&bytes, "depth")?;
+                depth = Some(bytes);
+            }
             "intrinsics" => {
                 let text = field.text().await.map_err(malformed)?;
                 let k: Intrinsics =

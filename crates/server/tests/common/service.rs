@@ -105,7 +105,12 @@ impl TestService {
 
 impl CellService for TestService {
     fn labels(&self) -> Result<Labels, ServiceError> {
-        let pick = |s: bool| CLASSES.iter().filter(move |c| c.2 == s).map(|c| c.0.to_string());
+        let pick = |s: bool| {
+            CLASSES
+                .iter()
+                .filter(move |c| c.2 == s)
+                .map(|c| c.0.to_string())
+        };
         Ok(Labels {
             static_objects: pick(true).chain(UNSEEN_STATIC.map(String::from)).collect(),
             dynamic_objects: pick(false)
