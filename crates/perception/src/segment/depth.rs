@@ -3,12 +3,13 @@
 //! (cup, laptop, keyboard, mouse, scissors...) and for users with a detector only.
 //!
 //! Inside the box grown by [`DepthSegConfig::context_frac`]:
-//! 1. back-project the valid depth pixels (subsampled) and find up to
-//!    [`DepthSegConfig::max_planes`] dominant planes by RANSAC ([`crate::plane`]);
+//! 1. back-project the valid depth pixels (subsampled) and fit planes one after another
+//!    by RANSAC ([`crate::plane`]), each from the points the previous ones left;
 //! 2. a plane is the object's own face (a monitor's screen, a table top) when it covers
 //!    at least [`DepthSegConfig::own_face_frac`] of the valid pixels of the box's central
-//!    third; it is kept. Every other plane is support or background (desk, floor, wall):
-//!    its inliers, and every point behind it, are removed;
+//!    third; it is kept. The others, up to [`DepthSegConfig::max_planes`], are support or
+//!    background (desk, floor, wall): their inliers, and every point behind them, are
+//!    removed;
 //! 3. the remaining pixels of the box are split into connected regions, 4-connected
 //!    where neighbouring depths differ by at most `max_step_frac * z` (so background
 //!    beyond a depth gap is a separate region); the region covering most of the central
@@ -29,7 +30,7 @@ use semcell_core::{BBox, DepthImage, Intrinsics, Mask, RgbdFrame};
 use serde::{Deserialize, Serialize};
 
 use super::CropWindow;
-use crate::plane::{extract_planes, Plane, RansacConfig};
+use crate::plane::{fit_plane, Plane, RansacConfig};
 
 /// Parameters of depth-based box segmentation. The defaults suit Kinect-class depth of
 /// tabletop objects at 0.5-3 m.
@@ -130,15 +131,10 @@ pub fn segment_box(view: &DepthView, bbox: &BBox, config: &DepthSegConfig) -> Op
     let (w, h) = view.depth.size();
     let window = CropWindow::from_box(bbox, 0.0, w, h)?;
     let context = CropWindow::from_box(bbox, config.context_frac, w, h)?;
-    let planes = fit_planes(view, &context, config);
     let grid = WindowDepth::new(view, &window);
     let centre = central_third(&window);
     let tau = config.ransac.distance_m;
-    // A plane covering the central third is the object's own face: keep it.
-    let removed: Vec<Plane> = planes
-        .into_iter()
-        .filter(|p| grid.fraction_on(p, &centre, tau) < config.own_face_frac as f64)
-        .collect();
+    let removed = support_planes(view, &context, &grid, &centre, config);
     let candidate: Vec<bool> = (0..grid.len())
         .map(|i| {
             grid.points[i].is_some_and(|p| removed.iter().all(|pl| pl.signed_distance(p) > tau))
@@ -163,27 +159,61 @@ pub fn segment_box(view: &DepthView, bbox: &BBox, config: &DepthSegConfig) -> Op
     })
 }
 
-/// Up to `max_planes` planes among a regular subsample of the context's valid pixels,
-/// each with at least `min_plane_frac` of them, oriented towards the camera.
-fn fit_planes(view: &DepthView, context: &CropWindow, config: &DepthSegConfig) -> Vec<Plane> {
+/// Up to `max_planes` support or background planes among a regular subsample of the
+/// context's valid pixels, each holding at least `min_plane_frac` of them, oriented
+/// towards the camera. Planes that are the object's own face (see the module docs) are
+/// taken out of the pool but not returned; at most `max_planes + 2` planes are fitted.
+fn support_planes(
+    view: &DepthView,
+    context: &CropWindow,
+    grid: &WindowDepth,
+    centre: &CropWindow,
+    config: &DepthSegConfig,
+) -> Vec<Plane> {
     let area = context.width as usize * context.height as usize;
-    let stride = ((area as f64 / config.max_plane_points.max(1) as f64)
+    let stride = (area as f64 / config.max_plane_points.max(1) as f64)
         .sqrt()
-        .ceil() as u32)
-        .max(1);
-    let mut points = Vec::new();
-    for y in (context.y0..context.y0 + context.height).step_by(stride as usize) {
-        for x in (context.x0..context.x0 + context.width).step_by(stride as usize) {
+        .ceil() as usize;
+    let mut pool = Vec::new();
+    for y in (context.y0..context.y0 + context.height).step_by(stride.max(1)) {
+        for x in (context.x0..context.x0 + context.width).step_by(stride.max(1)) {
             if let Some(z) = view.z(x, y) {
-                points.push(view.point(x, y, z));
+                pool.push(view.point(x, y, z));
             }
         }
     }
-    let min_inliers = ((points.len() as f32 * config.min_plane_frac).ceil() as usize).max(3);
-    extract_planes(&points, &config.ransac, config.max_planes, min_inliers)
-        .into_iter()
-        .map(|fit| fit.plane.oriented_towards(DVec3::ZERO))
-        .collect()
+    let min_inliers = ((pool.len() as f32 * config.min_plane_frac).ceil() as usize).max(3);
+    let tau = config.ransac.distance_m;
+    let mut ransac = config.ransac.clone();
+    let mut removed = Vec::new();
+    for _ in 0..config.max_planes + 2 {
+        if removed.len() >= config.max_planes || pool.len() < min_inliers {
+            break;
+        }
+        let Some(fit) = fit_plane(&pool, &ransac) else {
+            break;
+        };
+        if fit.inliers.len() < min_inliers {
+            break;
+        }
+        let plane = fit.plane.oriented_towards(DVec3::ZERO);
+        if grid.fraction_on(&plane, centre, tau) < config.own_face_frac as f64 {
+            removed.push(plane);
+        }
+        // Drop the inliers (ascending indices) from the pool.
+        let mut inliers = fit.inliers.iter().peekable();
+        let mut i = 0;
+        pool.retain(|_| {
+            let keep = inliers.peek() != Some(&&i);
+            if !keep {
+                inliers.next();
+            }
+            i += 1;
+            keep
+        });
+        ransac.seed = ransac.seed.wrapping_add(1);
+    }
+    removed
 }
 
 /// The middle third of the window in each direction (at least one pixel).

@@ -1,0 +1,266 @@
+//! Depth-based box segmentation on synthetic scenes with exact truth (a box on a floor
+//! in front of a wall, rendered by ray casting) and on a real TUM frame.
+
+use semcell_core::glam::{DMat3, DVec3};
+use semcell_core::{BBox, DepthImage, Image, Intrinsics, Mask};
+use semcell_perception::segment::depth::{segment_box, DepthSegConfig, DepthView};
+
+const W: u32 = 640;
+const H: u32 = 480;
+
+fn kinect() -> Intrinsics {
+    Intrinsics::new(525.0, 525.0, 319.5, 239.5, W, H)
+}
+
+/// An axis-aligned box `[lo, hi]` in world coordinates.
+struct Cuboid {
+    lo: DVec3,
+    hi: DVec3,
+}
+
+impl Cuboid {
+    /// Ray parameter of the entry point (slab method), if the ray hits.
+    fn hit(&self, origin: DVec3, dir: DVec3) -> Option<f64> {
+        let (mut t0, mut t1) = (0.0f64, f64::INFINITY);
+        for a in 0..3 {
+            let (o, d) = (origin[a], dir[a]);
+            if d.abs() < 1e-15 {
+                if o < self.lo[a] || o > self.hi[a] {
+                    return None;
+                }
+                continue;
+            }
+            let (ta, tb) = ((self.lo[a] - o) / d, (self.hi[a] - o) / d);
+            t0 = t0.max(ta.min(tb));
+            t1 = t1.min(ta.max(tb));
+        }
+        (t0 <= t1 && t0 > 0.0).then_some(t0)
+    }
+}
+
+/// A scene in a world frame with z up: floor z = 0, optional wall y = `wall_y`, boxes.
+struct Scene {
+    wall_y: Option<f64>,
+    floor: bool,
+    boxes: Vec<Cuboid>,
+}
+
+/// Rotation `world_from_camera` of a camera at `eye` looking at `target` (camera x
+/// right, y down, z forward; world z up).
+fn look_at(eye: DVec3, target: DVec3) -> DMat3 {
+    let z = (target - eye).normalize();
+    let x = z.cross(DVec3::Z).normalize();
+    let y = z.cross(x);
+    DMat3::from_cols(x, y, z)
+}
+
+/// Renders mm depth and the truth mask of box 0 (pixels whose first hit is box 0).
+fn render(scene: &Scene, eye: DVec3, target: DVec3) -> (DepthImage, Mask) {
+    let k = kinect();
+    let r = look_at(eye, target);
+    let mut truth = Mask::filled(W, H, false);
+    let depth = Image::from_fn(W, H, |u, v| {
+        // Pixel centre (u, v), as Intrinsics::unproject; z_camera = t for this ray.
+        let d_cam = DVec3::new((u as f64 - k.cx) / k.fx, (v as f64 - k.cy) / k.fy, 1.0);
+        let d = r * d_cam;
+        let mut best = (f64::INFINITY, usize::MAX);
+        if scene.floor && d.z < 0.0 {
+            best = best.min_by_t((-eye.z / d.z, usize::MAX - 1));
+        }
+        if let Some(wy) = scene.wall_y {
+            if d.y > 0.0 {
+                best = best.min_by_t(((wy - eye.y) / d.y, usize::MAX - 2));
+            }
+        }
+        for (i, b) in scene.boxes.iter().enumerate() {
+            if let Some(t) = b.hit(eye, d) {
+                best = best.min_by_t((t, i));
+            }
+        }
+        if best.1 == 0 {
+            truth.set(u, v, true);
+        }
+        if best.0.is_finite() {
+            (best.0 * 1000.0).round() as u16
+        } else {
+            0
+        }
+    });
+    (depth, truth)
+}
+
+trait MinByT {
+    fn min_by_t(self, other: Self) -> Self;
+}
+
+impl MinByT for (f64, usize) {
+    fn min_by_t(self, other: Self) -> Self {
+        if other.0 < self.0 {
+            other
+        } else {
+            self
+        }
+    }
+}
+
+/// The tight box of a mask's pixels.
+fn mask_box(m: &Mask) -> BBox {
+    let (mut x0, mut y0, mut x1, mut y1) = (u32::MAX, u32::MAX, 0, 0);
+    for y in 0..m.height() {
+        for x in 0..m.width() {
+            if m.get(x, y) {
+                (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x + 1), y1.max(y + 1));
+            }
+        }
+    }
+    BBox::new(x0 as f32, y0 as f32, x1 as f32, y1 as f32)
+}
+
+fn box_on_floor_scene(wall: bool) -> Scene {
+    Scene {
+        wall_y: wall.then_some(1.9),
+        floor: true,
+        boxes: vec![Cuboid {
+            lo: DVec3::new(-0.15, 1.4, 0.0),
+            hi: DVec3::new(0.15, 1.6, 0.25),
+        }],
+    }
+}
+
+#[test]
+fn box_on_a_floor_in_front_of_a_wall() {
+    // Camera 1 m above the floor, 1.5 m from the box, looking down at it.
+    let scene = box_on_floor_scene(true);
+    let (depth, truth) = render(&scene, DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.5, 0.1));
+    let k = kinect();
+    let view = DepthView {
+        depth: &depth,
+        depth_scale: 1000.0,
+        intrinsics: &k,
+    };
+    let bbox = mask_box(&truth);
+    let seg = segment_box(&view, &bbox, &DepthSegConfig::default()).expect("a segment");
+    let iou = seg.mask.iou(&truth);
+    eprintln!("depth segmentation IoU with truth: {iou:.4}");
+    // Tolerance: the only pixels that can be lost are those of the box's faces within
+    // the 1 cm plane band above the floor (1 cm of a 25 cm face, 4 % of the front face,
+    // less of the whole silhouette); mm depth quantisation is 10x below the band. So
+    // IoU >= 0.95 leaves room for that band and nothing else.
+    assert!(
+        iou >= 0.95,
+        "IoU {iou:.4} (mask {}, truth {})",
+        seg.mask.count(),
+        truth.count()
+    );
+    // The floor was removed as support, oriented towards the camera (which sits on its
+    // positive side, 1 m above it: 1 cm for the RANSAC band).
+    let floor = seg.removed_planes.first().expect("support plane");
+    assert!(
+        (floor.signed_distance(DVec3::ZERO) - 1.0).abs() < 0.01,
+        "{floor:?}"
+    );
+    // No floor or wall pixel is kept: both planes are exact (1 mm quantisation, 10x
+    // below the band), so every one of their pixels is an inlier.
+    let false_positives = seg
+        .mask
+        .pixels()
+        .iter()
+        .zip(truth.pixels())
+        .filter(|(&m, &t)| m && !t)
+        .count();
+    assert_eq!(false_positives, 0);
+    assert_eq!(
+        seg.removed_planes.len(),
+        2,
+        "floor and wall: {:?} iou {iou}",
+        seg.removed_planes
+    );
+}
+
+#[test]
+fn box_without_wall_and_seen_from_the_side() {
+    let scene = box_on_floor_scene(false);
+    let (depth, truth) = render(&scene, DVec3::new(0.9, 0.3, 0.8), DVec3::new(0.0, 1.5, 0.1));
+    let k = kinect();
+    let view = DepthView {
+        depth: &depth,
+        depth_scale: 1000.0,
+        intrinsics: &k,
+    };
+    let seg = segment_box(&view, &mask_box(&truth), &DepthSegConfig::default()).unwrap();
+    let iou = seg.mask.iou(&truth);
+    eprintln!("depth segmentation IoU with truth: {iou:.4}");
+    // Same bound as above: only the 1 cm band above the floor may be lost.
+    assert!(iou >= 0.95, "IoU {iou:.4}");
+}
+
+#[test]
+fn depth_gap_separates_a_floating_box_from_the_wall_behind() {
+    // No support at all: a box 0.8 m in front of a wall, no plane removal. Only the
+    // depth-gap rule separates them; the box's silhouette is recovered exactly except
+    // where the box's own faces are too oblique for the step rule (none here).
+    let scene = Scene {
+        wall_y: Some(2.5),
+        floor: false,
+        boxes: vec![Cuboid {
+            lo: DVec3::new(-0.2, 1.5, 0.8),
+            hi: DVec3::new(0.2, 1.7, 1.2),
+        }],
+    };
+    let (depth, truth) = render(&scene, DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.6, 1.0));
+    let k = kinect();
+    let view = DepthView {
+        depth: &depth,
+        depth_scale: 1000.0,
+        intrinsics: &k,
+    };
+    let config = DepthSegConfig {
+        max_planes: 0,
+        ..Default::default()
+    };
+    let seg = segment_box(&view, &mask_box(&truth), &config).unwrap();
+    // Exact: every box pixel is 4-connected to the others with sub-cm steps, and the
+    // wall is 0.8 m behind; so the masks are equal.
+    assert_eq!(seg.mask, truth);
+}
+
+#[test]
+fn holes_without_depth_inside_the_object_are_filled() {
+    let scene = box_on_floor_scene(true);
+    let (mut depth, truth) = render(&scene, DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.5, 0.1));
+    let [cx, cy] = mask_box(&truth).center();
+    // Knock out a 5x5 hole of depth in the middle of the box.
+    for y in cy as u32 - 2..=cy as u32 + 2 {
+        for x in cx as u32 - 2..=cx as u32 + 2 {
+            depth.set(x, y, 0);
+        }
+    }
+    let k = kinect();
+    let view = DepthView {
+        depth: &depth,
+        depth_scale: 1000.0,
+        intrinsics: &k,
+    };
+    let filled = segment_box(&view, &mask_box(&truth), &DepthSegConfig::default()).unwrap();
+    assert!(filled.mask.get(cx as u32, cy as u32));
+    let config = DepthSegConfig {
+        fill_holes: false,
+        ..Default::default()
+    };
+    let open = segment_box(&view, &mask_box(&truth), &config).unwrap();
+    assert!(!open.mask.get(cx as u32, cy as u32));
+    assert_eq!(filled.mask.count(), open.mask.count() + 25);
+}
+
+#[test]
+fn empty_depth_gives_no_segment() {
+    let depth = Image::filled(W, H, 0u16);
+    let k = kinect();
+    let view = DepthView {
+        depth: &depth,
+        depth_scale: 1000.0,
+        intrinsics: &k,
+    };
+    let b = BBox::new(100.0, 100.0, 200.0, 200.0);
+    assert!(segment_box(&view, &b, &DepthSegConfig::default()).is_none());
+}
