@@ -126,12 +126,12 @@ mod tests {
     #[test]
     fn mask_iou_by_hand() {
         let a = Rle::from_mask(&Mask::from_fn(6, 5, |x, y| x < 3 && y < 2));
-        let b = Rle::from_mask(&Mask::from_fn(6, 5, |x, y| x >= 1 && x < 4 && y < 2));
+        let b = Rle::from_mask(&Mask::from_fn(6, 5, |x, y| (1..4).contains(&x) && y < 2));
         // Intersection 4 pixels, union 8 (counts are integers: the ratio is exact).
         assert_eq!(rle_iou_one(&a, &b, false), 0.5);
         assert_eq!(rle_iou_one(&a, &b, true), 4.0 / 6.0);
         let other_size = Rle::from_mask(&Mask::filled(5, 5, true));
-        assert_eq!(rle_iou(&[a.clone()], &[other_size], &[false]), vec![-1.0]);
+        assert_eq!(rle_iou(std::slice::from_ref(&a), &[other_size], &[false]), vec![-1.0]);
         let far = Rle::from_mask(&Mask::from_fn(6, 5, |x, y| x == 5 && y == 4));
         assert_eq!(rle_iou(&[a], &[far], &[false]), vec![0.0]);
     }
