@@ -23,6 +23,7 @@
 
 pub mod backend;
 pub mod decode;
+pub mod draw;
 mod detector;
 mod error;
 pub mod labels;
