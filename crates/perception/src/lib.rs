@@ -26,6 +26,7 @@ pub mod decode;
 pub mod draw;
 mod detector;
 mod error;
+pub mod fetch;
 pub mod labels;
 mod model_dirs;
 pub mod nms;
