@@ -26,7 +26,7 @@
 //! COCO pixel coordinates: boxes `[x, y, w, h]` from the top-left corner, `x` right,
 //! `y` down; RLE runs are column-major (see [`Rle`]).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use thiserror::Error;
 
@@ -59,8 +59,8 @@ pub enum CocoError {
     Write {
         /// The file.
         path: PathBuf,
-        /// The OS error.
-        source: std::io::Error,
+        /// The underlying error.
+        source: Box<crate::IoError>,
     },
     /// A file is not valid JSON or not COCO's shape.
     #[error("{path:?} is not a COCO {what} file: {source}")]
@@ -92,34 +92,4 @@ pub enum CocoError {
         /// What is wrong.
         reason: String,
     },
-}
-
-/// Writes `bytes` to a temporary file beside `path`, then renames it over `path`, so a
-/// reader never sees a half-written file.
-pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CocoError> {
-    use std::io::Write;
-    let err = |source| CocoError::Write {
-        path: path.to_path_buf(),
-        source,
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.unwrap_or_else(|| "coco".into()),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(err)
 }

@@ -131,7 +131,10 @@ mod tests {
         assert_eq!(rle_iou_one(&a, &b, false), 0.5);
         assert_eq!(rle_iou_one(&a, &b, true), 4.0 / 6.0);
         let other_size = Rle::from_mask(&Mask::filled(5, 5, true));
-        assert_eq!(rle_iou(std::slice::from_ref(&a), &[other_size], &[false]), vec![-1.0]);
+        assert_eq!(
+            rle_iou(std::slice::from_ref(&a), &[other_size], &[false]),
+            vec![-1.0]
+        );
         let far = Rle::from_mask(&Mask::from_fn(6, 5, |x, y| x == 5 && y == 4));
         assert_eq!(rle_iou(&[a], &[far], &[false]), vec![0.0]);
     }

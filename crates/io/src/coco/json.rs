@@ -5,7 +5,7 @@ use std::path::Path;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use serde_json::{Map, Value};
 
-use super::{write_atomic, CocoError, Segmentation};
+use super::{CocoError, Segmentation};
 
 /// A COCO instances file (ground truth): images, categories, annotations.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -177,11 +177,13 @@ pub fn write_results(path: impl AsRef<Path>, results: &[DetectionResult]) -> Res
 }
 
 fn write_json<T: Serialize + ?Sized>(path: &Path, value: &T) -> Result<(), CocoError> {
-    let bytes = serde_json::to_vec(value).map_err(|e| CocoError::Write {
+    crate::atomic_write(path, |w| {
+        serde_json::to_writer(&mut *w, value).map_err(std::io::Error::other)
+    })
+    .map_err(|e| CocoError::Write {
         path: path.to_path_buf(),
-        source: std::io::Error::other(e),
-    })?;
-    write_atomic(path, &bytes)
+        source: Box::new(e),
+    })
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, CocoError> {
@@ -236,5 +238,68 @@ fn de_opt_box<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f64; 4]>, D::Er
         Some(b) => <[f64; 4]>::try_from(b.as_slice())
             .map(Some)
             .map_err(|_| D::Error::custom(format!("bbox has {} numbers, not 4", b.len()))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GT: &str = r#"{"info": {"year": 2017}, "images": [{"id": 7, "width": 4,
+        "height": 3, "file_name": "a.jpg", "coco_url": "u"}], "categories": [{"id": 1,
+        "name": "cup", "supercategory": "kitchen"}], "annotations": [{"id": 3.0,
+        "image_id": 7, "category_id": 1, "bbox": [1, 2, 3, 1], "area": 3, "iscrowd": 0,
+        "segmentation": [[1, 2, 4, 2, 4, 3]], "note": "kept"}]}"#;
+
+    #[test]
+    fn dataset_roundtrip_keeps_unknown_fields() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("gt.json");
+        std::fs::write(&path, GT).unwrap();
+        let ds = read_dataset(&path).unwrap();
+        let ann = &ds.annotations[0];
+        assert_eq!((ann.id, ann.iscrowd, ann.area), (3, Some(false), Some(3.0)));
+        assert_eq!(ann.extra["note"], "kept");
+        assert_eq!(ds.images[0].extra["coco_url"], "u");
+        let out = dir.path().join("out.json");
+        write_dataset(&out, &ds).unwrap();
+        assert_eq!(read_dataset(&out).unwrap(), ds);
+        // iscrowd goes back out as COCO's integer.
+        assert!(std::fs::read_to_string(&out)
+            .unwrap()
+            .contains(r#""iscrowd":0"#));
+    }
+
+    #[test]
+    fn results_read_tolerantly_and_fail_clearly() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("res.json");
+        std::fs::write(
+            &path,
+            r#"[{"image_id": 7, "category_id": 1, "score": 0.5, "bbox": []},
+                {"image_id": 7.0, "category_id": 1, "score": 0.25, "bbox": [0, 0, 2, 2]}]"#,
+        )
+        .unwrap();
+        let res = read_results(&path).unwrap();
+        assert_eq!(res[0].bbox, None);
+        assert_eq!(res[1].image_id, 7);
+        write_results(&path, &res).unwrap();
+        assert_eq!(read_results(&path).unwrap(), res);
+
+        std::fs::write(&path, r#"[{"image_id": 7, "category_id": 1}]"#).unwrap();
+        let err = read_results(&path).unwrap_err().to_string();
+        assert!(err.contains("res.json") && err.contains("detection 0") && err.contains("score"));
+        std::fs::write(&path, r#"{"annotations": []}"#).unwrap();
+        let err = read_results(&path).unwrap_err().to_string();
+        assert!(err.contains("JSON array"), "{err}");
+        std::fs::write(
+            &path,
+            r#"[{"image_id": 1.5, "category_id": 1, "score": 1}]"#,
+        )
+        .unwrap();
+        assert!(read_results(&path)
+            .unwrap_err()
+            .to_string()
+            .contains("not an integer"));
     }
 }
