@@ -90,3 +90,104 @@ impl Rng {
         (self.next_u64() % n as u64) as usize
     }
 }
+
+use semcell_map::octree::{Octree, Payload};
+
+/// A seeded mix of `n` query points for comparing occupancy answers: a quarter inside
+/// occupied leaves, a quarter inside free leaves, a quarter in unknown space within the
+/// bounding box, a quarter anywhere in the bounding box (a tenth of the box's size
+/// beyond it on each side).
+pub fn sample_points<P: Payload>(tree: &Octree<P>, seed: u64, n: usize) -> Vec<DVec3> {
+    let mut rng = Rng(seed);
+    let params = *tree.params();
+    let leaves: Vec<_> = tree.leaves().collect();
+    let occupied: Vec<_> = leaves
+        .iter()
+        .filter(|l| params.is_occupied(l.payload.log_odds()))
+        .collect();
+    let free: Vec<_> = leaves
+        .iter()
+        .filter(|l| !params.is_occupied(l.payload.log_odds()))
+        .collect();
+    assert!(
+        !occupied.is_empty() && !free.is_empty(),
+        "tree has both kinds of leaf"
+    );
+    let b = tree.bounds();
+    let pad = b.size() * 0.1;
+    let (lo, size) = (b.min - pad, b.size() + pad * 2.0);
+    let inside = |rng: &mut Rng, center: DVec3, size_m: f64| {
+        // Stay 1% of a cell away from the faces: a point on a face belongs to the
+        // neighbour, which is another valid but different test.
+        let u = DVec3::new(rng.unit(), rng.unit(), rng.unit()) * 0.98 + DVec3::splat(0.01);
+        center + (u - DVec3::splat(0.5)) * size_m
+    };
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let p = match i % 4 {
+            0 => {
+                let l = occupied[rng.below(occupied.len())];
+                inside(&mut rng, l.center, l.size_m)
+            }
+            1 => {
+                let l = free[rng.below(free.len())];
+                inside(&mut rng, l.center, l.size_m)
+            }
+            2 => {
+                let mut p = lo;
+                for _ in 0..1000 {
+                    p = lo + DVec3::new(rng.unit(), rng.unit(), rng.unit()) * size;
+                    if tree.search(p).is_none() {
+                        break;
+                    }
+                }
+                p
+            }
+            _ => lo + DVec3::new(rng.unit(), rng.unit(), rng.unit()) * size,
+        };
+        out.push(p);
+    }
+    out
+}
+
+/// OctoMap's answers (from `reference/octomap_query.py`) at `points` for `tree_file`.
+pub struct OctomapAnswers {
+    /// Log-odds per point, `None` for unknown.
+    pub log_odds: Vec<Option<f64>>,
+    /// Colour per point (ColorOcTree only).
+    pub colors: Vec<Option<[u8; 3]>>,
+    /// Number of nodes OctoMap read.
+    pub size: usize,
+}
+
+/// Runs the query script on `tree_file` at `points`.
+pub fn octomap_answers(tree_file: &Path, points: &[DVec3]) -> OctomapAnswers {
+    let pts = tree_file.with_extension("points.f64");
+    write_points(&pts, points);
+    let out = run_reference(
+        "octomap_query.py",
+        &[tree_file.to_str().unwrap(), pts.to_str().unwrap()],
+    );
+    let v: serde_json::Value = serde_json::from_str(&out).expect("query JSON");
+    let log_odds = v["log_odds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64())
+        .collect();
+    let colors = match v.get("color").and_then(|c| c.as_array()) {
+        Some(cs) => cs
+            .iter()
+            .map(|c| {
+                c.as_array()
+                    .map(|a| [0, 1, 2].map(|i| a[i].as_u64().unwrap() as u8))
+            })
+            .collect(),
+        None => vec![None; points.len()],
+    };
+    OctomapAnswers {
+        log_odds,
+        colors,
+        size: v["size"].as_u64().unwrap() as usize,
+    }
+}
