@@ -89,11 +89,11 @@ pub enum OntologyError {
         problem: Problem,
     },
     /// The file could not be written (the previous content, if any, is untouched).
-    #[error("writing ontology {path:?}: {source}")]
+    #[error("writing ontology {source}")]
     Write {
         /// The file.
         path: PathBuf,
-        /// The underlying error.
-        source: std::io::Error,
+        /// The underlying error (it names the file).
+        source: semcell_io::IoError,
     },
 }

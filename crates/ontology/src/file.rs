@@ -46,43 +46,18 @@ impl Ontology {
     /// the parent directory when needed.
     pub fn save(&self, path: impl AsRef<Path>) -> Result<(), OntologyError> {
         let path = path.as_ref();
-        write_atomic(path, self.to_json_string().as_bytes()).map_err(|source| {
-            OntologyError::Write {
-                path: path.to_path_buf(),
-                source,
-            }
-        })?;
+        let err = |source| OntologyError::Write {
+            path: path.to_path_buf(),
+            source,
+        };
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| err(semcell_io::IoError::os(dir, e)))?;
+        }
+        let text = self.to_json_string();
+        semcell_io::atomic_write(path, |w| w.write_all(text.as_bytes())).map_err(err)?;
         tracing::info!(?path, relations = self.len(), "ontology saved");
         Ok(())
     }
-}
-
-/// Temp file in the same directory + fsync + rename; the temp file is removed on error.
-// `semcell_io` has no atomic-write helper yet; switch to it when it lands.
-fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    std::fs::create_dir_all(&dir)?;
-    let name = path
-        .file_name()
-        .ok_or_else(|| std::io::Error::new(std::io::ErrorKind::InvalidInput, "no file name"))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
 }
 
 #[cfg(test)]

@@ -47,7 +47,10 @@ pub enum SynthError {
         /// The underlying error.
         source: std::io::Error,
     },
-    /// Encoding an image failed.
+    /// Writing a file failed (the error names it).
+    #[error(transparent)]
+    Io(#[from] semcell_io::IoError),
+    /// Encoding a file failed.
     #[error("encoding {path:?}: {message}")]
     Encode {
         /// The file.

@@ -4,9 +4,10 @@
 //! The whole folder is first written beside the target as `.<name>.tmp-<pid>` and then
 //! renamed into place, so a failed run leaves nothing half-written.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use semcell_core::{ClassTable, Image};
+use semcell_core::ClassTable;
 use semcell_io::coco::{self, Annotation, Category, Dataset, ImageInfo, Rle, Segmentation};
 use serde_json::{json, Value};
 
@@ -45,23 +46,23 @@ impl SynthCell {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        let io = |path: &Path| {
+        let os_err = |path: &Path| {
             let path = path.to_path_buf();
             move |source| SynthError::Write { path, source }
         };
-        std::fs::create_dir_all(&parent).map_err(io(&parent))?;
+        std::fs::create_dir_all(&parent).map_err(os_err(&parent))?;
         let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
         if tmp.exists() {
-            std::fs::remove_dir_all(&tmp).map_err(io(&tmp))?;
+            std::fs::remove_dir_all(&tmp).map_err(os_err(&tmp))?;
         }
         let result = self.write_into(&tmp).and_then(|()| {
             if dir.exists() {
                 let old = parent.join(format!(".{name}.old-{}", std::process::id()));
-                std::fs::rename(dir, &old).map_err(io(dir))?;
-                std::fs::rename(&tmp, dir).map_err(io(dir))?;
-                std::fs::remove_dir_all(&old).map_err(io(&old))
+                std::fs::rename(dir, &old).map_err(os_err(dir))?;
+                std::fs::rename(&tmp, dir).map_err(os_err(dir))?;
+                std::fs::remove_dir_all(&old).map_err(os_err(&old))
             } else {
-                std::fs::rename(&tmp, dir).map_err(io(dir))
+                std::fs::rename(&tmp, dir).map_err(os_err(dir))
             }
         });
         if result.is_err() {
@@ -83,30 +84,25 @@ impl SynthCell {
             &dir.join("camera-intrinsics.txt"),
             &format!("{} 0 {}\n0 {} {}\n0 0 1\n", k.fx, k.cx, k.fy, k.cy),
         )?;
-        write_json(&dir.join("intrinsics.json"), &json!(k))?;
+        semcell_io::write_intrinsics_json(dir.join("intrinsics.json"), &k)?;
         write_text(&dir.join("ontology.json"), &self.ontology.to_json_string())?;
         let mut frames_truth = Vec::new();
         for (i, f) in self.frames.iter().enumerate() {
             let name = frame_name(i);
             let base = dir.join(&name);
-            write_rgb(&with_suffix(&base, ".color.png"), &f.frame.color)?;
-            write_u16(&with_suffix(&base, ".depth.png"), &f.frame.depth)?;
-            let rows = f.world_from_camera().to_rows();
-            let pose: String = rows
-                .iter()
-                .map(|r| format!("{} {} {} {}\n", r[0], r[1], r[2], r[3]))
-                .collect();
-            write_text(&with_suffix(&base, ".pose.txt"), &pose)?;
+            semcell_io::write_color_png(with_suffix(&base, ".color.png"), &f.frame.color)?;
+            semcell_io::write_depth_png(with_suffix(&base, ".depth.png"), &f.frame.depth)?;
+            semcell_io::write_pose_txt(with_suffix(&base, ".pose.txt"), &f.world_from_camera())?;
             let tbase = truth.join(&name);
-            write_u16(&with_suffix(&tbase, ".class.png"), &f.class_labels)?;
-            write_u16(&with_suffix(&tbase, ".instance.png"), &f.instance_labels)?;
-            write_rgb(
-                &with_suffix(&tbase, ".class-preview.png"),
+            semcell_io::write_labels_png(with_suffix(&tbase, ".class.png"), &f.class_labels)?;
+            semcell_io::write_labels_png(with_suffix(&tbase, ".instance.png"), &f.instance_labels)?;
+            semcell_io::write_color_png(
+                with_suffix(&tbase, ".class-preview.png"),
                 &f.class_labels.map(ClassTable::color),
             )?;
             frames_truth.push(json!({
                 "name": name,
-                "world_from_camera": rows,
+                "world_from_camera": f.world_from_camera().to_rows(),
                 "visible": f.visible,
             }));
         }
@@ -243,10 +239,9 @@ fn with_suffix(base: &Path, suffix: &str) -> PathBuf {
 }
 
 fn write_text(path: &Path, text: &str) -> Result<(), SynthError> {
-    std::fs::write(path, text).map_err(|source| SynthError::Write {
-        path: path.to_path_buf(),
-        source,
-    })
+    Ok(semcell_io::atomic_write(path, |w| {
+        w.write_all(text.as_bytes())
+    })?)
 }
 
 fn write_json(path: &Path, value: &Value) -> Result<(), SynthError> {
@@ -256,41 +251,4 @@ fn write_json(path: &Path, value: &Value) -> Result<(), SynthError> {
     })?;
     text.push('\n');
     write_text(path, &text)
-}
-
-fn write_rgb(path: &Path, img: &Image<[u8; 3]>) -> Result<(), SynthError> {
-    let (w, h) = img.size();
-    let bytes: Vec<u8> = img.pixels().iter().flatten().copied().collect();
-    let buf = image::RgbImage::from_raw(w, h, bytes).ok_or_else(|| SynthError::Encode {
-        path: path.to_path_buf(),
-        message: "pixel buffer does not match the size".into(),
-    })?;
-    save_png(path, image::DynamicImage::ImageRgb8(buf))
-}
-
-fn write_u16(path: &Path, img: &Image<u16>) -> Result<(), SynthError> {
-    let (w, h) = img.size();
-    let buf =
-        image::ImageBuffer::<image::Luma<u16>, Vec<u16>>::from_raw(w, h, img.pixels().to_vec())
-            .ok_or_else(|| SynthError::Encode {
-                path: path.to_path_buf(),
-                message: "pixel buffer does not match the size".into(),
-            })?;
-    save_png(path, image::DynamicImage::ImageLuma16(buf))
-}
-
-fn save_png(path: &Path, img: image::DynamicImage) -> Result<(), SynthError> {
-    let mut bytes = Vec::new();
-    img.write_to(
-        &mut std::io::Cursor::new(&mut bytes),
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| SynthError::Encode {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
-    std::fs::write(path, bytes).map_err(|source| SynthError::Write {
-        path: path.to_path_buf(),
-        source,
-    })
 }
