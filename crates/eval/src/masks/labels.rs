@@ -1,0 +1,161 @@
+//! Label images on disk: VOC-style palette PNGs (the palette index is the class id),
+//! 8- and 16-bit single-channel PNGs, and folders of them paired by file name.
+
+use std::io::BufReader;
+use std::path::{Path, PathBuf};
+
+use semcell_core::LabelImage;
+
+use crate::EvalError;
+
+/// Reads a label PNG: a palette image's indices (not its colours), or the values of an
+/// 8- or 16-bit greyscale image. Colour and alpha images are errors.
+pub fn read_label_png(path: &Path) -> Result<LabelImage, EvalError> {
+    let fail = |reason: String| EvalError::Labels {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
+    let mut decoder = png::Decoder::new(BufReader::new(file));
+    decoder.set_transformations(png::Transformations::IDENTITY);
+    let mut reader = decoder
+        .read_info()
+        .map_err(|e| fail(format!("not a readable PNG: {e}")))?;
+    let size = reader
+        .output_buffer_size()
+        .ok_or_else(|| fail("image too large".into()))?;
+    let mut buf = vec![0u8; size];
+    let info = reader
+        .next_frame(&mut buf)
+        .map_err(|e| fail(format!("cannot decode: {e}")))?;
+    let (w, h) = (info.width as usize, info.height as usize);
+    use png::{BitDepth, ColorType};
+    let data: Vec<u16> = match (info.color_type, info.bit_depth) {
+        (ColorType::Indexed | ColorType::Grayscale, BitDepth::Sixteen) => (0..h)
+            .flat_map(|y| {
+                let row = &buf[y * info.line_size..];
+                (0..w).map(move |x| u16::from_be_bytes([row[2 * x], row[2 * x + 1]]))
+            })
+            .collect(),
+        (ColorType::Indexed | ColorType::Grayscale, depth) => {
+            let bits = depth as usize;
+            let per_byte = 8 / bits;
+            let mask = ((1u16 << bits) - 1) as u8;
+            (0..h)
+                .flat_map(|y| {
+                    let row = &buf[y * info.line_size..];
+                    (0..w).map(move |x| {
+                        let byte = row[x / per_byte];
+                        let shift = 8 - bits * (x % per_byte + 1);
+                        ((byte >> shift) & mask) as u16
+                    })
+                })
+                .collect()
+        }
+        (other, depth) => {
+            return Err(fail(format!(
+                "{other:?} {depth:?}-bit PNG; label images must be palette-indexed or single-channel 8/16-bit"
+            )))
+        }
+    };
+    LabelImage::from_vec(info.width, info.height, data).map_err(|e| fail(e.to_string()))
+}
+
+/// Pairs `gt_dir/NAME.png` with `pred_dir/NAME.png` for every PNG in `gt_dir`, sorted
+/// by name. A ground-truth image without a prediction is an error; predictions without
+/// ground truth are ignored (logged).
+pub fn pair_label_folders(
+    gt_dir: &Path,
+    pred_dir: &Path,
+) -> Result<Vec<(PathBuf, PathBuf)>, EvalError> {
+    let gt = png_files(gt_dir)?;
+    if gt.is_empty() {
+        return Err(EvalError::Labels {
+            path: gt_dir.to_path_buf(),
+            reason: "no .png label images in this folder".into(),
+        });
+    }
+    let pred = png_files(pred_dir)?;
+    let mut pairs = Vec::with_capacity(gt.len());
+    for g in &gt {
+        let name = g.file_name().expect("listed files have names");
+        let p = pred_dir.join(name);
+        if !pred.contains(&p) {
+            return Err(EvalError::Labels {
+                path: p,
+                reason: format!("missing: the ground truth has {g:?}"),
+            });
+        }
+        pairs.push((g.clone(), p));
+    }
+    let extra = pred.len() - pairs.len();
+    if extra > 0 {
+        tracing::warn!("{extra} predictions in {pred_dir:?} have no ground truth; ignored");
+    }
+    Ok(pairs)
+}
+
+fn png_files(dir: &Path) -> Result<Vec<PathBuf>, EvalError> {
+    let entries = std::fs::read_dir(dir).map_err(|e| EvalError::Labels {
+        path: dir.to_path_buf(),
+        reason: format!("cannot list folder: {e}"),
+    })?;
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.is_file() && p.extension().is_some_and(|x| x.eq_ignore_ascii_case("png")))
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write_png(
+        path: &Path,
+        w: u32,
+        h: u32,
+        color: png::ColorType,
+        depth: png::BitDepth,
+        data: &[u8],
+    ) {
+        let file = std::fs::File::create(path).unwrap();
+        let mut enc = png::Encoder::new(std::io::BufWriter::new(file), w, h);
+        enc.set_color(color);
+        enc.set_depth(depth);
+        if color == png::ColorType::Indexed {
+            enc.set_palette(vec![0u8; 3 * (1 << depth as u32)]);
+        }
+        enc.write_header().unwrap().write_image_data(data).unwrap();
+    }
+
+    #[test]
+    fn reads_packed_palette_and_16_bit_values() {
+        let dir = tempfile::tempdir().unwrap();
+        // 2-bit palette, 5 pixels per row (2 bytes per row, padded): indices 0 1 2 3 1.
+        let p = dir.path().join("p.png");
+        let row = [0b0001_1011u8, 0b0100_0000];
+        write_png(
+            &p,
+            5,
+            2,
+            png::ColorType::Indexed,
+            png::BitDepth::Two,
+            &[row, row].concat(),
+        );
+        let img = read_label_png(&p).unwrap();
+        assert_eq!(img.row(1), &[0, 1, 2, 3, 1]);
+        // 16-bit greyscale is big-endian in PNG.
+        let g = dir.path().join("g.png");
+        write_png(
+            &g,
+            2,
+            1,
+            png::ColorType::Grayscale,
+            png::BitDepth::Sixteen,
+            &[0x01, 0x2c, 0, 7],
+        );
+        assert_eq!(read_label_png(&g).unwrap().pixels(), &[300, 7]);
+    }
+}
