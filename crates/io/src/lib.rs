@@ -9,6 +9,8 @@
 //! - Datasets: [`Dataset`] detects the [`Layout`], lists frames with their poses
 //!   (`world_from_camera`) and loads each [`semcell_core::RgbdFrame`] lazily with
 //!   [`Dataset::frame`]; [`read_rgbd_frame`] loads one frame from explicit files.
+//! - Point clouds: [`write_cloud`] / [`read_cloud`] pick PLY or PCD by extension
+//!   ([`write_ply`], [`write_pcd`], binary or ASCII, with colour and `label`).
 //! - Writes go through [`atomic_write`]: a temporary file in the same directory,
 //!   renamed into place, so no reader ever sees half a file.
 //!
@@ -38,16 +40,21 @@
 //! ```
 
 mod atomic;
+mod cloud_file;
 pub mod coco;
 pub mod dataset;
 mod error;
 mod images;
 mod intrinsics;
+mod pcd;
 mod pgm;
+mod ply;
+mod scalar;
 pub mod shared;
 mod text;
 
 pub use atomic::atomic_write;
+pub use cloud_file::{read_cloud, write_cloud, CloudFormat, CloudWriteOptions};
 pub use dataset::{associate, read_rgbd_frame, Dataset, DatasetOptions, FrameFiles, Layout};
 pub use error::{IoError, Result};
 pub use images::{
@@ -55,4 +62,6 @@ pub use images::{
     write_labels_png,
 };
 pub use intrinsics::{read_intrinsics, write_intrinsics_json, IntrinsicsSource};
+pub use pcd::{read_pcd, write_pcd};
+pub use ply::{read_ply, write_ply};
 pub use text::{read_pose_txt, write_pose_txt};

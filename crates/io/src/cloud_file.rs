@@ -1,0 +1,117 @@
+//! Point-cloud files: PLY and PCD, chosen by extension.
+//!
+//! What we write (and read back exactly):
+//!
+//! | format | fields |
+//! |---|---|
+//! | PLY (`binary_little_endian` or `ascii`) | `float x y z` (or `double`), `uchar red green blue`, `int label` |
+//! | PCD v0.7 (`binary` or `ascii`) | `x y z` F 4 (or F 8), `rgb` F 4 packed as PCL does (`r << 16 \| g << 8 \| b` reinterpreted as a float), `label` U 4 |
+//!
+//! Colour and label fields are present only when the cloud has them. Both files carry
+//! free-text provenance comments (`comment ...` in PLY, `# ...` in PCD). The readers
+//! also take what common tools write: any numeric PLY property type, big-endian PLY,
+//! float colours, PCD `binary_compressed`, `rgba`, NaN points of organised clouds
+//! (skipped).
+//!
+//! ```
+//! use semcell_core::{PointCloud, glam::DVec3};
+//! use semcell_io::{read_cloud, write_cloud, CloudWriteOptions};
+//! let cloud = PointCloud {
+//!     positions: vec![DVec3::new(0.5, -0.25, 2.0)],
+//!     colors: vec![[255, 128, 0]],
+//!     labels: vec![7],
+//! };
+//! let dir = tempfile::tempdir().unwrap();
+//! for name in ["c.ply", "c.pcd"] {
+//!     let path = dir.path().join(name);
+//!     write_cloud(&path, &cloud, &CloudWriteOptions::default()).unwrap();
+//!     assert_eq!(read_cloud(&path).unwrap(), cloud); // exact: these values fit in f32
+//! }
+//! ```
+//!
+//! # Units
+//! Positions in metres, as in the [`PointCloud`].
+
+use std::path::Path;
+
+use semcell_core::PointCloud;
+
+use crate::{pcd, ply, IoError, Result};
+
+/// A point-cloud file format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CloudFormat {
+    /// Stanford PLY.
+    Ply,
+    /// PCL's PCD v0.7.
+    Pcd,
+}
+
+impl CloudFormat {
+    /// The format for a path's extension (`.ply`, `.pcd`, any case).
+    pub fn from_path(path: impl AsRef<Path>) -> Result<Self> {
+        let path = path.as_ref();
+        match path
+            .extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase())
+            .as_deref()
+        {
+            Some("ply") => Ok(Self::Ply),
+            Some("pcd") => Ok(Self::Pcd),
+            _ => Err(IoError::invalid(
+                path,
+                "unknown point-cloud format: the file name must end in .ply or .pcd",
+            )),
+        }
+    }
+}
+
+/// How clouds are written.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct CloudWriteOptions {
+    /// Text instead of binary (larger, slower, human-readable).
+    pub ascii: bool,
+    /// Positions as 64-bit floats instead of 32-bit (32-bit is what most viewers and
+    /// PCL expect; it keeps about 0.1 um at 1 m and 1 um at 10 m). Open3D 0.20 reads
+    /// double PLY and ASCII PCD, but not binary PCD with `F 8` fields (PCL does).
+    pub double: bool,
+    /// Provenance lines written as comments (one line each; no newlines).
+    pub comments: Vec<String>,
+}
+
+/// Writes `cloud` as PLY or PCD by the path's extension (atomically).
+pub fn write_cloud(
+    path: impl AsRef<Path>,
+    cloud: &PointCloud,
+    options: &CloudWriteOptions,
+) -> Result<()> {
+    let path = path.as_ref();
+    match CloudFormat::from_path(path)? {
+        CloudFormat::Ply => ply::write_ply(path, cloud, options),
+        CloudFormat::Pcd => pcd::write_pcd(path, cloud, options),
+    }
+}
+
+/// Reads a PLY or PCD file by the path's extension.
+pub fn read_cloud(path: impl AsRef<Path>) -> Result<PointCloud> {
+    let path = path.as_ref();
+    match CloudFormat::from_path(path)? {
+        CloudFormat::Ply => ply::read_ply(path),
+        CloudFormat::Pcd => pcd::read_pcd(path),
+    }
+}
+
+/// Checks the cloud's attribute lengths before writing it.
+pub(crate) fn check_cloud(path: &Path, cloud: &PointCloud) -> Result<()> {
+    cloud
+        .check()
+        .map_err(|e| IoError::invalid(path, format!("inconsistent point cloud: {e}")))
+}
+
+/// Comment lines made safe for a one-line header field.
+pub(crate) fn comment_lines(options: &CloudWriteOptions) -> impl Iterator<Item = String> + '_ {
+    options
+        .comments
+        .iter()
+        .map(|c| c.replace(['\n', '\r'], " "))
+}
