@@ -184,3 +184,50 @@ pub async fn serve(
         .with_graceful_shutdown(shutdown)
         .await
 }
+
+/// Binds `config.addr`, calls `on_listening` with the bound address, and serves until the
+/// process ends: the blocking entry point for `semcell serve` (builds its own runtime).
+pub fn run_blocking(
+    service: Arc<dyn CellService>,
+    config: ServerConfig,
+    on_listening: impl FnOnce(std::net::SocketAddr),
+) -> Result<(), RunError> {
+    let addr = config.addr;
+    if !addr.ip().is_loopback() {
+        tracing::warn!("listening on {addr}: reachable from the network, with no authentication");
+    }
+    let app = App::new(service, config).map_err(RunError::Service)?;
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| RunError::Io { addr, source: e })?;
+    rt.block_on(async move {
+        let listener = tokio::net::TcpListener::bind(addr)
+            .await
+            .map_err(|e| RunError::Io { addr, source: e })?;
+        let bound = listener
+            .local_addr()
+            .map_err(|e| RunError::Io { addr, source: e })?;
+        on_listening(bound);
+        serve(listener, app, std::future::pending())
+            .await
+            .map_err(|e| RunError::Io { addr, source: e })
+    })
+}
+
+/// Why [`run_blocking`] stopped.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum RunError {
+    /// Listening or serving failed (address in use, permission).
+    #[error("cannot serve on {addr}: {source}")]
+    Io {
+        /// The address.
+        addr: std::net::SocketAddr,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// The service failed at start (reading the cell store).
+    #[error("opening the cell: {0}")]
+    Service(ServiceError),
+}

@@ -34,7 +34,7 @@ pub mod roots;
 pub mod service;
 pub mod state;
 
-pub use app::{router, serve, App, ROUTES};
+pub use app::{router, run_blocking, serve, App, RunError, ROUTES};
 pub use config::ServerConfig;
 pub use error::{ApiError, ServiceError};
 pub use service::{CellService, FrameSource, Progress, ProgressSnapshot};

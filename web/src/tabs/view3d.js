@@ -108,7 +108,7 @@ function setLayers(v) {
 
 function classColors(classes) {
   const colors = new Map();
-  for (const c of classes) colors.set(c.id, new THREE.Color(c.color[0] / 255, c.color[1] / 255, c.color[2] / 255));
+  for (const c of classes) colors.set(c.id, new THREE.Color().setRGB(c.color[0] / 255, c.color[1] / 255, c.color[2] / 255, THREE.SRGBColorSpace));
   return colors;
 }
 
@@ -143,7 +143,7 @@ async function load(v, kind, version, summary) {
   }
   geo.computeBoundingSphere();
   const radius = geo.boundingSphere.radius || 1;
-  v.pointSize = Math.max(summary.resolution_m * 0.35, radius / 400);
+  v.pointSize = Math.max(summary.resolution_m * 0.3, radius / 250);
   v.points = new THREE.Points(geo, new THREE.PointsMaterial({ size: v.pointSize, vertexColors: true }));
   v.group.add(v.points);
   v.voxels = voxelMesh(bin, colors);
@@ -165,11 +165,11 @@ function voxelMesh(buffer, colors) {
   const dv = new DataView(buffer);
   const mesh = new THREE.InstancedMesh(
     new THREE.BoxGeometry(1, 1, 1),
-    new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.35, depthWrite: false }),
+    new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.22, depthWrite: false }),
     n,
   );
   const m = new THREE.Matrix4();
-  const grey = new THREE.Color(0x7f8c99);
+  const grey = new THREE.Color(0x56606b);
   for (let i = 0; i < n; i++) {
     const o = i * RECORD_BYTES;
     const s = dv.getFloat32(o + 12, true) * 0.92;
