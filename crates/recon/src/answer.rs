@@ -1,0 +1,300 @@
+//! The answer to "where is the screwdriver?": for each requested object, what was
+//! found, where in 3D, on or in which static object (decided by 3D geometry), and for
+//! which task.
+//!
+//! What an object lies on or in ([`placement`]):
+//! - **on a work surface** when its lowest points (the 2nd percentile of their height
+//!   above the plane) are within `plane_tolerance_m` of the surface's plane and its
+//!   centroid, dropped onto the plane, falls inside the surface's extent (grown by
+//!   `extent_margin_m`);
+//! - **on a static object** when its lowest points are within `plane_tolerance_m` of the
+//!   top of the object's 3D box and its centroid, raised or lowered to that top, lies
+//!   inside the box (grown by the margin and the tolerance);
+//! - **in a static object** when its centroid lies inside the object's 3D box grown by
+//!   the margin (a bottle in a shelf);
+//! - otherwise, the static object whose region it was found in (`region`).
+//!
+//! "On" beats "in"; among several, the smallest gap wins, then the ontology's class.
+//! Heights are measured along gravity: in the world frame (up = the configured world
+//! up) when both the survey and the online frame are posed, else in the camera frame,
+//! with the camera's -y axis as up (the same camera, held without roll).
+//!
+//! # Coordinate system
+//! `*_m` camera frame of the online frame; `*_world_m` world frame (posed frames).
+//!
+//! # Units
+//! Metres, pixels, scores in `[0, 1]`.
+
+use semcell_core::glam::DVec3;
+use semcell_core::{Aabb, BBox, Pose};
+use serde::{Deserialize, Serialize};
+
+use crate::config::SupportConfig;
+use crate::geometry::{corners, expanded, quantile};
+use crate::records::{StaticObject, Survey};
+
+/// How an object relates to the static object it is placed with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Relation {
+    /// Resting on its plane or its top.
+    On,
+    /// Inside its 3D box.
+    In,
+    /// No 3D evidence (no depth): found in its region of interest.
+    Region,
+}
+
+impl Relation {
+    /// `"on"`, `"in"`, `"in the region of"`.
+    pub fn phrase(self) -> &'static str {
+        match self {
+            Self::On => "on",
+            Self::In => "in",
+            Self::Region => "in the region of",
+        }
+    }
+}
+
+/// The static object an object is placed with.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Placement {
+    /// The static object's id in the survey.
+    pub static_id: u32,
+    /// Its label.
+    pub static_label: String,
+    /// On, in, or only in its region.
+    pub relation: Relation,
+    /// Height of the object's lowest points above the support, metres (on).
+    pub gap_m: Option<f64>,
+}
+
+impl Placement {
+    /// `"dining table #1"`.
+    pub fn static_name(&self) -> String {
+        format!("{} #{}", self.static_label, self.static_id)
+    }
+}
+
+/// One instance of a requested object.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FoundObject {
+    /// Class label.
+    pub label: String,
+    /// Detection score.
+    pub score: f32,
+    /// Box, image pixels.
+    pub bbox: BBox,
+    /// Mask pixels.
+    pub pixels: usize,
+    /// Mask centroid, pixels.
+    pub centroid_px: Option<[f64; 2]>,
+    /// 3D centroid, camera frame.
+    pub centroid_m: Option<[f64; 3]>,
+    /// Trimmed 3D box, camera frame.
+    pub aabb_m: Option<Aabb>,
+    /// 3D centroid, world frame (posed frames).
+    pub centroid_world_m: Option<[f64; 3]>,
+    /// Trimmed 3D box, world frame (posed frames).
+    pub aabb_world_m: Option<Aabb>,
+    /// What it lies on or in.
+    pub placement: Option<Placement>,
+    /// The static object whose region it was found in; `None` when found by the
+    /// whole-frame fallback.
+    pub region_of: Option<u32>,
+}
+
+/// A region searched.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SearchedRegion {
+    /// The static object it comes from.
+    pub static_id: u32,
+    /// Its label.
+    pub static_label: String,
+    /// The region, image pixels (clipped).
+    pub bbox: BBox,
+}
+
+/// The answer for one requested object.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Answer {
+    /// The object asked for.
+    pub object: String,
+    /// True when at least one instance was found.
+    pub found: bool,
+    /// The static class the ontology relates it to.
+    pub related_static: Option<String>,
+    /// The task it serves (ontology).
+    pub task: Option<String>,
+    /// The regions searched for it.
+    pub searched: Vec<SearchedRegion>,
+    /// True when the whole frame was searched after the regions found nothing.
+    pub fallback: bool,
+    /// The instances, best score first.
+    pub instances: Vec<FoundObject>,
+    /// One line for people.
+    pub summary: String,
+}
+
+impl Answer {
+    /// The best instance.
+    pub fn best(&self) -> Option<&FoundObject> {
+        self.instances.first()
+    }
+}
+
+/// The working frame of [`placement`]: how to get a camera point there, and up.
+#[derive(Debug, Clone, Copy)]
+pub struct SupportFrame {
+    /// `working_from_camera`.
+    pub from_camera: Pose,
+    /// Up, working frame.
+    pub up: DVec3,
+    /// True for the world frame (use the survey's `*_world_m` geometry).
+    pub world: bool,
+}
+
+/// What the object whose camera-frame points are `points` lies on or in (see the module
+/// docs); `related` is the ontology's static class, preferred on ties.
+pub fn placement(
+    points: &[DVec3],
+    survey: &Survey,
+    frame: &SupportFrame,
+    related: Option<&str>,
+    config: &SupportConfig,
+) -> Option<Placement> {
+    if points.is_empty() {
+        return None;
+    }
+    let pts: Vec<DVec3> = points.iter().map(|&p| frame.from_camera * p).collect();
+    let c = pts.iter().copied().sum::<DVec3>() / pts.len() as f64;
+    let (tol, margin) = (config.plane_tolerance_m, config.extent_margin_m);
+    // (on?, |gap| or volume, not related?, placement)
+    let mut best: Option<(bool, f64, bool, Placement)> = None;
+    for s in &survey.objects {
+        let (aabb, plane) = if frame.world {
+            (s.aabb_world_m, s.plane_world)
+        } else {
+            (s.aabb_m, s.plane)
+        };
+        let Some(aabb) = aabb else { continue };
+        let candidate = match plane.map(|p| p.plane()) {
+            Some(plane) => {
+                let gap = quantile(&pts, |p| plane.signed_distance(p), 0.02)?;
+                let on_plane = c - plane.normal * plane.signed_distance(c);
+                (gap.abs() <= tol && expanded(&aabb, margin).contains(on_plane))
+                    .then_some((true, gap))
+            }
+            None => {
+                let top = corners(&aabb)
+                    .iter()
+                    .map(|p| p.dot(frame.up))
+                    .fold(f64::NEG_INFINITY, f64::max);
+                let gap = quantile(&pts, |p| p.dot(frame.up), 0.02)? - top;
+                let at_top = c + frame.up * (top - c.dot(frame.up));
+                if gap.abs() <= tol && expanded(&aabb, margin + tol).contains(at_top) {
+                    Some((true, gap))
+                } else {
+                    expanded(&aabb, margin).contains(c).then_some((false, 0.0))
+                }
+            }
+        };
+        let Some((on, gap)) = candidate else { continue };
+        let size = aabb.size();
+        let rank = if on {
+            gap.abs()
+        } else {
+            size.x * size.y * size.z
+        };
+        let unrelated = related != Some(s.label.as_str());
+        let p = Placement {
+            static_id: s.id,
+            static_label: s.label.clone(),
+            relation: if on { Relation::On } else { Relation::In },
+            gap_m: on.then_some(gap),
+        };
+        let better = match &best {
+            None => true,
+            Some((b_on, b_rank, b_unrel, _)) => {
+                (on, -rank, !unrelated) > (*b_on, -*b_rank, !*b_unrel)
+            }
+        };
+        if better {
+            best = Some((on, rank, unrelated, p));
+        }
+    }
+    best.map(|(_, _, _, p)| p)
+}
+
+/// The placement of an object without 3D evidence: the static whose region held it.
+pub fn region_placement(s: &StaticObject) -> Placement {
+    Placement {
+        static_id: s.id,
+        static_label: s.label.clone(),
+        relation: Relation::Region,
+        gap_m: None,
+    }
+}
+
+/// The one-line summary of an answer.
+pub fn summarize(a: &Answer) -> String {
+    let task = a
+        .task
+        .as_deref()
+        .map(|t| format!(", used for {t}"))
+        .unwrap_or_default();
+    let Some(o) = a.best() else {
+        let where_ = if a.searched.is_empty() {
+            format!(
+                "no {} in the survey to search",
+                a.related_static
+                    .as_deref()
+                    .unwrap_or("related static object")
+            )
+        } else {
+            let names: Vec<String> = a
+                .searched
+                .iter()
+                .map(|r| format!("{} #{}", r.static_label, r.static_id))
+                .collect();
+            format!("searched {}", names.join(", "))
+        };
+        let fb = if a.fallback {
+            " and the whole frame"
+        } else {
+            ""
+        };
+        return format!("{}: not found ({where_}{fb})", a.object);
+    };
+    let on = o
+        .placement
+        .as_ref()
+        .map(|p| format!(" {} {}", p.relation.phrase(), p.static_name()))
+        .unwrap_or_else(|| " (on no surveyed object)".into());
+    let at = match (o.centroid_m, o.centroid_world_m) {
+        (Some(c), Some(w)) => format!(
+            " at ({:.3}, {:.3}, {:.3}) m camera, ({:.3}, {:.3}, {:.3}) m world",
+            c[0], c[1], c[2], w[0], w[1], w[2]
+        ),
+        (Some(c), None) => format!(" at ({:.3}, {:.3}, {:.3}) m camera", c[0], c[1], c[2]),
+        _ => format!(
+            " at pixel ({:.0}, {:.0}) (no depth)",
+            o.bbox.center()[0],
+            o.bbox.center()[1]
+        ),
+    };
+    let more = if a.instances.len() > 1 {
+        format!(" ({} found)", a.instances.len())
+    } else {
+        String::new()
+    };
+    let fb = if o.region_of.is_none() {
+        " [whole-frame fallback]"
+    } else {
+        ""
+    };
+    format!(
+        "{} (score {:.2}){on}{at}{task}{more}{fb}",
+        a.object, o.score
+    )
+}

@@ -1,0 +1,272 @@
+//! The online stage: find the requested tools only where the ontology says they live.
+//!
+//! 1. The targets: the requested object, or every dynamic object the ontology names.
+//! 2. For each target the ontology gives its static class; the survey's objects of
+//!    that class give the regions of interest ([`crate::roi`]). Targets sharing a
+//!    static class are searched together: one perceiver call per class, on the crops
+//!    of its regions only.
+//! 3. A target not found in its regions is reported as such; with `fallback` the whole
+//!    frame is searched for it.
+//! 4. Each instance gets its 3D centroid and box and what it lies on or in
+//!    ([`crate::answer`]); the answers are summarised.
+//! 5. The dynamic masks are merged over the static label image (when the camera is the
+//!    survey's), and the merged labels are projected with depth into a semantic point
+//!    cloud and octree ([`crate::scene`]).
+
+use std::collections::BTreeMap;
+
+use semcell_core::{BBox, RgbdFrame, SegmentedObject};
+use semcell_ontology::Ontology;
+
+use crate::answer::{
+    placement, region_placement, summarize, Answer, FoundObject, SearchedRegion, SupportFrame,
+};
+use crate::config::OnlineConfig;
+use crate::geometry::{geometry_of_points, mask_points};
+use crate::perceiver::Perceiver;
+use crate::records::Survey;
+use crate::roi::{region, view_of, View};
+use crate::{ReconError, Result};
+
+/// What the online stage is asked.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct OnlineRequest {
+    /// The object to find; `None` for every dynamic object of the ontology.
+    pub object: Option<String>,
+    /// Search the whole frame for targets not found in their regions.
+    pub fallback: bool,
+}
+
+/// The found objects and answers of one request, before the scene is built.
+#[derive(Debug, Clone)]
+pub struct Search {
+    /// One answer per target, in request (ontology) order.
+    pub answers: Vec<Answer>,
+    /// Every instance found, with its mask (full-image pixels), best first per target.
+    pub objects: Vec<SegmentedObject>,
+    /// Pixels handed to the perceiver, over all calls (regions and fallback).
+    pub examined: semcell_core::Mask,
+    /// Whether the camera is the survey's (stored static labels then apply).
+    pub same_view: bool,
+}
+
+/// Searches `frame` for the request's targets (steps 1-4 of the module docs).
+pub fn search(
+    frame: &RgbdFrame,
+    survey: &Survey,
+    ontology: &Ontology,
+    perceiver: &dyn Perceiver,
+    request: &OnlineRequest,
+    config: &OnlineConfig,
+) -> Result<Search> {
+    let targets = targets(ontology, request)?;
+    let view = view_of(frame, survey, &config.world_up);
+    let same_view = matches!(view, View::Same { .. });
+    if same_view
+        && (frame.color.width(), frame.color.height()) != (survey.frame.width, survey.frame.height)
+    {
+        return Err(ReconError::Frame {
+            frame: frame.name.clone(),
+            message: format!(
+                "is {}x{}, but the survey's frame {:?} was {}x{} (same camera assumed: no poses to relate them)",
+                frame.color.width(),
+                frame.color.height(),
+                survey.frame.name,
+                survey.frame.width,
+                survey.frame.height
+            ),
+        });
+    }
+    let (w, h) = frame.color.size();
+    let mut examined = semcell_core::Mask::filled(w, h, false);
+    // Static class -> (targets, regions).
+    let mut groups: BTreeMap<String, (Vec<String>, Vec<SearchedRegion>)> = BTreeMap::new();
+    for t in &targets {
+        let Some(s) = ontology.static_for(t) else {
+            continue;
+        };
+        let g = groups.entry(s.to_string()).or_insert_with(|| {
+            let regions = survey
+                .with_label(s)
+                .filter_map(|o| {
+                    region(o, frame, &view, &config.roi).map(|bbox| SearchedRegion {
+                        static_id: o.id,
+                        static_label: o.label.clone(),
+                        bbox,
+                    })
+                })
+                .collect();
+            (Vec::new(), regions)
+        });
+        g.0.push(t.clone());
+    }
+    let mut found: BTreeMap<String, Vec<(SegmentedObject, Option<u32>)>> = BTreeMap::new();
+    for (targets, regions) in groups.values() {
+        if regions.is_empty() {
+            continue;
+        }
+        let boxes: Vec<BBox> = regions.iter().map(|r| r.bbox).collect();
+        let p = perceiver.perceive(frame, targets, Some(&boxes))?;
+        or_into(&mut examined, &p.examined);
+        for o in p.objects {
+            let c = o.detection.bbox.center();
+            let home = regions
+                .iter()
+                .find(|r| {
+                    c[0] >= r.bbox.x0 && c[0] < r.bbox.x1 && c[1] >= r.bbox.y0 && c[1] < r.bbox.y1
+                })
+                .or(regions.first())
+                .map(|r| r.static_id);
+            found
+                .entry(o.detection.label.clone())
+                .or_default()
+                .push((o, home));
+        }
+    }
+    let missing: Vec<String> = targets
+        .iter()
+        .filter(|t| found.get(*t).is_none_or(|v| v.is_empty()))
+        .cloned()
+        .collect();
+    if request.fallback && !missing.is_empty() {
+        tracing::info!(
+            ?missing,
+            "not found in their regions; searching the whole frame"
+        );
+        let p = perceiver.perceive(frame, &missing, None)?;
+        or_into(&mut examined, &p.examined);
+        for o in p.objects {
+            found
+                .entry(o.detection.label.clone())
+                .or_default()
+                .push((o, None));
+        }
+    }
+    let support = support_frame(frame, survey, &view);
+    let mut answers = Vec::new();
+    let mut objects = Vec::new();
+    for t in &targets {
+        let related = ontology.static_for(t).map(String::from);
+        let mut instances = Vec::new();
+        for (o, home) in found.remove(t).unwrap_or_default() {
+            instances.push(found_object(
+                frame,
+                survey,
+                &o,
+                home,
+                &support,
+                related.as_deref(),
+                config,
+            ));
+            objects.push(o);
+        }
+        instances.sort_by(|a: &FoundObject, b| b.score.total_cmp(&a.score));
+        let searched = groups
+            .get(related.as_deref().unwrap_or_default())
+            .map(|g| g.1.clone())
+            .unwrap_or_default();
+        let mut a = Answer {
+            object: t.clone(),
+            found: !instances.is_empty(),
+            task: ontology.task_for(t).map(String::from),
+            related_static: related,
+            searched,
+            fallback: request.fallback && missing.contains(t),
+            instances,
+            summary: String::new(),
+        };
+        a.summary = summarize(&a);
+        tracing::info!(answer = %a.summary, "online");
+        answers.push(a);
+    }
+    Ok(Search {
+        answers,
+        objects,
+        examined,
+        same_view,
+    })
+}
+
+/// The targets of a request, checked against the ontology.
+fn targets(ontology: &Ontology, request: &OnlineRequest) -> Result<Vec<String>> {
+    let known = || ontology.dynamics().join(", ");
+    match &request.object {
+        Some(o) if ontology.get(o).is_none() => Err(ReconError::NotInOntology {
+            object: o.clone(),
+            known: if ontology.is_empty() {
+                "nothing".into()
+            } else {
+                known()
+            },
+        }),
+        Some(o) => Ok(vec![o.clone()]),
+        None if ontology.is_empty() => Err(ReconError::NotInOntology {
+            object: "any object".into(),
+            known: "nothing".into(),
+        }),
+        None => Ok(ontology.dynamics().into_iter().map(String::from).collect()),
+    }
+}
+
+fn support_frame(frame: &RgbdFrame, survey: &Survey, view: &View) -> SupportFrame {
+    match (view, frame.world_from_camera, survey.frame.pose()) {
+        (View::Moved { up, .. }, Some(pose), _) => SupportFrame {
+            from_camera: pose,
+            up: *up,
+            world: true,
+        },
+        (View::Same { up }, _, _) => SupportFrame {
+            from_camera: semcell_core::Pose::IDENTITY,
+            up: *up,
+            world: false,
+        },
+        (View::Moved { up, .. }, None, _) => SupportFrame {
+            from_camera: semcell_core::Pose::IDENTITY,
+            up: *up,
+            world: false,
+        },
+    }
+}
+
+fn found_object(
+    frame: &RgbdFrame,
+    survey: &Survey,
+    o: &SegmentedObject,
+    home: Option<u32>,
+    support: &SupportFrame,
+    related: Option<&str>,
+    config: &OnlineConfig,
+) -> FoundObject {
+    let points = mask_points(frame, &o.mask, config.geometry.max_depth_m);
+    let g = geometry_of_points(
+        &points,
+        frame.world_from_camera.as_ref(),
+        config.geometry.aabb_trim_frac,
+    );
+    let placement = placement(&points, survey, support, related, &config.support).or_else(|| {
+        home.and_then(|id| survey.objects.iter().find(|s| s.id == id))
+            .map(region_placement)
+    });
+    FoundObject {
+        label: o.detection.label.clone(),
+        score: o.detection.score,
+        bbox: o.detection.bbox,
+        pixels: o.mask.count(),
+        centroid_px: o.centroid_px,
+        centroid_m: g.as_ref().map(|g| g.centroid_m.to_array()),
+        aabb_m: g.as_ref().map(|g| g.aabb_m),
+        centroid_world_m: g
+            .as_ref()
+            .and_then(|g| g.centroid_world_m)
+            .map(|c| c.to_array()),
+        aabb_world_m: g.as_ref().and_then(|g| g.aabb_world_m),
+        placement,
+        region_of: home,
+    }
+}
+
+fn or_into(acc: &mut semcell_core::Mask, m: &semcell_core::Mask) {
+    for (a, &b) in acc.pixels_mut().iter_mut().zip(m.pixels()) {
+        *a |= b;
+    }
+}
