@@ -62,7 +62,8 @@ impl Plane {
         let n = (b - a).cross(c - a);
         // Relative collinearity test: |n| = |ab| |ac| sin(angle).
         let scale = (b - a).length() * (c - a).length();
-        if !(scale > 0.0) || n.length() <= 1e-9 * scale {
+        // `scale` is NaN for non-finite input: reject that too.
+        if scale.is_nan() || scale <= 0.0 || n.length() <= 1e-9 * scale {
             return None;
         }
         Self::from_point_normal(a, n)
@@ -89,7 +90,7 @@ impl Plane {
         let (values, vectors) = symmetric_eigen(cov);
         // Two vanishing eigenvalues mean a line (or a point), not a plane.
         let largest = values[2].max(0.0);
-        if !(largest > 0.0) || values[1] <= 1e-12 * largest {
+        if largest.is_nan() || largest <= 0.0 || values[1] <= 1e-12 * largest {
             return None;
         }
         Self::from_point_normal(centroid, vectors.x_axis)
@@ -367,7 +368,7 @@ impl SplitMix64 {
 
     /// Uniform in `0..n` (Lemire's multiply-shift; bias below 2^-32 for our sizes).
     fn below(&mut self, n: usize) -> usize {
-        ((self.next_u64() >> 32) * n as u64 >> 32) as usize
+        (((self.next_u64() >> 32) * n as u64) >> 32) as usize
     }
 
     /// Three distinct indices in `0..n`, `n >= 3`.

@@ -129,10 +129,10 @@ mod tests {
             assert!(g.iter().all(|&r| r < 32), "glyph {i} wider than 5 columns");
         }
         // Every printable character except the space has ink, and no two are equal.
-        for i in 1..GLYPHS.len() {
-            assert!(GLYPHS[i].iter().any(|&r| r != 0), "glyph {i} is empty");
-            for j in i + 1..GLYPHS.len() {
-                assert_ne!(GLYPHS[i], GLYPHS[j], "glyphs {i} and {j} are equal");
+        for (i, a) in GLYPHS.iter().enumerate().skip(1) {
+            assert!(a.iter().any(|&r| r != 0), "glyph {i} is empty");
+            for (j, b) in GLYPHS.iter().enumerate().skip(i + 1) {
+                assert_ne!(a, b, "glyphs {i} and {j} are equal");
             }
         }
         assert_eq!(glyph('\u{e9}'), glyph('?'));
