@@ -43,7 +43,7 @@ pub struct Args {
     #[arg(long)]
     frames: Option<usize>,
     /// Standard deviation of Gaussian depth noise, metres (default 0: exact depth).
-    #[arg(long, value_name = "SIGMA")]
+    #[arg(long, value_name = "SIGMA", allow_negative_numbers = true)]
     noise_m: Option<f64>,
     /// Image width, pixels.
     #[arg(long)]
