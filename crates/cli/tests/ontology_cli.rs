@@ -96,10 +96,7 @@ fn set_appends_replaces_in_place_and_removes() {
 
     let rm = semcell(&["ontology", "remove", "screwdriver", "--cell", "cell"], d);
     assert!(rm.status.success(), "{}", stderr(&rm));
-    assert_eq!(
-        relations(&file),
-        [rel("cup", "dining table", "drinking")]
-    );
+    assert_eq!(relations(&file), [rel("cup", "dining table", "drinking")]);
     let again = semcell(&["ontology", "remove", "screwdriver", "--cell", "cell"], d);
     assert_eq!(again.status.code(), Some(2));
     assert!(stderr(&again).contains("no relation for dynamic object \"screwdriver\""));
@@ -131,7 +128,9 @@ fn malformed_files_exit_2_with_one_line_and_stay_untouched() {
         let path = d.join(&name);
         std::fs::write(&path, content).unwrap();
         for args in [
-            vec!["ontology", "set", "mouse", "--on", "table", "--task", "pointing"],
+            vec![
+                "ontology", "set", "mouse", "--on", "table", "--task", "pointing",
+            ],
             vec!["ontology", "remove", "cup"],
             vec!["ontology", "list"],
             vec!["ontology", "check"],
