@@ -26,7 +26,7 @@ fn rss_kib() -> u64 {
 fn one(addr: std::net::SocketAddr, i: usize) -> (u16, &'static str) {
     let tools = ["screwdriver", "cup", "hammer"];
     let (path, r) = match i % 8 {
-        0 | 1 | 2 => ("/api/state", http::get(addr, "/api/state")),
+        0..=2 => ("/api/state", http::get(addr, "/api/state")),
         3 => ("/api/ontology", http::get(addr, "/api/ontology")),
         4 => {
             let rel = serde_json::json!({"dynamic": tools[i % 3], "static": "table", "task": format!("task {}", i % 5)});

@@ -115,8 +115,8 @@ pub fn blend_labels(color: &RgbImage, labels: &ImageBuffer<Luma<u16>, Vec<u16>>)
         let id = labels.get_pixel(x, y).0[0];
         if id != 0 {
             let c = ClassTable::color(id);
-            for i in 0..3 {
-                p.0[i] = ((p.0[i] as u16 + c[i] as u16) / 2) as u8;
+            for (v, k) in p.0.iter_mut().zip(c) {
+                *v = ((*v as u16 + k as u16) / 2) as u8;
             }
         }
     }
