@@ -25,11 +25,17 @@ use std::ops::Range;
 use std::path::PathBuf;
 
 use anyhow::bail;
-use semcell_core::RgbdFrame;
 use semcell_io::{Dataset, DatasetOptions, IntrinsicsSource, Layout};
 use semcell_map::cloud::CloudConfig;
 
 use crate::exit::{bad_input, ResultExt};
+
+mod range;
+mod source;
+
+pub use range::FrameRange;
+pub use source::FrameSource;
+use source::Kind;
 
 /// Depth units per metre for explicit `--color/--depth` files (millimetres).
 const FILES_DEFAULT_DEPTH_SCALE: f64 = 1000.0;
@@ -102,61 +108,6 @@ impl From<LayoutArg> for Layout {
             LayoutArg::Slambook => Layout::Slambook,
         }
     }
-}
-
-/// A frame range `A..B`, `A..=B` or `A..` (end open: to the last frame).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct FrameRange {
-    /// First frame.
-    pub start: usize,
-    /// One past the last frame, `None` for "to the end".
-    pub end: Option<usize>,
-}
-
-impl std::str::FromStr for FrameRange {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        let bad = || format!("{s:?} is not a frame range (A..B, A..=B or A..)");
-        let (a, b) = s.split_once("..").ok_or_else(bad)?;
-        let start = if a.is_empty() {
-            0
-        } else {
-            a.parse().map_err(|_| bad())?
-        };
-        let end = match b.strip_prefix('=') {
-            Some(b) => Some(b.parse::<usize>().map_err(|_| bad())? + 1),
-            None if b.is_empty() => None,
-            None => Some(b.parse().map_err(|_| bad())?),
-        };
-        if end.is_some_and(|e| e <= start) {
-            return Err(format!("frame range {s:?} is empty"));
-        }
-        Ok(Self { start, end })
-    }
-}
-
-/// Opened frame input: a dataset with a selection of frames, or one frame from files.
-#[derive(Debug)]
-pub struct FrameSource {
-    kind: Kind,
-    max_depth_m: f64,
-    /// True when the user selected several frames explicitly (`--frames`).
-    ranged: bool,
-}
-
-#[derive(Debug)]
-enum Kind {
-    Dataset {
-        dataset: Dataset,
-        indices: Range<usize>,
-    },
-    Files {
-        color: PathBuf,
-        depth: PathBuf,
-        pose: Option<PathBuf>,
-        intrinsics: IntrinsicsSource,
-        depth_scale: f64,
-    },
 }
 
 impl FrameArgs {
@@ -236,163 +187,9 @@ impl FrameArgs {
     }
 }
 
-impl FrameSource {
-    /// Number of selected frames.
-    pub fn len(&self) -> usize {
-        match &self.kind {
-            Kind::Dataset { indices, .. } => indices.len(),
-            Kind::Files { .. } => 1,
-        }
-    }
-
-    /// True when no frame is selected (never, for an opened source).
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
-    /// Loads the `i`-th selected frame (0-based within the selection). Bad input on
-    /// unreadable files, sizes that disagree and the like.
-    pub fn frame(&self, i: usize) -> anyhow::Result<RgbdFrame> {
-        match &self.kind {
-            Kind::Dataset { dataset, indices } => {
-                let Some(index) = indices.clone().nth(i) else {
-                    return Err(bad_input(anyhow::anyhow!(
-                        "frame {i} of {} selected requested",
-                        indices.len()
-                    )));
-                };
-                dataset.frame(index).bad_input()
-            }
-            Kind::Files {
-                color,
-                depth,
-                pose,
-                intrinsics,
-                depth_scale,
-            } => {
-                if i != 0 {
-                    return Err(bad_input(anyhow::anyhow!(
-                        "frame {i} requested from a single --color/--depth pair"
-                    )));
-                }
-                let mut frame = semcell_io::read_rgbd_frame(color, depth, intrinsics, *depth_scale)
-                    .bad_input()?;
-                if let Some(p) = pose {
-                    frame.world_from_camera = Some(semcell_io::read_pose_txt(p).bad_input()?);
-                }
-                Ok(frame)
-            }
-        }
-    }
-
-    /// The one frame of a single-frame command: the selected frame, or frame 0 when no
-    /// selection was given. Bad input when `--frames` selected several.
-    pub fn single(&self) -> anyhow::Result<RgbdFrame> {
-        if self.ranged && self.len() > 1 {
-            return Err(bad_input(anyhow::anyhow!(
-                "this command takes one frame; --frames selected {} (use --frame N)",
-                self.len()
-            )));
-        }
-        self.frame(0)
-    }
-
-    /// The dataset, when the input is one.
-    pub fn dataset(&self) -> Option<&Dataset> {
-        match &self.kind {
-            Kind::Dataset { dataset, .. } => Some(dataset),
-            Kind::Files { .. } => None,
-        }
-    }
-
-    /// Depth truncation in metres (`--max-depth`, else Open3D's 3.0).
-    pub fn max_depth_m(&self) -> f64 {
-        self.max_depth_m
-    }
-
-    /// The default [`CloudConfig`] with this input's truncation.
-    pub fn cloud_config(&self) -> CloudConfig {
-        CloudConfig {
-            max_depth_m: self.max_depth_m,
-            ..CloudConfig::default()
-        }
-    }
-
-    /// A one-line description of the input for logs and provenance records.
-    pub fn describe(&self) -> String {
-        match &self.kind {
-            Kind::Dataset { dataset, indices } => format!(
-                "{} ({} layout, frames {}..{}, depth scale {}, intrinsics {})",
-                dataset.root().display(),
-                dataset.layout(),
-                indices.start,
-                indices.end,
-                dataset.depth_scale(),
-                dataset.intrinsics_source().describe()
-            ),
-            Kind::Files {
-                color,
-                depth,
-                intrinsics,
-                depth_scale,
-                ..
-            } => format!(
-                "{} + {} (depth scale {depth_scale}, intrinsics {})",
-                color.display(),
-                depth.display(),
-                intrinsics.describe()
-            ),
-        }
-    }
-
-    /// Index into the dataset of the `i`-th selected frame (`i` for explicit files).
-    pub fn dataset_index(&self, i: usize) -> usize {
-        match &self.kind {
-            Kind::Dataset { indices, .. } => indices.start + i,
-            Kind::Files { .. } => i,
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn frame_ranges_parse() {
-        let r = |s: &str| s.parse::<FrameRange>();
-        assert_eq!(
-            r("2..5"),
-            Ok(FrameRange {
-                start: 2,
-                end: Some(5)
-            })
-        );
-        assert_eq!(
-            r("2..=5"),
-            Ok(FrameRange {
-                start: 2,
-                end: Some(6)
-            })
-        );
-        assert_eq!(
-            r("3.."),
-            Ok(FrameRange {
-                start: 3,
-                end: None
-            })
-        );
-        assert_eq!(
-            r("..4"),
-            Ok(FrameRange {
-                start: 0,
-                end: Some(4)
-            })
-        );
-        assert!(r("5..5").unwrap_err().contains("empty"));
-        assert!(r("a..b").unwrap_err().contains("not a frame range"));
-        assert!(r("7").is_err());
-    }
 
     #[test]
     fn missing_input_is_bad_input() {

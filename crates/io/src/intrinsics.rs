@@ -57,17 +57,22 @@ impl IntrinsicsSource {
                 Intrinsics::new(fx, fy, cx, cy, image_size.0, image_size.1)
             }
         };
-        k.validate()
-            .map_err(|e| IoError::invalid(self.describe(), e.to_string()))?;
+        k.validate().map_err(|e| {
+            let what = match self {
+                Self::File(p) => p.clone(),
+                _ => PathBuf::from(format!("intrinsics {}", self.describe())),
+            };
+            IoError::invalid(what, e.to_string())
+        })?;
         Ok(k)
     }
 
-    /// A short description for messages: the file path, or the values.
+    /// A short description for messages: the file path, or `fx,fy,cx,cy`.
     pub fn describe(&self) -> String {
         match self {
-            Self::Known(k) => format!("intrinsics {} {} {} {}", k.fx, k.fy, k.cx, k.cy),
+            Self::Known(k) => format!("{},{},{},{}", k.fx, k.fy, k.cx, k.cy),
             Self::File(p) => p.display().to_string(),
-            Self::Pinhole { fx, fy, cx, cy } => format!("intrinsics {fx},{fy},{cx},{cy}"),
+            Self::Pinhole { fx, fy, cx, cy } => format!("{fx},{fy},{cx},{cy}"),
         }
     }
 }

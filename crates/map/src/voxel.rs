@@ -1,1 +1,261 @@
-//! Voxel-grid downsampling (being written).
+//! Voxel-grid downsampling, voxel for voxel as Open3D's `PointCloud.voxel_down_sample`.
+//!
+//! Open3D 0.20 (`PointCloud::VoxelDownSample`), and so [`VoxelGrid::from_cloud`]:
+//!
+//! 1. the grid origin is the cloud's minimum corner minus half a voxel,
+//!    `origin = min_bound - voxel_size * 0.5`, so the grid depends on the data;
+//! 2. a point's voxel index is `floor((p - origin) / voxel_size)` per axis (Eq. 3.2);
+//! 3. a voxel's position is the centroid of its points, summed in point order and
+//!    divided by the count, so it is bit-identical to Open3D's;
+//! 4. its colour is the mean of its points' colours (rounded to the nearest 8-bit
+//!    value, where Open3D keeps the double mean).
+//!
+//! Additions: a voxel's label is the majority label of its points (ties go to the
+//! smallest id; [`semcell_core::LABEL_NONE`] counts like any other label), and the
+//! output is sorted by voxel index (lexicographic in `(ix, iy, iz)`) rather than in
+//! hash order, so it is deterministic.
+//!
+//! ```
+//! use semcell_core::{PointCloud, glam::DVec3};
+//! use semcell_map::voxel::VoxelGrid;
+//! let cloud = PointCloud {
+//!     positions: vec![DVec3::ZERO, DVec3::new(0.2, 0.0, 0.0), DVec3::new(2.0, 0.0, 0.0)],
+//!     colors: vec![[10, 0, 0], [20, 0, 0], [0, 0, 0]],
+//!     labels: vec![3, 3, 1],
+//! };
+//! let grid = VoxelGrid::from_cloud(&cloud, 1.0).unwrap();
+//! assert_eq!(grid.len(), 2);
+//! assert_eq!(grid.cloud.positions[0], DVec3::new(0.1, 0.0, 0.0));
+//! assert_eq!(grid.cloud.colors[0], [15, 0, 0]);
+//! assert_eq!((grid.cloud.labels[0], grid.counts[0]), (3, 2));
+//! assert_eq!(grid.indices, vec![[0, 0, 0], [2, 0, 0]]);
+//! ```
+//!
+//! # Coordinate system
+//! The input cloud's frame; voxel `[i, j, k]` spans `origin + [i, j, k] * voxel_size`
+//! to `origin + [i + 1, j + 1, k + 1] * voxel_size`.
+//!
+//! # Units
+//! Metres.
+
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+use semcell_core::{glam::DVec3, PointCloud};
+
+use crate::cloud::CloudError;
+
+/// A downsampled cloud with the voxel bookkeeping behind it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VoxelGrid {
+    /// Edge length of a voxel, metres.
+    pub voxel_size_m: f64,
+    /// Corner of voxel `[0, 0, 0]`: the input's minimum corner minus half a voxel.
+    pub origin: DVec3,
+    /// Index of each occupied voxel, sorted lexicographically.
+    pub indices: Vec<[i32; 3]>,
+    /// Number of input points in each voxel.
+    pub counts: Vec<u32>,
+    /// One point per voxel: centroid, mean colour, majority label (where the input has
+    /// colours and labels), in the order of `indices`.
+    pub cloud: PointCloud,
+}
+
+/// Downsamples `cloud` to one point per occupied voxel of `voxel_size_m`; see
+/// [`VoxelGrid::from_cloud`].
+pub fn voxel_down_sample(cloud: &PointCloud, voxel_size_m: f64) -> Result<PointCloud, CloudError> {
+    Ok(VoxelGrid::from_cloud(cloud, voxel_size_m)?.cloud)
+}
+
+/// Accumulated sums of one voxel.
+#[derive(Clone, Copy)]
+struct Acc {
+    key: u64,
+    sum: DVec3,
+    color: [u32; 3],
+    count: u32,
+}
+
+impl VoxelGrid {
+    /// Bins `cloud` into voxels of `voxel_size_m` as Open3D does (see the module docs).
+    /// An empty cloud gives an empty grid.
+    pub fn from_cloud(cloud: &PointCloud, voxel_size_m: f64) -> Result<Self, CloudError> {
+        if !(voxel_size_m.is_finite() && voxel_size_m > 0.0) {
+            return Err(CloudError::InvalidConfig {
+                what: "voxel size (m)",
+                value: voxel_size_m.to_string(),
+            });
+        }
+        cloud.check().map_err(|e| CloudError::InvalidConfig {
+            what: "point cloud",
+            value: e,
+        })?;
+        let mut grid = VoxelGrid {
+            voxel_size_m,
+            origin: DVec3::ZERO,
+            indices: Vec::new(),
+            counts: Vec::new(),
+            cloud: PointCloud::default(),
+        };
+        if cloud.is_empty() {
+            return Ok(grid);
+        }
+        let bounds = cloud.bounds();
+        let half = DVec3::splat(voxel_size_m) * 0.5;
+        grid.origin = bounds.min - half;
+        let extent = (bounds.max + half) - grid.origin;
+        // Open3D's own limit, then ours: the linear key must fit in 64 bits.
+        let dims = (extent / voxel_size_m).floor() + 1.0;
+        let cells = dims.x as u128 * dims.y as u128 * dims.z as u128;
+        let max_index = i32::MAX as f64;
+        if voxel_size_m * max_index < extent.max_element() || cells > u64::MAX as u128 {
+            return Err(CloudError::TooManyVoxels {
+                voxel_size_m,
+                extent_m: (bounds.max - bounds.min).to_array(),
+            });
+        }
+        let (ny, nz) = (dims.y as u64, dims.z as u64);
+        let key_of = |p: DVec3| {
+            // Eq. 3.2: voxel index; non-negative because p >= min > origin.
+            let i = ((p - grid.origin) / voxel_size_m).floor();
+            (i.x as u64 * ny + i.y as u64) * nz + i.z as u64
+        };
+        let (slots, accs) = accumulate(cloud, key_of);
+        let mut order: Vec<u32> = (0..accs.len() as u32).collect();
+        order.sort_unstable_by_key(|&s| accs[s as usize].key);
+        let labels = cloud
+            .has_labels()
+            .then(|| majority_labels(&cloud.labels, &slots, accs.len()));
+        let n = accs.len();
+        grid.indices.reserve(n);
+        grid.counts.reserve(n);
+        grid.cloud = PointCloud::with_capacity(n, cloud.has_colors(), labels.is_some());
+        for &s in &order {
+            let a = &accs[s as usize];
+            let iz = a.key % nz;
+            let iy = (a.key / nz) % ny;
+            let ix = a.key / nz / ny;
+            grid.indices.push([ix as i32, iy as i32, iz as i32]);
+            grid.counts.push(a.count);
+            let n = a.count as f64;
+            grid.cloud.positions.push(a.sum / n);
+            if cloud.has_colors() {
+                grid.cloud
+                    .colors
+                    .push(a.color.map(|c| (c as f64 / n).round() as u8));
+            }
+            if let Some(l) = &labels {
+                grid.cloud.labels.push(l[s as usize]);
+            }
+        }
+        tracing::trace!(
+            points = cloud.len(),
+            voxels = n,
+            voxel_size_m,
+            "voxel downsampling"
+        );
+        Ok(grid)
+    }
+
+    /// Number of occupied voxels.
+    pub fn len(&self) -> usize {
+        self.indices.len()
+    }
+
+    /// True when no voxel is occupied.
+    pub fn is_empty(&self) -> bool {
+        self.indices.is_empty()
+    }
+
+    /// The voxel index of `p` in this grid: `floor((p - origin) / voxel_size)`.
+    pub fn index_of(&self, p: DVec3) -> [i32; 3] {
+        let i = ((p - self.origin) / self.voxel_size_m).floor();
+        [i.x as i32, i.y as i32, i.z as i32]
+    }
+}
+
+/// Sums per voxel in point order; returns each point's slot and the accumulators.
+fn accumulate(cloud: &PointCloud, key_of: impl Fn(DVec3) -> u64) -> (Vec<u32>, Vec<Acc>) {
+    let mut map: HashMap<u64, u32, BuildHasherDefault<KeyHasher>> = HashMap::default();
+    let mut accs: Vec<Acc> = Vec::new();
+    let mut slots = Vec::with_capacity(cloud.len());
+    let colors = cloud.has_colors();
+    // Neighbouring points of a depth image usually share a voxel: skip the hash then.
+    let mut last: Option<(u64, u32)> = None;
+    for (i, &p) in cloud.positions.iter().enumerate() {
+        let key = key_of(p);
+        let slot = match last {
+            Some((k, s)) if k == key => s,
+            _ => *map.entry(key).or_insert_with(|| {
+                accs.push(Acc {
+                    key,
+                    sum: DVec3::ZERO,
+                    color: [0; 3],
+                    count: 0,
+                });
+                accs.len() as u32 - 1
+            }),
+        };
+        last = Some((key, slot));
+        let a = &mut accs[slot as usize];
+        a.sum += p;
+        a.count += 1;
+        if colors {
+            let c = cloud.colors[i];
+            a.color[0] += c[0] as u32;
+            a.color[1] += c[1] as u32;
+            a.color[2] += c[2] as u32;
+        }
+        slots.push(slot);
+    }
+    (slots, accs)
+}
+
+/// The most frequent label per slot, ties to the smallest id.
+fn majority_labels(labels: &[u16], slots: &[u32], n_slots: usize) -> Vec<u16> {
+    let mut pairs: Vec<u64> = slots
+        .iter()
+        .zip(labels)
+        .map(|(&s, &l)| (s as u64) << 16 | l as u64)
+        .collect();
+    pairs.sort_unstable();
+    let mut best = vec![(0u16, 0u32); n_slots];
+    let mut i = 0;
+    while i < pairs.len() {
+        let mut j = i;
+        while j < pairs.len() && pairs[j] == pairs[i] {
+            j += 1;
+        }
+        let (slot, label) = ((pairs[i] >> 16) as usize, pairs[i] as u16);
+        let run = (j - i) as u32;
+        // Labels of a slot arrive in increasing order, so `>` keeps the smallest on ties.
+        if run > best[slot].1 {
+            best[slot] = (label, run);
+        }
+        i = j;
+    }
+    best.into_iter().map(|(l, _)| l).collect()
+}
+
+/// SplitMix64's finaliser: a fast, well-mixed hash for the 64-bit voxel keys.
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        let mut z = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = self.0.rotate_left(8) ^ b as u64;
+        }
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        self.0 = v;
+    }
+}
