@@ -23,8 +23,8 @@ const SEEDS: [u64; 4] = [1, 2, 3, 42];
 fn back_projected_masks_recover_truth() {
     for seed in SEEDS {
         let cell = SynthCell::generate(&config(seed)).unwrap();
-        let mut checked = 0;
-        for f in &cell.frames {
+        let (mut checked, mut projected_checked) = (0, 0);
+        for (f_index, f) in cell.frames.iter().enumerate() {
             let k = f.frame.intrinsics;
             let world_from_camera = f.world_from_camera();
             for v in &f.visible {
@@ -67,6 +67,23 @@ fn back_projected_masks_recover_truth() {
                     object.class,
                     v.visible_centroid_camera
                 );
+                // The projected box of the whole object contains the visible pixels:
+                // pixel i is in [i, i + 1) and its centre ray, at i + 0.5, hits the object.
+                // Tolerance 1e-3 px: f32 boxes.
+                let (aabb_camera, projected) = cell.project(v.id, f_index).unwrap();
+                assert_eq!(aabb_camera, v.aabb_camera);
+                if let Some(p) = projected {
+                    let b = v.bbox;
+                    let tol = 0.5 + 1e-3;
+                    assert!(
+                        b.x0 >= p.x0 - tol
+                            && b.y0 >= p.y0 - tol
+                            && b.x1 <= p.x1 + tol
+                            && b.y1 <= p.y1 + tol,
+                        "seed {seed}: visible box {b:?} outside projected {p:?}"
+                    );
+                    projected_checked += 1;
+                }
                 // The camera-frame truth is the world truth moved by the pose (1e-9: a
                 // few ulps on values of a few metres).
                 let c = world_from_camera * v.centroid_camera;
@@ -75,6 +92,10 @@ fn back_projected_masks_recover_truth() {
             }
         }
         assert!(checked >= 10, "seed {seed}: only {checked} instances seen");
+        assert!(
+            projected_checked >= checked / 2,
+            "seed {seed}: {projected_checked}"
+        );
     }
 }
 

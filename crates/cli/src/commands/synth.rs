@@ -72,7 +72,7 @@ pub struct Args {
     /// Cast shadows.
     #[arg(long, value_name = "BOOL", action = clap::ArgAction::Set)]
     shadows: Option<bool>,
-    /// A JSON file with SynthConfig fields (as in cell.json's \"config\"); the flags above override it.
+    /// A JSON file with SynthConfig fields (as in cell.json's "config"); the flags above override it.
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,
     /// Replace DIR when it holds a previous synthetic cell.

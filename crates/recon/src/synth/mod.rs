@@ -52,7 +52,7 @@ mod tools;
 mod truth;
 mod write;
 
-use semcell_core::{ClassTable, Image, LabelImage, Mask, Pose, RgbdFrame};
+use semcell_core::{Aabb, BBox, ClassTable, Image, LabelImage, Mask, Pose, RgbdFrame};
 use semcell_ontology::Ontology;
 
 pub use camera::look_at;
@@ -65,7 +65,7 @@ pub use render::{render, RenderSettings, Rendered};
 pub use scene::{pose_yaw, ObjectKind, Scene, SceneObject, Support};
 pub use shape::{Primitive, Shape};
 pub use tools::{CHAIR, SHELF, TABLE};
-pub use truth::{TruthObject, VisibleInstance};
+pub use truth::{project_aabb, TruthObject, VisibleInstance};
 pub use write::{CELL_FORMAT, CELL_VERSION};
 
 /// One rendered view with its exact labels.
@@ -179,6 +179,17 @@ impl SynthCell {
             instance_labels: rendered.instance_labels,
             visible,
         }
+    }
+
+    /// Where object `id` is in view `frame`, occluded or not: its exact camera-frame
+    /// box, and the image box that contains that box's projection (`None` when part of
+    /// it is behind the camera or it is outside the image). `None` for an unknown id or
+    /// frame.
+    pub fn project(&self, id: u16, frame: usize) -> Option<(Aabb, Option<BBox>)> {
+        let object = self.scene.object(id)?;
+        let f = self.frames.get(frame)?;
+        let aabb_camera = object.aabb_in(&f.world_from_camera().inverse());
+        Some((aabb_camera, project_aabb(&aabb_camera, &f.frame.intrinsics)))
     }
 
     /// The truth of instance `id`.

@@ -176,3 +176,53 @@ pub fn visible(
         })
         .collect()
 }
+
+/// The image box that contains the projection of a camera-frame box, clipped to the
+/// image; `None` when part of it is behind the camera (z below 1 cm) or it projects
+/// outside the image. A conservative 2D box for an object whatever occludes it (use
+/// [`VisibleInstance::bbox`] for the box of its visible pixels).
+///
+/// # Coordinate system
+/// `aabb_camera` in the camera frame (x right, y down, z forward), the result in image
+/// pixels, `[x0, x1) x [y0, y1)`.
+pub fn project_aabb(aabb_camera: &Aabb, k: &Intrinsics) -> Option<BBox> {
+    if aabb_camera.is_empty() || aabb_camera.min.z < 0.01 {
+        return None;
+    }
+    let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+    for i in 0..8 {
+        let pick = |bit: usize, lo: f64, hi: f64| if i & bit == 0 { lo } else { hi };
+        let (a, b) = (aabb_camera.min, aabb_camera.max);
+        let corner = DVec3::new(pick(1, a.x, b.x), pick(2, a.y, b.y), pick(4, a.z, b.z));
+        let (u, v) = k.project(corner)?;
+        (x0, y0, x1, y1) = (x0.min(u), y0.min(v), x1.max(u), y1.max(v));
+    }
+    // Pixel centres are at integers, so pixel i spans [i - 0.5, i + 0.5); shift into
+    // the [x0, x1) convention where pixel i spans [i, i + 1).
+    let b = BBox::new(
+        (x0 + 0.5) as f32,
+        (y0 + 0.5) as f32,
+        (x1 + 0.5) as f32,
+        (y1 + 0.5) as f32,
+    )
+    .clamped(k.width, k.height);
+    (b.area() > 0.0).then_some(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn projected_box_of_a_centred_cube() {
+        let k = Intrinsics::new(100.0, 100.0, 49.5, 49.5, 100, 100);
+        let cube = Aabb::new(DVec3::new(-0.1, -0.1, 1.9), DVec3::new(0.1, 0.1, 2.1));
+        let b = project_aabb(&cube, &k).unwrap();
+        // The near face spans +-0.1 / 1.9 * 100 = +-5.263 px around the centre pixel
+        // 49.5, shifted by +0.5 into [x0, x1). Tolerance: f32 rounding.
+        assert!((b.x0 - (50.0 - 5.263_158)).abs() < 1e-4);
+        assert!((b.x1 - (50.0 + 5.263_158)).abs() < 1e-4);
+        let behind = Aabb::new(DVec3::new(-0.1, -0.1, -0.5), DVec3::new(0.1, 0.1, 0.5));
+        assert_eq!(project_aabb(&behind, &k), None);
+    }
+}
