@@ -14,7 +14,10 @@
 //!   the margin (a bottle in a shelf);
 //! - otherwise, the static object whose region it was found in (`region`).
 //!
-//! "On" beats "in"; among several, the smallest gap wins, then the ontology's class.
+//! Among several, the ontology's class wins (a cup on a table is on the dining table,
+//! not on the table top's `surface`; a cup on a shelf board is in the shelf, not on
+//! the board's `surface`), then "on" beats "in", then the smallest gap (on) or the
+//! smallest box (in).
 //! Heights are measured along gravity: in the world frame (up = the configured world
 //! up) when both the survey and the online frame are posed, else in the camera frame,
 //! with the camera's -y axis as up (the same camera, held without roll).
@@ -216,7 +219,7 @@ pub fn placement(
         let better = match &best {
             None => true,
             Some((b_on, b_rank, b_unrel, _)) => {
-                (on, -rank, !unrelated) > (*b_on, -*b_rank, !*b_unrel)
+                (!unrelated, on, -rank) > (!*b_unrel, *b_on, -*b_rank)
             }
         };
         if better {

@@ -142,7 +142,7 @@ pub fn search(
                 .push((o, None));
         }
     }
-    let support = support_frame(frame, survey, &view);
+    let support = support_frame(frame, survey, &view, config);
     let mut answers = Vec::new();
     let mut objects = Vec::new();
     for t in &targets {
@@ -208,21 +208,30 @@ fn targets(ontology: &Ontology, request: &OnlineRequest) -> Result<Vec<String>> 
     }
 }
 
-fn support_frame(frame: &RgbdFrame, survey: &Survey, view: &View) -> SupportFrame {
-    match (view, frame.world_from_camera, survey.frame.pose()) {
-        (View::Moved { up, .. }, Some(pose), _) => SupportFrame {
+/// Heights along gravity: in the world frame when the frame is posed (the survey's
+/// world-frame geometry then applies, whether or not the camera moved), else in the
+/// camera frame with the view's up.
+fn support_frame(
+    frame: &RgbdFrame,
+    survey: &Survey,
+    view: &View,
+    config: &OnlineConfig,
+) -> SupportFrame {
+    match (
+        frame.world_from_camera,
+        survey.frame.pose(),
+        config.world_up.vector(),
+    ) {
+        (Some(pose), Some(_), Some(up)) => SupportFrame {
             from_camera: pose,
-            up: *up,
+            up,
             world: true,
         },
-        (View::Same { up }, _, _) => SupportFrame {
+        _ => SupportFrame {
             from_camera: semcell_core::Pose::IDENTITY,
-            up: *up,
-            world: false,
-        },
-        (View::Moved { up, .. }, None, _) => SupportFrame {
-            from_camera: semcell_core::Pose::IDENTITY,
-            up: *up,
+            up: match view {
+                View::Same { up } | View::Moved { up, .. } => *up,
+            },
             world: false,
         },
     }
