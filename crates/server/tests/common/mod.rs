@@ -2,6 +2,7 @@
 //! port and a minimal HTTP client.
 #![allow(dead_code)]
 
+pub mod frames;
 pub mod http;
 pub mod perceive;
 pub mod scene;

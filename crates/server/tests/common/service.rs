@@ -8,12 +8,12 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::Duration;
 
-use semcell_core::Intrinsics;
 use semcell_server::dto::*;
 use semcell_server::{CellService, FrameSource, Progress, ServiceError};
 
+use super::frames;
 use super::perceive::{self, measure, pixels};
-use super::scene::{self, Frame, CLASSES, UNSEEN_DYNAMIC, UNSEEN_STATIC};
+use super::scene::{self, CLASSES, UNSEEN_DYNAMIC, UNSEEN_STATIC};
 
 /// Margin around a static object's box when searching it, pixels.
 pub const ROI_MARGIN_PX: f32 = 6.0;
@@ -55,51 +55,6 @@ impl TestService {
         std::fs::write(&tmp, text)
             .and_then(|_| std::fs::rename(&tmp, &path))
             .map_err(|e| ServiceError::Failed(format!("{}: {e}", path.display())))
-    }
-
-    fn load(&self, frame: &FrameSource) -> Result<Frame, ServiceError> {
-        match frame {
-            FrameSource::Current => Ok(scene::render("current", &[])),
-            FrameSource::Upload {
-                color_png,
-                depth_png,
-                intrinsics,
-                name,
-                ..
-            } => decode(name, color_png, depth_png, None, *intrinsics),
-            FrameSource::Files {
-                color,
-                depth,
-                intrinsics,
-                ..
-            } => {
-                let k = intrinsics
-                    .as_ref()
-                    .map(|p| read_intrinsics(p))
-                    .transpose()?;
-                decode(&stem(color), &read(color)?, &read(depth)?, Some(color), k)
-            }
-            FrameSource::Dataset { dir, index } => {
-                let c = dir.join(format!("color/{index:06}.png"));
-                let d = dir.join(format!("depth/{index:06}.png"));
-                if !c.exists() {
-                    return Err(ServiceError::NotFound {
-                        what: format!("frame {index} of dataset {}", dir.display()),
-                    });
-                }
-                decode(
-                    &format!("{}#{index}", stem(dir)),
-                    &read(&c)?,
-                    &read(&d)?,
-                    Some(&c),
-                    None,
-                )
-            }
-            other => Err(ServiceError::BadInput {
-                path: None,
-                message: format!("unsupported frame source {other:?}"),
-            }),
-        }
     }
 }
 
@@ -172,7 +127,7 @@ impl CellService for TestService {
         progress: &Progress,
     ) -> Result<SurveyResult, ServiceError> {
         self.step(progress, 0.05, "reading frame");
-        let f = self.load(frame)?;
+        let f = frames::load(frame)?;
         self.step(progress, 0.3, "detecting static objects");
         let labels = perceive::labels_of(&f.color);
         let mut objects = Vec::new();
@@ -244,7 +199,7 @@ impl CellService for TestService {
             None => ontology.clone(),
         };
         self.step(progress, 0.05, "reading frame");
-        let f = self.load(frame)?;
+        let f = frames::load(frame)?;
         let labels = perceive::labels_of(&f.color);
         self.step(progress, 0.25, "searching the ontology's regions");
         let mut merged = image::ImageBuffer::from_fn(f.k.width, f.k.height, |x, y| {
@@ -353,61 +308,4 @@ fn answer(
         searched,
         summary,
     }
-}
-
-fn decode(
-    name: &str,
-    color: &[u8],
-    depth: &[u8],
-    path: Option<&Path>,
-    k: Option<Intrinsics>,
-) -> Result<Frame, ServiceError> {
-    let bad = |what: &str, e: image::ImageError| ServiceError::BadInput {
-        path: path.map(Path::to_path_buf),
-        message: format!("{what}: {e}"),
-    };
-    let color = image::load_from_memory(color)
-        .map_err(|e| bad("colour image", e))?
-        .to_rgb8();
-    let depth = image::load_from_memory(depth)
-        .map_err(|e| bad("depth image", e))?
-        .to_luma16();
-    if color.dimensions() != depth.dimensions() {
-        return Err(ServiceError::BadInput {
-            path: path.map(Path::to_path_buf),
-            message: "colour and depth sizes differ".into(),
-        });
-    }
-    let cam = scene::camera();
-    let k = k.unwrap_or_else(|| {
-        cam.scaled(
-            color.width() as f64 / cam.width as f64,
-            color.height() as f64 / cam.height as f64,
-        )
-    });
-    Ok(Frame {
-        name: name.to_string(),
-        color,
-        depth,
-        k,
-    })
-}
-
-fn read(p: &Path) -> Result<Vec<u8>, ServiceError> {
-    std::fs::read(p).map_err(|e| ServiceError::BadInput {
-        path: Some(p.to_path_buf()),
-        message: e.to_string(),
-    })
-}
-
-fn read_intrinsics(p: &Path) -> Result<Intrinsics, ServiceError> {
-    serde_json::from_slice(&read(p)?).map_err(|e| ServiceError::BadInput {
-        path: Some(p.to_path_buf()),
-        message: e.to_string(),
-    })
-}
-
-fn stem(p: &Path) -> String {
-    p.file_stem()
-        .map_or_else(|| "frame".into(), |s| s.to_string_lossy().into_owned())
 }
