@@ -1,12 +1,211 @@
-//! `semcell eval` (not built yet).
+//! `semcell eval`: COCO detection metrics and mask metrics against ground truth.
 
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+
+use anyhow::Context;
+use clap::Subcommand;
+use semcell_eval::coco::report::{DetectionConfig, DetectionReport};
+use semcell_eval::coco::IouType;
+use semcell_eval::masks::{MaskConfig, MaskReport};
+use semcell_eval::EvalError;
+
+use crate::exit::bad_input;
+
+const DETECTIONS_HELP: &str = "\
+Evaluates a COCO results file (a JSON array of {image_id, category_id, bbox, score}, or
+with `segmentation` as compressed RLE) against a COCO instances file, exactly as
+pycocotools' COCOeval does: the 12 summary numbers (AP, AP50, AP75, APs/m/l,
+AR1/10/100, ARs/m/l), AP per class, mAP at each IoU threshold 0.05..0.95, and
+precision/recall at confidence thresholds 0.05..0.95 at one IoU (--iou): detections
+with score >= t, matched greedily by score per image and class as COCOeval matches
+them, counts pooled over classes.
+
+Image and category ids come from the ground truth. Detections on unknown images, an
+empty results file or missing fields are errors (exit 2), as pycocotools fails on them;
+detections of categories not in the ground truth are ignored, as pycocotools does.
+
+With --out DIR: DIR/detections.json (the report with its configuration) and the plots
+pr_curve, map_vs_iou, pr_vs_confidence as PNG and SVG.
+
+Examples:
+  semcell eval detections --gt instances_val2017.json --pred results.json
+  semcell eval detections --gt coco.json --pred results.json --iou 0.75 --out eval/
+  semcell eval detections --gt coco.json --pred masks.json --iou-type segm
+  semcell eval detections --gt cell/truth/coco.json --pred detect/results.json --json";
+
+const MASKS_HELP: &str = "\
+PA, mPA, mIoU and fwIoU (Long et al.; the design's Eq. 5.2-5.5), over all pixels of all
+images, per class and overall. Either two folders of label PNGs paired by file name
+(palette PNGs as in VOC, whose palette index is the class id, or 8/16-bit greyscale), or
+a COCO instances file and a COCO results file with masks (instances are painted with
+their category id, background 0; predictions below --score are left out; where masks
+overlap the higher score wins; crowd regions are ignored).
+
+Ground-truth pixels with an ignore label (default 255, VOC's borders) are left out; a
+predicted ignore label is a miss. Classes absent from the ground truth do not enter mPA,
+enter mIoU with IoU 0 when predicted, and have weight 0 in fwIoU (FCN's conventions).
+
+Examples:
+  semcell eval masks --gt VOC2012/SegmentationClass --pred predictions/
+  semcell eval masks --gt labels/ --pred out/labels/ --ignore 255 --ignore 0
+  semcell eval masks --gt coco.json --pred segment/results.json --score 0.3 --out eval/";
 
 /// Arguments of `semcell eval`.
 #[derive(Debug, clap::Args)]
-pub struct Args {}
+pub struct Args {
+    #[command(subcommand)]
+    which: Which,
+}
+
+#[derive(Debug, Subcommand)]
+enum Which {
+    /// COCO AP/AR (pycocotools-equal), mAP vs IoU, precision/recall vs confidence.
+    #[command(after_help = DETECTIONS_HELP)]
+    Detections(DetectionArgs),
+    /// PA, mPA, mIoU, fwIoU over label images or COCO masks.
+    #[command(after_help = MASKS_HELP)]
+    Masks(MaskArgs),
+}
+
+#[derive(Debug, clap::Args)]
+struct DetectionArgs {
+    /// COCO instances file (ground truth).
+    #[arg(long, value_name = "FILE")]
+    gt: PathBuf,
+    /// COCO results file (detections).
+    #[arg(long, value_name = "FILE")]
+    pred: PathBuf,
+    /// Compare boxes or masks.
+    #[arg(long, value_enum, default_value = "bbox")]
+    iou_type: IouKind,
+    /// IoU threshold of the confidence table and the PR curve.
+    #[arg(long, default_value_t = 0.5)]
+    iou: f64,
+    /// Write detections.json and the plots here.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Print the report as JSON instead of tables.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum IouKind {
+    Bbox,
+    Segm,
+}
+
+#[derive(Debug, clap::Args)]
+struct MaskArgs {
+    /// Ground truth: a folder of label PNGs, or a COCO instances file.
+    #[arg(long, value_name = "DIR|FILE")]
+    gt: PathBuf,
+    /// Prediction: a folder of label PNGs, or a COCO results file with masks.
+    #[arg(long, value_name = "DIR|FILE")]
+    pred: PathBuf,
+    /// Ground-truth label to leave out (repeatable; default 255).
+    #[arg(long, value_name = "LABEL")]
+    ignore: Vec<u16>,
+    /// COCO predictions: minimum score of a painted mask.
+    #[arg(long, default_value_t = 0.5)]
+    score: f64,
+    /// Write masks.json here.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Print the report as JSON instead of tables.
+    #[arg(long)]
+    json: bool,
+}
 
 /// Runs `semcell eval`.
-pub fn run(_args: Args) -> anyhow::Result<ExitCode> {
-    anyhow::bail!("`semcell eval` is not built yet")
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    match args.which {
+        Which::Detections(a) => detections(a),
+        Which::Masks(a) => masks(a),
+    }
+}
+
+fn detections(a: DetectionArgs) -> anyhow::Result<ExitCode> {
+    let config = DetectionConfig {
+        iou_type: match a.iou_type {
+            IouKind::Bbox => IouType::Bbox,
+            IouKind::Segm => IouType::Segm,
+        },
+        iou: a.iou,
+        ..DetectionConfig::default()
+    };
+    let report = DetectionReport::from_files(&a.gt, &a.pred, &config).map_err(classify)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{}", semcell_eval::text::detection_table(&report));
+    }
+    if let Some(dir) = &a.out {
+        create_dir(dir)?;
+        let json = dir.join("detections.json");
+        write_json(&json, &report)?;
+        let mut files = vec![json];
+        files.extend(semcell_eval::figures::detection_figures(&report, dir).map_err(classify)?);
+        for f in files {
+            eprintln!("wrote {}", f.display());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn masks(a: MaskArgs) -> anyhow::Result<ExitCode> {
+    let config = MaskConfig {
+        ignore: if a.ignore.is_empty() {
+            MaskConfig::default().ignore
+        } else {
+            a.ignore.clone()
+        },
+        min_score: a.score,
+    };
+    let report: MaskReport = match (a.gt.is_dir(), a.pred.is_dir()) {
+        (true, true) => semcell_eval::masks::evaluate_label_folders(&a.gt, &a.pred, &config),
+        (false, false) => semcell_eval::masks::evaluate_coco_masks(&a.gt, &a.pred, &config),
+        _ => {
+            return Err(bad_input(anyhow::anyhow!(
+                "--gt {:?} and --pred {:?} must both be label folders or both COCO JSON files",
+                a.gt,
+                a.pred
+            )))
+        }
+    }
+    .map_err(classify)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{}", semcell_eval::text::mask_table(&report));
+    }
+    if let Some(dir) = &a.out {
+        create_dir(dir)?;
+        let json = dir.join("masks.json");
+        write_json(&json, &report)?;
+        eprintln!("wrote {}", json.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Input problems exit 2; failures to write outputs exit 1.
+fn classify(e: EvalError) -> anyhow::Error {
+    use semcell_io::coco::CocoError;
+    match e {
+        EvalError::Plot { .. } | EvalError::Io(_) | EvalError::Coco(CocoError::Write { .. }) => {
+            e.into()
+        }
+        other => bad_input(other),
+    }
+}
+
+fn create_dir(dir: &Path) -> anyhow::Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating output folder {dir:?}"))
+}
+
+fn write_json(path: &Path, value: &impl serde::Serialize) -> anyhow::Result<()> {
+    let text = serde_json::to_string_pretty(value)?;
+    semcell_io::atomic_write(path, |w| std::io::Write::write_all(w, text.as_bytes()))
+        .with_context(|| format!("writing {path:?}"))
 }

@@ -1,0 +1,188 @@
+//! `semcell eval` end to end: the numbers it prints and writes, the files under --out,
+//! and exit code 2 with a one-line error for bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn semcell(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_semcell"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn eval_golden(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../eval/tests/golden")
+        .join(rel)
+}
+
+fn read_json(path: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+#[test]
+fn detections_print_write_and_plot_pycocotools_numbers() {
+    let Some(gt) = semcell_io::shared::require(
+        "data/coco/instances_val2017_indoor_a.json",
+        "detections_print_write_and_plot_pycocotools_numbers",
+    ) else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let pred = eval_golden("coco/bbox_medium.results.json");
+    let out = semcell(&[
+        "eval",
+        "detections",
+        "--gt",
+        s(&gt),
+        "--pred",
+        s(&pred),
+        "--out",
+        s(dir.path()),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let want = read_json(&eval_golden("coco/bbox_medium.pycocotools.json"));
+    let ap = want["stats"][0].as_f64().unwrap();
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    let line = stdout
+        .lines()
+        .find(|l| l.contains("AP @[IoU=0.50:0.95 | area=all | maxDets=100]"))
+        .unwrap();
+    assert!(line.ends_with(&format!("= {ap:.3}")), "{line}");
+    assert!(stdout.contains("mAP vs IoU threshold") && stdout.contains("dining table"));
+    // The JSON holds pycocotools' numbers exactly (same arithmetic, see eval's tests).
+    let report = read_json(&dir.path().join("detections.json"));
+    assert_eq!(report["stats"]["ap"].as_f64().unwrap(), ap);
+    assert_eq!(report["config"]["iou"].as_f64().unwrap(), 0.5);
+    for stem in ["pr_curve", "map_vs_iou", "pr_vs_confidence"] {
+        let png = dir.path().join(format!("{stem}.png"));
+        let (w, h) = image_size(&png);
+        assert_eq!((w, h), (900, 600), "{png:?}");
+        let svg = std::fs::read_to_string(dir.path().join(format!("{stem}.svg"))).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.contains("<text"),
+            "{stem}.svg"
+        );
+    }
+}
+
+fn image_size(png: &Path) -> (u32, u32) {
+    let img = semcell_io::read_color(png).unwrap();
+    // A real plot, not a blank canvas: dark (text, axes) and white pixels both present.
+    let dark = img
+        .pixels()
+        .iter()
+        .filter(|p| p.iter().all(|&c| c < 80))
+        .count();
+    assert!(dark > 500, "{png:?} has {dark} dark pixels");
+    img.size()
+}
+
+#[test]
+fn bad_detection_inputs_exit_2_with_one_line_naming_the_file() {
+    let Some(gt) = semcell_io::shared::require(
+        "data/coco/instances_val2017_indoor_a.json",
+        "bad_detection_inputs_exit_2_with_one_line_naming_the_file",
+    ) else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        (
+            "unknown_image.json",
+            r#"[{"image_id": -5, "category_id": 1, "bbox": [0, 0, 5, 5], "score": 0.9}]"#,
+            "image -5",
+        ),
+        ("empty.json", "[]", "no detections"),
+        ("broken.json", "[{\"image_id\": ", "not a COCO results file"),
+        (
+            "no_score.json",
+            r#"[{"image_id": 25603, "category_id": 1, "bbox": [0, 0, 5, 5]}]"#,
+            "score",
+        ),
+    ];
+    for (name, text, expect) in cases {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        let out = semcell(&["eval", "detections", "--gt", s(&gt), "--pred", s(&path)]);
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{name}: {err}");
+        assert!(err.contains(name) && err.contains(expect), "{name}: {err}");
+    }
+    let missing = dir.path().join("nope.json");
+    let out = semcell(&[
+        "eval",
+        "detections",
+        "--gt",
+        s(&missing),
+        "--pred",
+        s(&missing),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn masks_on_label_folders_equal_numpy_and_mixed_inputs_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = semcell(&[
+        "eval",
+        "masks",
+        "--gt",
+        s(&eval_golden("masks/gt")),
+        "--pred",
+        s(&eval_golden("masks/pred")),
+        "--out",
+        s(dir.path()),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let want = read_json(&eval_golden("masks/folders.numpy.json"));
+    let report = read_json(&dir.path().join("masks.json"));
+    for k in ["pa", "mpa", "miou", "fwiou"] {
+        let (a, b) = (
+            report["metrics"][k].as_f64().unwrap(),
+            want[k].as_f64().unwrap(),
+        );
+        // Same counts, same divisions; only the order of the final sums differs.
+        assert!((a - b).abs() < 1e-12, "{k}: {a} vs {b}");
+    }
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(stdout.contains("mIoU  (Eq. 5.4)"), "{stdout}");
+
+    let out = semcell(&[
+        "eval",
+        "masks",
+        "--gt",
+        s(&eval_golden("masks/gt")),
+        "--pred",
+        s(&eval_golden("masks/folders.numpy.json")),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn help_has_worked_examples() {
+    for sub in ["detections", "masks"] {
+        let out = semcell(&["eval", sub, "--help"]);
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            text.contains("Examples:") && text.contains("semcell eval "),
+            "{sub}"
+        );
+    }
+}
