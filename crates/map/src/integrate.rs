@@ -28,7 +28,9 @@ use semcell_core::glam::DVec3;
 use semcell_core::{PointCloud, Pose};
 use serde::{Deserialize, Serialize};
 
+use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
 use crate::octree::{compute_ray_keys, Hit, KeyCoder, OcTreeKey, Octree, Payload};
+use semcell_core::{LabelImage, RgbdFrame};
 
 /// How a cloud is inserted.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -117,6 +119,26 @@ pub fn insert_posed_cloud<P: Payload>(
         .collect();
     let origin = world_from_camera.translation.as_vec3().to_array();
     insert_f32(tree, &points, cloud_camera, origin, config)
+}
+
+/// Inserts one RGB-D frame (plus an optional label image): back-projects it with
+/// `cloud` (in the camera frame; `cloud.to_world` is ignored) and inserts it posed by
+/// the frame's `world_from_camera` (the identity when it has none, i.e. the map is in
+/// the camera frame).
+pub fn insert_frame<P: Payload>(
+    tree: &mut Octree<P>,
+    frame: &RgbdFrame,
+    labels: Option<&LabelImage>,
+    cloud: &CloudConfig,
+    config: &InsertConfig,
+) -> Result<InsertStats, CloudError> {
+    let camera = CloudConfig {
+        to_world: false,
+        ..*cloud
+    };
+    let points = cloud_from_rgbd(frame, labels, &camera)?;
+    let pose = frame.world_from_camera.unwrap_or_default();
+    Ok(insert_posed_cloud(tree, &points, &pose, config))
 }
 
 /// The shared insertion on single-precision points (attributes from `attrs`).

@@ -14,7 +14,7 @@
 //! prune-then-expand loses nothing but colour detail.
 
 use semcell_core::glam::DVec3;
-use semcell_core::{Aabb, LABEL_NONE};
+use semcell_core::{Aabb, PointCloud, LABEL_NONE};
 
 use crate::octree::payload::max_child_log_odds;
 use crate::octree::{Hit, Leaf, OccupancyParams, Octree, Payload};
@@ -290,6 +290,26 @@ impl Octree<SemanticPayload> {
             w += cells;
         }
         (w > 0.0).then(|| sum / w)
+    }
+
+    /// Centres of the occupied leaves as a point cloud, with their mean colours (grey
+    /// where a leaf has none) and dominant labels ([`LABEL_NONE`] where unlabelled);
+    /// labels are included only when `with_labels`. Depth-first leaf order.
+    pub fn occupied_cloud(&self, with_labels: bool) -> PointCloud {
+        let params = *self.params();
+        let mut cloud = PointCloud::with_capacity(0, true, with_labels);
+        for l in self.leaves() {
+            if params.is_occupied(l.payload.log_odds) {
+                cloud.positions.push(l.center);
+                cloud
+                    .colors
+                    .push(l.payload.color().unwrap_or([128, 128, 128]));
+                if with_labels {
+                    cloud.labels.push(l.payload.label().unwrap_or(LABEL_NONE));
+                }
+            }
+        }
+        cloud
     }
 
     /// `(label, number of occupied leaves)` for every dominant label present, sorted
