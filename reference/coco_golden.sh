@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
-# Regenerates crates/eval/tests/golden/coco/: perturbed detections on the shared COCO
-# subset (reference/perturb_detections.py) and pycocotools' numbers for each
-# (reference/coco_eval.py). Run from the workspace root.
+# Regenerates crates/eval/tests/golden/coco/: real detector outputs (the onnxruntime
+# references of crates/perception/tests/golden/detect/, via reference/model_detections.py)
+# and perturbed detections (reference/perturb_detections.py) on the shared COCO subset,
+# and pycocotools' numbers for each (reference/coco_eval.py). Run from the workspace root.
 set -euo pipefail
 GT=${SEMCELL_SHARED:-../shared}/data/coco/instances_val2017_indoor_a.json
 OUT=crates/eval/tests/golden/coco
 mkdir -p "$OUT"
+for f in crates/perception/tests/golden/detect/*.json; do
+    model=$(basename "$f" .json)
+    python3 reference/model_detections.py --gt "$GT" --detections "$f" \
+        --out "$OUT/model_$model.results.json"
+    python3 reference/coco_eval.py --gt "$GT" --dt "$OUT/model_$model.results.json" \
+        --iou-type bbox --out "$OUT/model_$model.pycocotools.json"
+done
 seed=1
 for profile in good medium poor ties crowd dense; do
     python3 reference/perturb_detections.py --gt "$GT" --profile $profile --seed $seed \

@@ -1,6 +1,6 @@
 //! COCO evaluation against pycocotools: committed golden outputs of reference/coco_eval.py
-//! on perturbed detections (reference/coco_golden.sh), malformed inputs, and a live
-//! pycocotools run on freshly generated detections.
+//! (reference/coco_golden.sh) on nine real detectors' outputs and on perturbed
+//! detections, malformed inputs, and a live pycocotools run on fresh detections.
 //!
 //! Tolerance: none against the committed goldens: semcell does pycocotools' IEEE
 //! arithmetic in the same order, including numpy's pairwise summation in the means, so
@@ -112,6 +112,26 @@ fn check_golden(gt: &Path, results: &str, pycocotools: &str) {
     let want: Value =
         serde_json::from_str(&std::fs::read_to_string(golden(pycocotools)).unwrap()).unwrap();
     check(gt, &golden(results), &want, EXACT);
+}
+
+#[test]
+fn boxes_equal_pycocotools_on_real_detector_outputs() {
+    let Some(gt) = shared_gt("boxes_equal_pycocotools_on_real_detector_outputs") else {
+        return;
+    };
+    // Nine detectors' onnxruntime outputs (perception's golden), as COCO results.
+    let mut n = 0;
+    for entry in std::fs::read_dir(golden("")).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        if let Some(model) = name
+            .strip_prefix("model_")
+            .and_then(|m| m.strip_suffix(".results.json"))
+        {
+            check_golden(&gt, &name, &format!("model_{model}.pycocotools.json"));
+            n += 1;
+        }
+    }
+    assert!(n >= 9, "found {n} model result files");
 }
 
 #[test]
