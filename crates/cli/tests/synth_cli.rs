@@ -128,6 +128,7 @@ fn bad_input_exits_2_with_one_line_and_writes_nothing() {
         (&["--config", "broken.json"], "x", "broken.json"),
         (&["--config", "missing.json"], "x", "missing.json"),
         (&[], "occupied", "is not empty and holds no synthetic cell"),
+        (&["--tables", "40"], "x", "no room for table"),
     ];
     for (extra, out, expected) in cases {
         let mut args = vec!["synth", "--out", out, "--frames", "1"];

@@ -85,7 +85,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let config = effective_config(&args)?;
     let start = Instant::now();
     let cell = SynthCell::generate(&config).map_err(|e| match e {
-        SynthError::Config { .. } => bad_input(e),
+        SynthError::Config { .. } | SynthError::Layout { .. } => bad_input(e),
         other => anyhow::Error::new(other),
     })?;
     let rendered_s = start.elapsed().as_secs_f64();
