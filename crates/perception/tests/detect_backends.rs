@@ -10,7 +10,7 @@ use semcell_perception::{BackendKind, BackendOptions, Detector, ModelDirs, Perce
 
 #[cfg(feature = "ort")]
 use detect_support::{
-    compare, decode_with_opencv, golden, image_paths, GoldenDetection, Tolerance,
+    compare, decode_with_opencv, golden, image_paths, require_model, GoldenDetection, Tolerance,
 };
 
 fn onnxruntime_present(test: &str) -> bool {
@@ -52,8 +52,7 @@ fn tract_and_ort_agree_on_every_detector() {
         "yolo-fastestv2",
     ] {
         let model = dirs.find(name).unwrap();
-        if !model.model_present() {
-            let _ = require(format!("models/{}", model.spec.file.display()), test);
+        if !require_model(&model, test) {
             continue;
         }
         let opts = |kind| BackendOptions { kind, threads: 1 };

@@ -12,7 +12,7 @@
 
 mod detect_support;
 
-use detect_support::{compare, decode_with_opencv, golden, image_paths, Tolerance};
+use detect_support::{compare, decode_with_opencv, golden, image_paths, require_model, Tolerance};
 use semcell_io::shared::{require, require_tool};
 use semcell_perception::{BackendOptions, Detector, ModelDirs};
 
@@ -39,11 +39,9 @@ fn check_model(name: &str) {
     }
     let dirs = ModelDirs::discover(&[]);
     let model = dirs.find(name).unwrap();
-    if !model.model_present() {
-        // yolov12n comes from `semcell models fetch`; the others from ../shared/models.
-        let Some(_) = require(format!("models/{}", model.spec.file.display()), &test) else {
-            return;
-        };
+    // yolov12n comes from `semcell models fetch`; the others from ../shared/models.
+    if !require_model(&model, &test) {
+        return;
     }
     let detector = Detector::load(
         &model,

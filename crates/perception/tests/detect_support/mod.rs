@@ -170,6 +170,25 @@ pub fn compare(
     }
 }
 
+/// True when the model file of `model` is present; otherwise skips (or panics when
+/// references are required) saying how to get it.
+pub fn require_model(model: &semcell_perception::ResolvedModel, test: &str) -> bool {
+    if model.model_present() {
+        return true;
+    }
+    let how = if model.spec.fetch.is_some() {
+        format!("run `semcell models fetch {}`", model.name)
+    } else {
+        "set SEMCELL_SHARED to the shared folder".to_string()
+    };
+    let why = format!("model file {:?} not found ({how})", model.model_path);
+    if semcell_io::shared::references_required() {
+        panic!("{test}: {why}, and SEMCELL_REQUIRE_REFERENCES=1");
+    }
+    eprintln!("SKIP {test}: {why}");
+    false
+}
+
 /// Absolute paths of the golden's images.
 pub fn image_paths(g: &Golden, shared: &Path) -> Vec<PathBuf> {
     g.images.iter().map(|i| shared.join(&i.file)).collect()
