@@ -80,7 +80,7 @@ function pick(v, e) {
   const id = geo.attributes.label ? geo.attributes.label.array[i] : 0;
   const name = v.classNames.get(id) || 'unlabelled';
   v.marker.position.set(p[0], p[1], p[2]);
-  v.marker.scale.setScalar(v.pointSize * 2.5);
+  v.marker.scale.setScalar(v.pointSize * 1.2);
   v.marker.visible = true;
   out.replaceChildren();
   const strong = document.createElement('strong');
@@ -129,21 +129,23 @@ async function load(v, kind, version, summary) {
   loader.setCustomPropertyNameMapping({ label: ['label'] });
   const geo = loader.parse(ply);
   // Labelled points take their class colour; unlabelled ones keep a dimmed camera colour.
+  // PLYLoader stores colours as normalised bytes in linear space (0..255).
   const col = geo.attributes.color.array;
+  const scale = col instanceof Float32Array ? 1 : 255;
   const labels = geo.attributes.label ? geo.attributes.label.array : [];
   for (let i = 0; i < labels.length; i++) {
     const c = colors.get(labels[i]);
     if (c) {
-      col[3 * i] = c.r;
-      col[3 * i + 1] = c.g;
-      col[3 * i + 2] = c.b;
+      col[3 * i] = Math.round(c.r * scale);
+      col[3 * i + 1] = Math.round(c.g * scale);
+      col[3 * i + 2] = Math.round(c.b * scale);
     } else {
       for (let k = 0; k < 3; k++) col[3 * i + k] *= 0.55;
     }
   }
   geo.computeBoundingSphere();
   const radius = geo.boundingSphere.radius || 1;
-  v.pointSize = Math.max(summary.resolution_m * 0.3, radius / 250);
+  v.pointSize = pointSpacing(geo.attributes.position.array) * 1.8 || radius / 200;
   v.points = new THREE.Points(geo, new THREE.PointsMaterial({ size: v.pointSize, vertexColors: true }));
   v.group.add(v.points);
   v.voxels = voxelMesh(bin, colors);
@@ -157,6 +159,22 @@ async function load(v, kind, version, summary) {
   v.camera.updateProjectionMatrix();
   v.controls.update();
   setLayers(v);
+}
+
+// Median distance between consecutive points: the clouds come row by row from depth
+// images, so neighbours in the array are mostly neighbours in space.
+function pointSpacing(pos) {
+  const n = pos.length / 3;
+  const step = Math.max(1, Math.floor(n / 2000));
+  const d = [];
+  for (let i = 0; i + 1 < n; i += step) {
+    const dx = pos[3 * i + 3] - pos[3 * i];
+    const dy = pos[3 * i + 4] - pos[3 * i + 1];
+    const dz = pos[3 * i + 5] - pos[3 * i + 2];
+    d.push(Math.sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  d.sort((a, b) => a - b);
+  return d.length ? d[Math.floor(d.length / 2)] : 0;
 }
 
 function voxelMesh(buffer, colors) {
