@@ -152,9 +152,7 @@ pub fn draw_detections(img: &RgbImage, detections: &[Detection], style: &Overlay
     for d in detections {
         draw_box(&mut out, &d.bbox, class_color(d.class_index), style.line_px);
     }
-    for d in detections {
-        tag_detection(&mut out, d, style);
-    }
+    draw_tags(&mut out, &detections.iter().collect::<Vec<_>>(), style);
     out
 }
 
@@ -170,9 +168,8 @@ pub fn draw_objects(img: &RgbImage, objects: &[SegmentedObject], style: &Overlay
         let d = &o.detection;
         draw_box(&mut out, &d.bbox, class_color(d.class_index), style.line_px);
     }
-    for o in objects {
-        tag_detection(&mut out, &o.detection, style);
-    }
+    let detections: Vec<&Detection> = objects.iter().map(|o| &o.detection).collect();
+    draw_tags(&mut out, &detections, style);
     out
 }
 
@@ -221,26 +218,42 @@ pub fn colorize_labels(labels: &LabelImage) -> RgbImage {
     labels.map(ClassTable::color)
 }
 
-/// The tag of a detection above its box (inside it when the box touches the top).
-fn tag_detection(img: &mut RgbImage, d: &Detection, style: &OverlayStyle) {
-    let text = if style.scores {
-        format!("{} {:.2}", d.label, d.score)
-    } else {
-        d.label.clone()
-    };
-    let (_, th) = text_size(&text, style.text_scale);
-    let tag_h = th as i64 + 4 * style.text_scale.max(1) as i64;
-    let x = d.bbox.x0.max(0.0).floor() as i64;
-    let top = d.bbox.y0.max(0.0).floor() as i64;
-    let y = if top >= tag_h { top - tag_h } else { top };
-    draw_tag(
-        img,
-        x,
-        y,
-        &text,
-        class_color(d.class_index),
-        style.text_scale,
-    );
+/// Draws the tags of `detections`, highest score last (on top). Each tag goes above its
+/// box (inside it when the box touches the top); when it would overlap a tag already
+/// placed it moves down by a tag height, up to 4 times.
+fn draw_tags(img: &mut RgbImage, detections: &[&Detection], style: &OverlayStyle) {
+    let mut order: Vec<&Detection> = detections.to_vec();
+    order.sort_by(|a, b| b.score.total_cmp(&a.score));
+    let mut placed: Vec<[i64; 4]> = Vec::new();
+    let mut tags = Vec::new();
+    // Place by decreasing score (best spots to the best), draw by increasing score.
+    for d in order {
+        let text = if style.scores {
+            format!("{} {:.2}", d.label, d.score)
+        } else {
+            d.label.clone()
+        };
+        let (tw, th) = text_size(&text, style.text_scale);
+        let pad = 4 * style.text_scale.max(1) as i64;
+        let (w, h) = (tw as i64 + pad, th as i64 + pad);
+        let x = d.bbox.x0.max(0.0).floor() as i64;
+        let top = d.bbox.y0.max(0.0).floor() as i64;
+        let mut y = if top >= h { top - h } else { top };
+        for _ in 0..4 {
+            let overlaps = placed
+                .iter()
+                .any(|r| x < r[0] + r[2] && r[0] < x + w && y < r[1] + r[3] && r[1] < y + h);
+            if !overlaps {
+                break;
+            }
+            y += h;
+        }
+        placed.push([x, y, w, h]);
+        tags.push((x, y, text, class_color(d.class_index)));
+    }
+    for (x, y, text, color) in tags.into_iter().rev() {
+        draw_tag(img, x, y, &text, color, style.text_scale);
+    }
 }
 
 /// Black or white, whichever reads better on `bg` (Rec. 601 luma).

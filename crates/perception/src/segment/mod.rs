@@ -40,7 +40,7 @@ pub use self::depth::{DepthSegConfig, DepthView};
 pub use self::label_map::LabelMap;
 pub use self::raw::{segment_raw, RawSegmentation};
 pub use self::remap::{CropWindow, ResizeMap, Sampling};
-pub use self::results::{coco_results, SegmentResult};
+pub use self::results::{coco_results, raw_results, SegmentResult};
 pub use self::scores::ScoreMap;
 pub use self::two_stage::{
     label_image, segment_detections, SegmentTimings, Segmented, SegmentedDetection, Segmenter,
@@ -134,9 +134,16 @@ impl SegmentConfig {
             path: path.to_path_buf(),
             message: e.to_string(),
         })?;
-        toml::from_str(&text).map_err(|e| SegmentError::Config {
-            path: path.to_path_buf(),
-            message: e.to_string(),
+        toml::from_str(&text).map_err(|e| {
+            // One line: "line N: <message>" (toml's Display draws the source lines).
+            let line = e.span().map(|s| text[..s.start].matches('\n').count() + 1);
+            SegmentError::Config {
+                path: path.to_path_buf(),
+                message: match line {
+                    Some(n) => format!("line {n}: {}", e.message()),
+                    None => e.message().to_string(),
+                },
+            }
         })
     }
 }

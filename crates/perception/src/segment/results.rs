@@ -4,7 +4,7 @@
 use semcell_io::coco::{Rle, RleJson};
 use serde::Serialize;
 
-use super::{Method, SegmentedDetection};
+use super::{Method, RawSegmentation, SegmentedDetection};
 use crate::labels::category_id;
 
 /// One entry of a segmentation results file.
@@ -56,6 +56,34 @@ pub fn coco_results(
                 segmentation: rle.to_json(),
                 centroid_px: o.object.centroid_px,
                 method: o.method,
+            }
+        })
+        .collect()
+}
+
+/// The results entries of a raw (full-frame) segmentation: one per class present, with
+/// the class index as category id, score 1 (the segmenter gives no instance score) and
+/// the class mask's bounding box.
+pub fn raw_results(image_id: i64, raw: &RawSegmentation) -> Vec<SegmentResult> {
+    raw.class_masks()
+        .into_iter()
+        .map(|(class, mask)| {
+            let rle = Rle::from_mask(&mask);
+            let b = rle.to_bbox();
+            SegmentResult {
+                image_id,
+                category_id: class as u32,
+                label: raw
+                    .class_names
+                    .get(class as usize)
+                    .cloned()
+                    .unwrap_or_default(),
+                score: 1.0,
+                bbox: [b[0] as f32, b[1] as f32, b[2] as f32, b[3] as f32],
+                area: rle.area(),
+                segmentation: rle.to_json(),
+                centroid_px: mask.centroid(),
+                method: Method::Segmenter,
             }
         })
         .collect()

@@ -1,0 +1,291 @@
+//! `semcell segment` end to end on real images (YOLOX-nano + DeepLabV3 from ../shared,
+//! depth masks on a TUM frame), its output files, pycocotools reading the results, and
+//! bad input (exit code 2, one-line message, nothing written).
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+use semcell_io::coco::RleJson;
+use semcell_io::shared::{require, require_tool};
+use serde::Deserialize;
+
+const DETECTOR: &str = "models/yolox-nano/yolox_nano.onnx";
+const SEGMENTER: &str = "models/deeplabv3-mnv2-voc/deeplab_v3_1_default_1.opset11.onnx";
+
+#[derive(Debug, Deserialize)]
+struct Entry {
+    image_id: i64,
+    category_id: u32,
+    label: String,
+    score: f32,
+    bbox: [f32; 4],
+    segmentation: RleJson,
+    area: u64,
+    method: String,
+}
+
+fn semcell(args: &[&str], out: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_semcell"))
+        .arg("segment")
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+fn results(out: &Path, name: &str) -> Vec<Entry> {
+    let text = std::fs::read_to_string(out.join(format!("{name}.results.json"))).unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+fn models_present(test: &str) -> bool {
+    require(DETECTOR, test).is_some() && require(SEGMENTER, test).is_some()
+}
+
+#[test]
+fn living_room_two_stage_masks_and_outputs() {
+    let test = "living_room_two_stage_masks_and_outputs";
+    let Some(image) = require("data/images/000000000139.jpg", test) else {
+        return;
+    };
+    if !models_present(test) {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let o = semcell(
+        &[image.to_str().unwrap(), "--model", "yolox-nano"],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let entries = results(tmp.path(), "000000000139");
+    assert!(entries.len() >= 4, "{entries:?}");
+    for e in &entries {
+        // COCO's file name gives the image id; COCO-80 labels use COCO's category ids.
+        assert_eq!(e.image_id, 139);
+        let mask = e.segmentation.to_rle().unwrap().to_mask().unwrap();
+        assert_eq!(mask.size(), (640, 426));
+        assert_eq!(mask.count() as u64, e.area);
+        // Masks stay inside their (clipped) box: every pixel centre is in it.
+        let [x, y, w, h] = e.bbox;
+        for (i, &m) in mask.pixels().iter().enumerate() {
+            let (px, py) = ((i % 640) as f32 + 0.5, (i / 640) as f32 + 0.5);
+            assert!(
+                !m || (px >= x && px < x + w && py >= y && py < y + h),
+                "{}",
+                e.label
+            );
+        }
+        let voc = [
+            "person",
+            "chair",
+            "dining table",
+            "tv",
+            "couch",
+            "potted plant",
+        ];
+        let expected = if voc.contains(&e.label.as_str()) {
+            "segmenter"
+        } else {
+            "box"
+        };
+        assert_eq!(
+            e.method, expected,
+            "{} (no depth: unknown classes get their box)",
+            e.label
+        );
+        assert!(e.score > 0.0 && e.score <= 1.0);
+    }
+    // The living room's TV and chairs are found and segmented by DeepLabV3.
+    let tv = entries.iter().find(|e| e.label == "tv").expect("a tv");
+    assert_eq!(tv.category_id, 72);
+    // The TV's screen fills a good part of its box (seen: ~70 %); 30 % is a floor that
+    // an empty or misplaced mask cannot pass.
+    assert!(tv.area as f32 > 0.3 * tv.bbox[2] * tv.bbox[3], "{tv:?}");
+    let chairs = entries
+        .iter()
+        .filter(|e| e.label == "chair" && e.area > 200)
+        .count();
+    assert!(chairs >= 2, "{entries:?}");
+
+    // Overlay: the image's size; label PNG: ids from run.json's legend only.
+    let overlay = semcell_io::read_color(tmp.path().join("000000000139.overlay.png")).unwrap();
+    assert_eq!(overlay.size(), (640, 426));
+    let labels = semcell_io::read_labels(tmp.path().join("000000000139.labels.png")).unwrap();
+    let run: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(tmp.path().join("000000000139.run.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(run["mode"], "two-stage");
+    assert_eq!(run["config"]["margin_frac"], 0.1);
+    let legend = run["labels"].as_object().unwrap();
+    assert_eq!(legend["63"], "tv");
+    for &l in labels.pixels() {
+        assert!(l == 0 || legend.contains_key(&l.to_string()), "label {l}");
+    }
+    assert!(labels.pixels().iter().any(|&l| l == 63));
+}
+
+#[test]
+fn pycocotools_reads_our_results() {
+    let test = "pycocotools_reads_our_results";
+    let Some(image) = require("data/images/000000000139.jpg", test) else {
+        return;
+    };
+    if !models_present(test)
+        || require_tool(
+            "python3",
+            &["-c", "import pycocotools"],
+            "pycocotools",
+            test,
+        )
+        .is_none()
+    {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let o = semcell(
+        &[image.to_str().unwrap(), "--model", "yolox-nano"],
+        tmp.path(),
+    );
+    assert!(o.status.success());
+    let entries = results(tmp.path(), "000000000139");
+    let script = "import json, sys\n\
+                  from pycocotools import mask\n\
+                  for r in json.load(open(sys.argv[1])):\n\
+                  \x20   s = r['segmentation']\n\
+                  \x20   s['counts'] = s['counts'].encode()\n\
+                  \x20   print(int(mask.area(s)), int(mask.decode(s).sum()))\n";
+    let py = Command::new("python3")
+        .args(["-c", script])
+        .arg(tmp.path().join("000000000139.results.json"))
+        .output()
+        .unwrap();
+    assert!(
+        py.status.success(),
+        "{}",
+        String::from_utf8_lossy(&py.stderr)
+    );
+    let lines: Vec<String> = String::from_utf8(py.stdout)
+        .unwrap()
+        .lines()
+        .map(String::from)
+        .collect();
+    assert_eq!(lines.len(), entries.len());
+    for (line, e) in lines.iter().zip(&entries) {
+        // pycocotools' area and its decoded mask's pixel count both equal ours exactly.
+        assert_eq!(*line, format!("{} {}", e.area, e.area), "{}", e.label);
+    }
+}
+
+#[test]
+fn tum_frame_keyboard_and_mouse_from_depth() {
+    let test = "tum_frame_keyboard_and_mouse_from_depth";
+    let Some(dataset) = require("data/rgbd/tum_fr1_desk", test) else {
+        return;
+    };
+    if !models_present(test) {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let args = [
+        "--dataset",
+        dataset.to_str().unwrap(),
+        "--frame",
+        "0",
+        "--model",
+        "yolox-nano",
+    ];
+    let o = semcell(&args, tmp.path());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let entries = results(tmp.path(), "1305031453.359684");
+    let keyboard = entries
+        .iter()
+        .find(|e| e.label == "keyboard")
+        .expect("a keyboard");
+    assert_eq!(keyboard.method, "depth");
+    // Seen in the overlay: the keyboard's mask follows its outline and leaves out the
+    // desk around it. Bounds: more than a third of the box (it is a keyboard seen at an
+    // angle, most of its box) and less than 95 % (the desk corners are gone).
+    let fill = keyboard.area as f32 / (keyboard.bbox[2] * keyboard.bbox[3]);
+    assert!(
+        (0.33..0.95).contains(&fill),
+        "keyboard fills {fill:.2} of its box"
+    );
+    let tv = entries
+        .iter()
+        .find(|e| e.label == "tv")
+        .expect("the monitor");
+    assert_eq!(tv.method, "segmenter");
+}
+
+#[test]
+fn raw_mode_labels_the_whole_frame() {
+    let test = "raw_mode_labels_the_whole_frame";
+    let Some(image) = require("data/images/000000000139.jpg", test) else {
+        return;
+    };
+    if require(SEGMENTER, test).is_none() {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let o = semcell(&[image.to_str().unwrap(), "--raw"], tmp.path());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let entries = results(tmp.path(), "000000000139");
+    let labels = semcell_io::read_labels(tmp.path().join("000000000139.labels.png")).unwrap();
+    // One entry per VOC class present, its area the label image's count of that class.
+    for e in &entries {
+        let count = labels
+            .pixels()
+            .iter()
+            .filter(|&&l| l as u32 == e.category_id)
+            .count();
+        assert_eq!(count as u64, e.area, "{}", e.label);
+    }
+    let tv = entries
+        .iter()
+        .find(|e| e.label == "tv")
+        .expect("VOC tv in the frame");
+    assert_eq!(tv.category_id, 20);
+}
+
+fn assert_bad_input(o: &Output, needle: &str, out: &Path) {
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains(needle), "{err:?} lacks {needle:?}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err:?}");
+    let written = std::fs::read_dir(out).map(|d| d.count()).unwrap_or(0);
+    assert_eq!(written, 0, "nothing written on bad input");
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line_and_writes_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let missing = tmp.path().join("missing.jpg");
+    let o = semcell(&[missing.to_str().unwrap()], &out);
+    assert_bad_input(&o, "missing.jpg", &out);
+
+    let not_image = tmp.path().join("notes.png");
+    std::fs::write(&not_image, "not a png").unwrap();
+    let o = semcell(&[not_image.to_str().unwrap()], &out);
+    assert_bad_input(&o, "notes.png", &out);
+
+    let config = tmp.path().join("seg.toml");
+    std::fs::write(&config, "margin_frac = 0.2\nmargni = 3\n").unwrap();
+    let o = semcell(&["x.jpg", "--config", config.to_str().unwrap()], &out);
+    assert_bad_input(&o, "margni", &out);
+
+    let o = semcell(&["x.jpg", "--margin", "3"], &out);
+    assert_bad_input(&o, "--margin", &out);
+
+    if let Some(image) = require("data/images/000000000139.jpg", "bad_input") {
+        let img = image.to_str().unwrap();
+        let o = semcell(&[img, "--depth-seg", "cup"], &out);
+        assert_bad_input(&o, "--depth-seg needs depth", &out);
+        let o = semcell(&[img, "--raw", "--segmenter", "none"], &out);
+        assert_bad_input(&o, "--raw needs a segmenter", &out);
+        let o = semcell(&[img, "--model", "no-such-model"], &out);
+        assert_bad_input(&o, "no-such-model", &out);
+    }
+}
