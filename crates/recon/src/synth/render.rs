@@ -46,7 +46,8 @@ pub struct Rendered {
     pub color: RgbImage,
     /// Raw depth (noisy when noise is on), 0 where nothing was hit within range.
     pub depth: DepthImage,
-    /// Class id of the surface seen at each pixel.
+    /// Class id of the surface seen at each pixel (also where its depth is beyond
+    /// `max_depth_m` and so not measured).
     pub class_labels: LabelImage,
     /// Instance id of the surface seen at each pixel.
     pub instance_labels: Image<u16>,

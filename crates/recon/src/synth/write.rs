@@ -145,6 +145,8 @@ impl SynthCell {
             "depth_scale": self.config.depth_scale,
             "intrinsics": self.config.intrinsics(),
             "world_frame": "z up, floor at z = 0, metres",
+            "pose_json": "poses in truth/objects.json are {rotation: 3x3 column-major, \
+                translation}; world_from_camera in truth/frames.json is a row-major 4x4",
             "classes": classes,
             "ontology": "ontology.json",
             "frames": frames,
