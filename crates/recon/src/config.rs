@@ -220,7 +220,7 @@ impl Default for MapConfig {
 }
 
 /// The online stage.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct OnlineConfig {
     /// Regions of interest.
@@ -233,18 +233,6 @@ pub struct OnlineConfig {
     pub map: MapConfig,
     /// Which way is up in the world frame.
     pub world_up: WorldUp,
-}
-
-impl Default for OnlineConfig {
-    fn default() -> Self {
-        Self {
-            roi: RoiConfig::default(),
-            geometry: GeometryConfig::default(),
-            support: SupportConfig::default(),
-            map: MapConfig::default(),
-            world_up: WorldUp::default(),
-        }
-    }
 }
 
 /// Both stages' configs, as one JSON file (`--config`).

@@ -1,0 +1,164 @@
+//! The real perception pipeline: an ONNX detector on each region's crop, boxes mapped
+//! back to the full frame by adding the crop's anchor (Eq. 4.3-4.4), then per-box
+//! segmentation inside the same crop: DeepLabV3 for the classes it knows (through the
+//! COCO -> VOC label map), depth-based segmentation for the others
+//! ([`semcell_perception::segment::segment_detections`]).
+//!
+//! Segmentation runs on the crop too, so even its context margin never reaches a
+//! pixel outside the regions.
+
+use semcell_core::{BBox, RgbdFrame};
+use semcell_perception::backend::BackendOptions;
+use semcell_perception::segment::{segment_detections, DepthView, SegmentConfig, Segmenter};
+use semcell_perception::{Detector, ModelDirs};
+
+use crate::perceiver::{perceive_windows, CropObject, Perceiver, Perception};
+use crate::Result;
+
+/// The default detector's spec name (`semcell models fetch` installs it).
+pub const DEFAULT_DETECTOR: &str = "yolov12n";
+/// The default segmenter's spec name (from the shared models, when present).
+pub const DEFAULT_SEGMENTER: &str = "deeplabv3";
+
+/// A detector with an optional segmenter, loaded once and used for many frames.
+pub struct ModelPerceiver {
+    detector: Detector,
+    segmenter: Option<Segmenter>,
+    config: SegmentConfig,
+    name: String,
+}
+
+impl std::fmt::Debug for ModelPerceiver {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ModelPerceiver")
+            .field("name", &self.name)
+            .finish_non_exhaustive()
+    }
+}
+
+impl ModelPerceiver {
+    /// Wraps loaded models.
+    pub fn new(detector: Detector, segmenter: Option<Segmenter>, config: SegmentConfig) -> Self {
+        let name = match &segmenter {
+            Some(s) => format!(
+                "{} + {} (two-stage; depth-based for classes {} lacks)",
+                file_stem(&detector.model().path),
+                file_stem(&s.model().path),
+                file_stem(&s.model().path)
+            ),
+            None => format!(
+                "{} + depth-based box segmentation",
+                file_stem(&detector.model().path)
+            ),
+        };
+        Self {
+            detector,
+            segmenter,
+            config,
+            name,
+        }
+    }
+
+    /// Loads the detector `detector` and, when given, the segmenter `segmenter` (spec
+    /// names or spec paths) from the models search path.
+    pub fn load(
+        dirs: &ModelDirs,
+        detector: &str,
+        segmenter: Option<&str>,
+        backend: &BackendOptions,
+        config: SegmentConfig,
+    ) -> Result<Self> {
+        let detector = Detector::load(&dirs.find(detector)?, backend)?;
+        let segmenter = match segmenter {
+            Some(name) => Some(Segmenter::load(&dirs.find(name)?, backend)?),
+            None => None,
+        };
+        Ok(Self::new(detector, segmenter, config))
+    }
+
+    /// The default pipeline: [`DEFAULT_DETECTOR`], plus [`DEFAULT_SEGMENTER`] when its
+    /// model file is on the path. Errors when the detector is not installed.
+    pub fn load_default(dirs: &ModelDirs, backend: &BackendOptions) -> Result<Self> {
+        let segmenter = dirs
+            .find(DEFAULT_SEGMENTER)
+            .ok()
+            .filter(|m| m.model_present())
+            .map(|_| DEFAULT_SEGMENTER);
+        Self::load(
+            dirs,
+            DEFAULT_DETECTOR,
+            segmenter,
+            backend,
+            SegmentConfig::default(),
+        )
+    }
+
+    /// True when the default detector's model file is installed.
+    pub fn default_installed(dirs: &ModelDirs) -> bool {
+        dirs.find(DEFAULT_DETECTOR)
+            .is_ok_and(|m| m.model_present() && m.labels_path.is_some())
+    }
+
+    /// The detector.
+    pub fn detector(&self) -> &Detector {
+        &self.detector
+    }
+}
+
+fn file_stem(p: &std::path::Path) -> String {
+    p.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+impl Perceiver for ModelPerceiver {
+    fn describe(&self) -> String {
+        self.name.clone()
+    }
+
+    fn labels(&self) -> Vec<String> {
+        self.detector.labels().to_vec()
+    }
+
+    fn perceive(
+        &self,
+        frame: &RgbdFrame,
+        classes: &[String],
+        regions: Option<&[BBox]>,
+    ) -> Result<Perception> {
+        perceive_windows(frame, regions, |crop, _window| {
+            let found = self.detector.detect(&crop.color)?;
+            let wanted: Vec<_> = found
+                .detections
+                .into_iter()
+                .filter(|d| classes.contains(&d.label))
+                .collect();
+            if wanted.is_empty() {
+                return Ok(Vec::new());
+            }
+            let has_depth = crop.depth.pixels().iter().any(|&d| d != 0 && d != u16::MAX);
+            let view = has_depth.then(|| DepthView::from_frame(crop));
+            let segmented = segment_detections(
+                &crop.color,
+                view.as_ref(),
+                &wanted,
+                self.segmenter.as_ref(),
+                &self.config,
+            )?;
+            tracing::debug!(
+                frame = %frame.name,
+                found = segmented.objects.len(),
+                "model perception in a window"
+            );
+            Ok(segmented
+                .objects
+                .into_iter()
+                .map(|s| CropObject {
+                    detection: s.object.detection,
+                    mask: s.object.mask,
+                    key: None,
+                })
+                .collect())
+        })
+    }
+}
