@@ -16,9 +16,11 @@
 //! use semcell_perception::{nms::nms, decode::Candidate};
 //! use semcell_core::BBox;
 //! let a = Candidate { bbox: BBox::new(0.0, 0.0, 10.0, 10.0), class_index: 0, score: 0.9 };
-//! let b = Candidate { bbox: BBox::new(1.0, 0.0, 11.0, 10.0), ..a };
-//! let kept = nms(&[b, a], 0.5, false, 100);
-//! assert_eq!(kept, vec![a]);
+//! // IoU 9/11 with `a`, same class, lower score: suppressed.
+//! let b = Candidate { bbox: BBox::new(1.0, 0.0, 11.0, 10.0), score: 0.8, ..a };
+//! let c = Candidate { class_index: 1, ..b }; // another class: kept
+//! let kept = nms(&[b, a, c], 0.5, false, 100);
+//! assert_eq!(kept, vec![a, c]);
 //! ```
 
 pub mod backend;
