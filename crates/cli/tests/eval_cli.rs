@@ -186,3 +186,95 @@ fn help_has_worked_examples() {
         );
     }
 }
+
+#[test]
+fn synthetic_cell_truth_scores_perfectly_against_itself() {
+    use semcell_io::coco::{read_dataset, write_results, DetectionResult};
+    let dir = tempfile::tempdir().unwrap();
+    let cell = dir.path().join("cell");
+    let out = semcell(&[
+        "synth",
+        "--out",
+        s(&cell),
+        "--seed",
+        "3",
+        "--frames",
+        "2",
+        "--width",
+        "160",
+        "--height",
+        "120",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let truth = cell.join("truth");
+    let gt = truth.join("coco.json");
+    let ds = read_dataset(&gt).unwrap();
+    assert!(ds.annotations.len() >= 3);
+    let results: Vec<DetectionResult> = ds
+        .annotations
+        .iter()
+        .map(|a| DetectionResult {
+            image_id: a.image_id,
+            category_id: a.category_id,
+            score: 1.0,
+            bbox: a.bbox,
+            segmentation: a.segmentation.clone(),
+        })
+        .collect();
+    let res = dir.path().join("results.json");
+    write_results(&res, &results).unwrap();
+    let json = |args: &[&str]| -> Value {
+        let out = semcell(args);
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    // Precision is tp / (tp + fp + eps) as in pycocotools, so "perfect" is 1 - O(1e-16).
+    let perfect = |v: &Value| (v.as_f64().unwrap() - 1.0).abs() < 1e-12;
+    for iou_type in ["bbox", "segm"] {
+        let r = json(&[
+            "eval",
+            "detections",
+            "--gt",
+            s(&gt),
+            "--pred",
+            s(&res),
+            "--iou-type",
+            iou_type,
+            "--json",
+        ]);
+        assert!(
+            perfect(&r["stats"]["ap"]) && perfect(&r["stats"]["ar100"]),
+            "{iou_type}: {}",
+            r["stats"]
+        );
+    }
+    let r = json(&[
+        "eval",
+        "masks",
+        "--gt",
+        s(&truth),
+        "--pred",
+        s(&truth),
+        "--suffix",
+        ".class.png",
+        "--json",
+    ]);
+    assert_eq!(r["metrics"]["images"].as_u64(), Some(2));
+    assert_eq!(
+        (r["metrics"]["pa"].as_f64(), r["metrics"]["miou"].as_f64()),
+        (Some(1.0), Some(1.0))
+    );
+    let r = json(&["eval", "masks", "--gt", s(&gt), "--pred", s(&res), "--json"]);
+    assert_eq!(
+        (r["metrics"]["pa"].as_f64(), r["metrics"]["miou"].as_f64()),
+        (Some(1.0), Some(1.0))
+    );
+}

@@ -49,6 +49,7 @@ enter mIoU with IoU 0 when predicted, and have weight 0 in fwIoU (FCN's conventi
 Examples:
   semcell eval masks --gt VOC2012/SegmentationClass --pred predictions/
   semcell eval masks --gt labels/ --pred out/labels/ --ignore 255 --ignore 0
+  semcell eval masks --gt cell/truth --pred out/ --suffix .class.png   # a synthetic cell
   semcell eval masks --gt coco.json --pred segment/results.json --score 0.3 --out eval/";
 
 /// Arguments of `semcell eval`.
@@ -110,6 +111,9 @@ struct MaskArgs {
     /// COCO predictions: minimum score of a painted mask.
     #[arg(long, default_value_t = 0.5)]
     score: f64,
+    /// Label folders: only files whose name ends with this.
+    #[arg(long, default_value = ".png", value_name = "SUFFIX")]
+    suffix: String,
     /// Write masks.json here.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
@@ -162,6 +166,7 @@ fn masks(a: MaskArgs) -> anyhow::Result<ExitCode> {
             a.ignore.clone()
         },
         min_score: a.score,
+        file_suffix: a.suffix.clone(),
     };
     let report: MaskReport = match (a.gt.is_dir(), a.pred.is_dir()) {
         (true, true) => semcell_eval::masks::evaluate_label_folders(&a.gt, &a.pred, &config),

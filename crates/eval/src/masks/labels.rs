@@ -61,21 +61,23 @@ pub fn read_label_png(path: &Path) -> Result<LabelImage, EvalError> {
     LabelImage::from_vec(info.width, info.height, data).map_err(|e| fail(e.to_string()))
 }
 
-/// Pairs `gt_dir/NAME.png` with `pred_dir/NAME.png` for every PNG in `gt_dir`, sorted
-/// by name. A ground-truth image without a prediction is an error; predictions without
-/// ground truth are ignored (logged).
+/// Pairs `gt_dir/NAME` with `pred_dir/NAME` for every file in `gt_dir` whose name ends
+/// in `suffix` (case-insensitive, e.g. `.png`), sorted by name. A ground-truth image
+/// without a prediction is an error; predictions without ground truth are ignored
+/// (logged).
 pub fn pair_label_folders(
     gt_dir: &Path,
     pred_dir: &Path,
+    suffix: &str,
 ) -> Result<Vec<(PathBuf, PathBuf)>, EvalError> {
-    let gt = png_files(gt_dir)?;
+    let gt = label_files(gt_dir, suffix)?;
     if gt.is_empty() {
         return Err(EvalError::Labels {
             path: gt_dir.to_path_buf(),
-            reason: "no .png label images in this folder".into(),
+            reason: format!("no label images (*{suffix}) in this folder"),
         });
     }
-    let pred = png_files(pred_dir)?;
+    let pred = label_files(pred_dir, suffix)?;
     let mut pairs = Vec::with_capacity(gt.len());
     for g in &gt {
         let name = g.file_name().expect("listed files have names");
@@ -95,14 +97,20 @@ pub fn pair_label_folders(
     Ok(pairs)
 }
 
-fn png_files(dir: &Path) -> Result<Vec<PathBuf>, EvalError> {
+fn label_files(dir: &Path, suffix: &str) -> Result<Vec<PathBuf>, EvalError> {
+    let suffix = suffix.to_ascii_lowercase();
     let entries = std::fs::read_dir(dir).map_err(|e| EvalError::Labels {
         path: dir.to_path_buf(),
         reason: format!("cannot list folder: {e}"),
     })?;
     let mut files: Vec<PathBuf> = entries
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.is_file() && p.extension().is_some_and(|x| x.eq_ignore_ascii_case("png")))
+        .filter(|p| {
+            let name = p
+                .file_name()
+                .map(|n| n.to_string_lossy().to_ascii_lowercase());
+            p.is_file() && name.is_some_and(|n| n.ends_with(&suffix))
+        })
         .collect();
     files.sort();
     Ok(files)

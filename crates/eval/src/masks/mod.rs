@@ -39,6 +39,9 @@ pub struct MaskConfig {
     pub ignore: Vec<u16>,
     /// COCO predictions: detections below this score are not painted.
     pub min_score: f64,
+    /// Label folders: the file-name ending that selects label images (`.png`; e.g.
+    /// `.class.png` for a synthetic cell's `truth/`).
+    pub file_suffix: String,
 }
 
 impl Default for MaskConfig {
@@ -46,6 +49,7 @@ impl Default for MaskConfig {
         MaskConfig {
             ignore: vec![255],
             min_score: 0.5,
+            file_suffix: ".png".into(),
         }
     }
 }
@@ -59,14 +63,15 @@ pub struct MaskReport {
     pub metrics: MaskMetrics,
 }
 
-/// Metrics over `gt_dir/NAME.png` vs `pred_dir/NAME.png`.
+/// Metrics over `gt_dir/NAME` vs `pred_dir/NAME` for every `NAME` ending in
+/// `config.file_suffix`.
 pub fn evaluate_label_folders(
     gt_dir: &Path,
     pred_dir: &Path,
     config: &MaskConfig,
 ) -> Result<MaskReport, EvalError> {
     let mut cm = ConfusionMatrix::new(&config.ignore);
-    for (g, p) in pair_label_folders(gt_dir, pred_dir)? {
+    for (g, p) in pair_label_folders(gt_dir, pred_dir, &config.file_suffix)? {
         let gt = read_label_png(&g)?;
         let pred = read_label_png(&p)?;
         cm.add(&gt, &pred, &p.to_string_lossy())?;
