@@ -43,7 +43,8 @@ pub use self::remap::{CropWindow, ResizeMap, Sampling};
 pub use self::results::{coco_results, raw_results, SegmentResult};
 pub use self::scores::ScoreMap;
 pub use self::two_stage::{
-    label_image, segment_detections, SegmentTimings, Segmented, SegmentedDetection, Segmenter,
+    label_image, segment_detections, segmenter_mask, SegmentTimings, Segmented, SegmentedDetection,
+    Segmenter, SegmenterOutput,
 };
 use crate::PerceptionError;
 

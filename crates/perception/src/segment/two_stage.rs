@@ -245,7 +245,7 @@ pub fn segment_detections(
         });
         let mask = match (method, seg_class, segmenter) {
             (Method::Segmenter, Some(class), Some(seg)) => {
-                segmenter_mask(image, det, seg, class, config, &mut out.timings)?
+                segmenter_mask(image, &det.bbox, seg, class, config, &mut out.timings)?
             }
             (Method::Segmenter, _, _) => {
                 return Err(SegmentError::SegmenterClass {
@@ -294,17 +294,20 @@ pub fn segment_detections(
     Ok(out)
 }
 
-/// Crop, stretch, run, threshold and map back one detection (Eq. 4.1-4.4).
-fn segmenter_mask(
+/// The segmenter's full-image mask of segmenter class `class` inside `bbox`: crop (with
+/// `config.margin_frac`, clamped), stretch, run, threshold (`config.mask_rule`) and map
+/// back (Eq. 4.1-4.4), clipped to the box when `config.clip_to_box`. Stage times are
+/// added to `timings`. An empty mask when the box is outside the image.
+pub fn segmenter_mask(
     image: &RgbImage,
-    det: &Detection,
+    bbox: &BBox,
     seg: &Segmenter,
     class: usize,
     config: &SegmentConfig,
     timings: &mut SegmentTimings,
 ) -> Result<Mask, SegmentError> {
     let (w, h) = image.size();
-    let Some(window) = CropWindow::from_box(&det.bbox, config.margin_frac, w, h) else {
+    let Some(window) = CropWindow::from_box(bbox, config.margin_frac, w, h) else {
         return Ok(Mask::filled(w, h, false));
     };
     let t0 = Instant::now();
@@ -335,7 +338,7 @@ fn segmenter_mask(
         }
     };
     if config.clip_to_box {
-        clip_to_box(&mut mask, &det.bbox, &window);
+        clip_to_box(&mut mask, bbox, &window);
     }
     timings.crop_resize += t1 - t0;
     timings.inference += t2 - t1;
