@@ -3,9 +3,10 @@
 //! machine without system fonts; SVG text names the `sans-serif` family.
 //!
 //! A figure implements [`Plot`] (draw on any plotters backend); [`write_plot`] writes
-//! `STEM.png` and `STEM.svg` atomically. [`LineChart`] covers the evaluation's curves;
-//! histograms and box plots for timing trials are further [`Plot`] types.
+//! `STEM.png` and `STEM.svg` atomically. [`LineChart`] draws the evaluation's curves,
+//! [`Histogram`] and [`BoxPlot`] the distributions of timing trials.
 
+mod distribution;
 mod line;
 
 use std::path::{Path, PathBuf};
@@ -14,6 +15,7 @@ use std::sync::Once;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+pub use distribution::{quantile, BoxPlot, Histogram, Sample};
 pub use line::{LineChart, Series};
 
 use crate::EvalError;
@@ -91,4 +93,58 @@ fn register_font() {
         }
         let _ = plotters::style::register_font(FONT, FontStyle::Bold, dejavu::sans::bold());
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Dark pixels of a written PNG: text, axes and data, not a blank canvas.
+    fn dark_pixels(png: &Path) -> usize {
+        let img = semcell_io::read_color(png).unwrap();
+        img.pixels()
+            .iter()
+            .filter(|p| p.iter().all(|&c| c < 80))
+            .count()
+    }
+
+    #[test]
+    fn every_plot_type_writes_png_and_svg_with_text() {
+        let dir = tempfile::tempdir().unwrap();
+        // Deterministic "latencies": two overlapping bumps.
+        let a: Vec<f64> = (0..100)
+            .map(|i| 20.0 + ((i * 37) % 100) as f64 / 20.0)
+            .collect();
+        let b: Vec<f64> = (0..100)
+            .map(|i| 23.0 + ((i * 53) % 100) as f64 / 12.0)
+            .collect();
+        let line = LineChart::unit("t", "x", "y")
+            .with_series(Series::new("diagonal", vec![(0.0, 0.0), (1.0, 1.0)]).with_markers());
+        let hist = Histogram {
+            title: "latency".into(),
+            x_label: "ms".into(),
+            bins: 20,
+            samples: vec![
+                Sample::new("two-stage", a.clone()),
+                Sample::new("raw", b.clone()),
+            ],
+        };
+        let boxes = BoxPlot {
+            title: "latency".into(),
+            y_label: "ms".into(),
+            samples: vec![Sample::new("two-stage", a), Sample::new("raw", b)],
+        };
+        for (stem, files) in [
+            ("line", write_plot(&line, &dir.path().join("line")).unwrap()),
+            ("hist", write_plot(&hist, &dir.path().join("hist")).unwrap()),
+            ("box", write_plot(&boxes, &dir.path().join("box")).unwrap()),
+        ] {
+            assert!(dark_pixels(&files[0]) > 500, "{stem}.png looks blank");
+            let svg = std::fs::read_to_string(&files[1]).unwrap();
+            assert!(
+                svg.contains("<text") && svg.contains("two-stage") == (stem != "line"),
+                "{stem}.svg"
+            );
+        }
+    }
 }
