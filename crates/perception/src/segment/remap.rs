@@ -192,7 +192,7 @@ pub fn argmax_mask(
     image_width: u32,
     image_height: u32,
 ) -> Mask {
-    let grid = scores.argmax_grid();
+    let grid = argmax_of_sampled_cells(scores, map, sampling);
     remap_mask(
         scores,
         &Decision::Argmax { class, grid: &grid },
@@ -256,12 +256,35 @@ pub fn argmax_labels(
     image_height: u32,
     outside: u16,
 ) -> LabelImage {
-    let grid = scores.argmax_grid();
+    let grid = argmax_of_sampled_cells(scores, map, sampling);
     let mut labels = Image::filled(image_width, image_height, outside);
     fill_window(&mut labels, map, scores, sampling, |t| {
         interpolated_argmax(scores, &grid, t)
     });
     labels
+}
+
+/// The arg-max class of the grid cells that sampling `map.crop` reads (a small crop reads
+/// few of them); other cells are left 0 and never read.
+fn argmax_of_sampled_cells(scores: &ScoreMap, map: &ResizeMap, sampling: Sampling) -> Vec<u16> {
+    let (w, h) = (scores.width(), scores.height());
+    let mark = |len: usize, taps: Vec<(usize, usize, f32)>| {
+        let mut used = vec![false; len];
+        for (a0, a1, _) in taps {
+            used[a0] = true;
+            used[a1] = true;
+        }
+        used
+    };
+    let cols = mark(w, ResizeMap::taps(map.crop.width, w as u32, sampling));
+    let rows = mark(h, ResizeMap::taps(map.crop.height, h as u32, sampling));
+    let mut grid = vec![0u16; w * h];
+    for (y, _) in rows.iter().enumerate().filter(|(_, &u)| u) {
+        for (x, _) in cols.iter().enumerate().filter(|(_, &u)| u) {
+            grid[y * w + x] = scores.argmax_at(|c| scores.get(x, y, c)) as u16;
+        }
+    }
+    grid
 }
 
 /// The cells and weights one full-image pixel reads: columns `a0, a1` with weight `fx`
