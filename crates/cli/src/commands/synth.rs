@@ -1,10 +1,12 @@
 //! `semcell synth`: render a synthetic work cell with exact ground truth.
 
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::Context;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use semcell_recon::synth::{ObjectKind, SynthCell, SynthConfig, SynthError};
 
 use crate::exit::{bad_input, ResultExt};
@@ -84,7 +86,10 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let config = effective_config(&args)?;
     let start = Instant::now();
-    let cell = SynthCell::generate(&config).map_err(|e| match e {
+    let bar = progress_bar(config.frames);
+    let cell = SynthCell::generate_with_progress(&config, |done, _| bar.set_position(done as u64));
+    bar.finish_and_clear();
+    let cell = cell.map_err(|e| match e {
         SynthError::Config { .. } | SynthError::Layout { .. } => bad_input(e),
         other => anyhow::Error::new(other),
     })?;
@@ -138,4 +143,16 @@ fn effective_config(args: &Args) -> anyhow::Result<SynthConfig> {
          misplaced_tools <- args.misplaced, walls <- args.walls, shadows <- args.shadows);
     c.validate().bad_input()?;
     Ok(c)
+}
+
+/// A bar on a terminal for more than a few views; hidden when piped.
+fn progress_bar(frames: usize) -> ProgressBar {
+    if frames < 4 || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(frames as u64), ProgressDrawTarget::stderr());
+    if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} views {elapsed}") {
+        bar.set_style(style);
+    }
+    bar
 }

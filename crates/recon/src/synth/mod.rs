@@ -119,6 +119,15 @@ pub struct SynthCell {
 impl SynthCell {
     /// Lays out, renders and annotates the cell that `config` describes.
     pub fn generate(config: &SynthConfig) -> Result<Self, SynthError> {
+        Self::generate_with_progress(config, |_, _| {})
+    }
+
+    /// Like [`SynthCell::generate`], calling `progress(done, total)` after each view is
+    /// rendered (for a progress bar).
+    pub fn generate_with_progress(
+        config: &SynthConfig,
+        mut progress: impl FnMut(usize, usize),
+    ) -> Result<Self, SynthError> {
         config.validate()?;
         let classes = class_table();
         let built = layout::build(config, &classes)?;
@@ -139,6 +148,7 @@ impl SynthCell {
         let poses = camera::plan(&cell.scene, config);
         for (i, pose) in poses.iter().enumerate() {
             cell.frames.push(cell.render_view(pose, i));
+            progress(i + 1, poses.len());
         }
         tracing::info!(
             seed = config.seed,
