@@ -52,8 +52,6 @@ pub struct Args {
     /// depth enables depth-based masks.
     #[arg(value_name = "IMAGE", conflicts_with_all = ["dataset", "color"])]
     image: Option<PathBuf>,
-    #[command(flatten)]
-    frames: FrameArgs,
     /// Detector: a spec name on the models path or a spec file.
     #[arg(long, value_name = "NAME", default_value = "yolov12n")]
     model: String,
@@ -94,6 +92,9 @@ pub struct Args {
     /// Output folder (created if missing).
     #[arg(long, value_name = "DIR", default_value = ".")]
     out: PathBuf,
+    // Last, so that its help heading applies to its own arguments only.
+    #[command(flatten)]
+    frames: FrameArgs,
 }
 
 /// What the run used, written next to the results (`<name>.run.json`).
