@@ -21,15 +21,14 @@
 //! Morton order and deduplicated (OctoMap hashes every traversed key into a `KeySet`),
 //! and the sorted keys are applied in one tree walk ([`Octree::apply_scan`]).
 
-use std::collections::HashMap;
-
 use rayon::prelude::*;
 use semcell_core::glam::DVec3;
 use semcell_core::{PointCloud, Pose};
 use serde::{Deserialize, Serialize};
 
 use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
-use crate::octree::{compute_ray_keys, Hit, KeyCoder, OcTreeKey, Octree, Payload};
+use crate::octree::ray::{for_each_ray_lane_key, LaneKey};
+use crate::octree::{Hit, KeyCoder, OcTreeKey, Octree, Payload};
 use semcell_core::{LabelImage, RgbdFrame};
 
 /// How a cloud is inserted.
@@ -179,37 +178,37 @@ fn insert_f32<P: Payload>(
         .map(|c| scan_part(&coder, c, origin, max_range, config.ray_casting))
         .collect();
 
-    // Occupied cells with their attributes. With `discretize`, attributes still come
-    // from every original point of the cell.
-    let mut occupied: HashMap<OcTreeKey, P::Hit> = HashMap::new();
-    let mut free: Vec<u64> = Vec::new();
+    // Occupied cells, sorted by Morton code, each with the attributes of every
+    // original point in it (with `discretize` too).
+    let mut free: Vec<u64> = Vec::with_capacity(parts.iter().map(|p| p.free.len()).sum());
+    let mut cells: Vec<u64> = Vec::new();
     for part in parts {
         rejected += part.rejected;
         free.extend(part.free);
-        for k in part.hit_keys {
-            occupied.entry(k).or_default();
+        cells.extend(part.hit_keys.iter().map(|k| k.morton()));
+    }
+    cells.par_sort_unstable();
+    cells.dedup();
+    let mut hits: Vec<P::Hit> = vec![P::Hit::default(); cells.len()];
+    if colors.is_some() || labels.is_some() {
+        for (i, p) in points.iter().enumerate() {
+            let Some(k) = coder.key_checked_f32(*p) else {
+                continue;
+            };
+            if let Ok(c) = cells.binary_search(&k.morton()) {
+                hits[c].add_point(colors.map(|c| c[i]), labels.map(|l| l[i]));
+            }
         }
     }
-    for (i, p) in points.iter().enumerate() {
-        if occupied.is_empty() {
-            break;
-        }
-        let Some(k) = coder.key_checked_f32(*p) else {
-            continue;
-        };
-        if let Some(h) = occupied.get_mut(&k) {
-            h.add_point(colors.map(|c| c[i]), labels.map(|l| l[i]));
-        }
-    }
+    let occ: Vec<(u64, u32)> = cells
+        .iter()
+        .enumerate()
+        .map(|(i, &m)| (m, i as u32))
+        .collect();
+    free.par_iter_mut()
+        .for_each(|p| *p = LaneKey(*p).key().morton());
     free.par_sort_unstable();
     free.dedup();
-    let mut occ: Vec<(u64, u32)> = Vec::with_capacity(occupied.len());
-    let mut hits: Vec<P::Hit> = Vec::with_capacity(occupied.len());
-    for (k, h) in occupied {
-        occ.push((k.morton(), hits.len() as u32));
-        hits.push(h);
-    }
-    occ.sort_unstable();
     let free_only = count_free_only(&free, &occ);
     tree.apply_sorted(&free, &occ, &hits);
     let stats = InsertStats {
@@ -245,7 +244,7 @@ struct ScanPart {
 }
 
 /// Entries of the per-worker cache of recently collected free cells.
-const RECENT: usize = 1 << 13;
+const RECENT: usize = 1 << 16;
 
 fn scan_part(
     coder: &KeyCoder,
@@ -260,7 +259,6 @@ fn scan_part(
         rejected: 0,
     };
     let mut recent = vec![u64::MAX; RECENT];
-    let mut ray = Vec::new();
     for &p in ends {
         let d = [p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]];
         // OctoMap: (p - origin).norm(), a float sum of float squares, in double.
@@ -284,17 +282,17 @@ fn scan_part(
         if !ray_casting {
             continue;
         }
-        if !compute_ray_keys(coder, origin, end, &mut ray) {
-            part.rejected += usize::from(!within);
-            continue;
-        }
-        for k in &ray {
-            let m = k.morton();
-            let slot = &mut recent[(m.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 51) as usize];
-            if *slot != m {
-                *slot = m;
-                part.free.push(m);
+        // Lane keys are cheap to hash; Morton codes are computed for the survivors.
+        let free = &mut part.free;
+        let ok = for_each_ray_lane_key(coder, origin, end, |packed| {
+            let slot = &mut recent[(packed.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 48) as usize];
+            if *slot != packed {
+                *slot = packed;
+                free.push(packed);
             }
+        });
+        if !ok {
+            part.rejected += usize::from(!within);
         }
     }
     part

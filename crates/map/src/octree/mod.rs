@@ -45,7 +45,7 @@ pub use key::{KeyCoder, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
 pub use params::{logodds, probability, OccupancyConfig, OccupancyParams};
 pub use payload::{Hit, Occupancy, Payload};
 pub use query::CellState;
-pub use ray::compute_ray_keys;
+pub use ray::{compute_ray_keys, for_each_ray_key};
 pub use tree::Octree;
 
 /// Errors of octree construction.

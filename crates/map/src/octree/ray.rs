@@ -18,6 +18,55 @@ pub fn compute_ray_keys(
     out: &mut Vec<OcTreeKey>,
 ) -> bool {
     out.clear();
+    for_each_ray_key(coder, origin, end, |k| out.push(k))
+}
+
+/// [`compute_ray_keys`] without the buffer: calls `visit` with each traversed key, in
+/// order from the origin's cell. Returns `false` (visiting nothing) when either point
+/// is outside the tree.
+#[inline]
+pub fn for_each_ray_key(
+    coder: &KeyCoder,
+    origin: [f32; 3],
+    end: [f32; 3],
+    mut visit: impl FnMut(OcTreeKey),
+) -> bool {
+    for_each_ray_lane_key(coder, origin, end, |p| visit(LaneKey(p).key()))
+}
+
+/// A key packed in three 20-bit lanes, each axis biased by 2^17, so that stepping one
+/// cell is one integer addition and can never carry into the next axis (OctoMap's
+/// 16-bit keys wrap on their own; [`LaneKey::key`] wraps the same way).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) struct LaneKey(pub(crate) u64);
+
+const LANE_BITS: u32 = 20;
+const LANE_MASK: u64 = (1 << LANE_BITS) - 1;
+const LANE_BIAS: u64 = 1 << 17;
+
+impl LaneKey {
+    #[inline]
+    pub(crate) fn new(k: OcTreeKey) -> Self {
+        let [x, y, z] = k.0.map(|v| v as u64 + LANE_BIAS);
+        Self(x | (y << LANE_BITS) | (z << (2 * LANE_BITS)))
+    }
+
+    #[inline]
+    pub(crate) fn key(self) -> OcTreeKey {
+        let lane =
+            |a: u32| (((self.0 >> (a * LANE_BITS)) & LANE_MASK).wrapping_sub(LANE_BIAS)) as u16;
+        OcTreeKey([lane(0), lane(1), lane(2)])
+    }
+}
+
+/// The traversal on [`LaneKey`] values (the integrators' hot loop).
+#[inline]
+pub(crate) fn for_each_ray_lane_key(
+    coder: &KeyCoder,
+    origin: [f32; 3],
+    end: [f32; 3],
+    mut visit: impl FnMut(u64),
+) -> bool {
     let (Some(key_origin), Some(key_end)) =
         (coder.key_checked_f32(origin), coder.key_checked_f32(end))
     else {
@@ -26,7 +75,7 @@ pub fn compute_ray_keys(
     if key_origin == key_end {
         return true;
     }
-    out.push(key_origin);
+    visit(LaneKey::new(key_origin).0);
 
     // Initialisation: direction and length in f32, tMax/tDelta in f64 (as OctoMap).
     let mut dir = [end[0] - origin[0], end[1] - origin[1], end[2] - origin[2]];
@@ -36,52 +85,61 @@ pub fn compute_ray_keys(
         *d /= length;
     }
     let res = coder.resolution();
-    let mut step = [0i32; 3];
+    // Per axis: the lane increment of one step (two's complement for -1).
+    let mut step = [0u64; 3];
     let mut t_max = [f64::MAX; 3];
     let mut t_delta = [f64::MAX; 3];
-    let mut current = key_origin;
     for i in 0..3 {
-        step[i] = if dir[i] > 0.0 {
+        let s: i32 = if dir[i] > 0.0 {
             1
         } else if dir[i] < 0.0 {
             -1
         } else {
             0
         };
-        if step[i] != 0 {
+        if s != 0 {
             // Corner of the voxel in the direction of the ray.
-            let border =
-                coder.axis_center(current.0[i]) + (step[i] as f64 * res * 0.5) as f32 as f64;
+            let border = coder.axis_center(key_origin.0[i]) + (s as f64 * res * 0.5) as f32 as f64;
             t_max[i] = (border - origin[i] as f64) / dir[i] as f64;
             t_delta[i] = res / (dir[i] as f64).abs();
+            step[i] = ((s as i64) << (i as u32 * LANE_BITS)) as u64;
         }
     }
 
-    // Incremental phase.
+    // Incremental phase: OctoMap's axis choice (x if tMax x < y and x < z, ...), made
+    // branch-free with the three tMax values in registers; adding 0.0 to the axes not
+    // chosen leaves them bit for bit unchanged.
     let length = length as f64;
+    let end_lane = LaneKey::new(key_end).0;
+    let mut current = LaneKey::new(key_origin).0;
+    let [mut tx, mut ty, mut tz] = t_max;
+    let [dx, dy, dz] = t_delta;
+    let [sx, sy, sz] = step;
     loop {
-        let dim = if t_max[0] < t_max[1] {
-            if t_max[0] < t_max[2] {
-                0
-            } else {
-                2
-            }
-        } else if t_max[1] < t_max[2] {
-            1
+        let y_first = tx >= ty;
+        let t_first = if y_first { ty } else { tx };
+        let z = t_first >= tz;
+        let (x, y) = (!z & !y_first, !z & y_first);
+        current = current.wrapping_add(if z {
+            sz
+        } else if y_first {
+            sy
         } else {
-            2
-        };
-        current.0[dim] = (current.0[dim] as i32 + step[dim]) as u16;
-        t_max[dim] += t_delta[dim];
-        if current == key_end {
+            sx
+        });
+        tx += if x { dx } else { 0.0 };
+        ty += if y { dy } else { 0.0 };
+        tz += if z { dz } else { 0.0 };
+        if current == end_lane {
             break;
         }
         // Past the end point without meeting its cell (accumulated rounding): stop.
-        let travelled = t_max[0].min(t_max[1]).min(t_max[2]);
+        let t_xy = if tx < ty { tx } else { ty };
+        let travelled = if t_xy < tz { t_xy } else { tz };
         if travelled > length {
             break;
         }
-        out.push(current);
+        visit(current);
     }
     true
 }
@@ -89,6 +147,18 @@ pub fn compute_ray_keys(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lane_keys_wrap_like_sixteen_bit_keys() {
+        let k = OcTreeKey::new(0, 65535, 32768);
+        assert_eq!(LaneKey::new(k).key(), k);
+        // One step down from 0 and one up from 65535 wrap per axis, without touching
+        // the other axes.
+        let down = LaneKey(LaneKey::new(k).0.wrapping_add(u64::MAX)).key();
+        assert_eq!(down, OcTreeKey::new(65535, 65535, 32768));
+        let up = LaneKey(LaneKey::new(k).0 + (1 << 20)).key();
+        assert_eq!(up, OcTreeKey::new(0, 0, 32768));
+    }
 
     #[test]
     fn axis_ray_visits_every_cell_but_the_last() {
