@@ -123,7 +123,7 @@ fn living_room_two_stage_masks_and_outputs() {
     for &l in labels.pixels() {
         assert!(l == 0 || legend.contains_key(&l.to_string()), "label {l}");
     }
-    assert!(labels.pixels().iter().any(|&l| l == 63));
+    assert!(labels.pixels().contains(&63));
 }
 
 #[test]

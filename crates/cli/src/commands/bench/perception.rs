@@ -135,7 +135,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             kind,
             threads: args.threads,
         };
-        let detector = match load(&dirs, &args.detector, &options, |m, o| Detector::load(m, o)) {
+        let detector = match load(&dirs, &args.detector, &options, Detector::load) {
             Ok(d) => d,
             Err(e) if kind == BackendKind::Ort => {
                 eprintln!("skipping ort: {e:#}");
