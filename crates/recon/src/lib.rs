@@ -7,6 +7,7 @@
 
 pub mod answer;
 pub mod config;
+pub mod demo;
 pub mod engine;
 mod error;
 pub mod geometry;

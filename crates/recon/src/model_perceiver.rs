@@ -20,6 +20,10 @@ pub const DEFAULT_DETECTOR: &str = "yolov12n";
 /// The default segmenter's spec name (from the shared models, when present).
 pub const DEFAULT_SEGMENTER: &str = "deeplabv3";
 
+/// A mask with fewer pixels than this fraction of its box is a failed segmentation
+/// (depth-based masks can collapse onto a few pixels) and is replaced by the box.
+pub const MIN_MASK_FRAC: f32 = 0.02;
+
 /// A detector with an optional segmenter, loaded once and used for many frames.
 pub struct ModelPerceiver {
     detector: Detector,
@@ -153,10 +157,22 @@ impl Perceiver for ModelPerceiver {
             Ok(segmented
                 .objects
                 .into_iter()
-                .map(|s| CropObject {
-                    detection: s.object.detection,
-                    mask: s.object.mask,
-                    key: None,
+                .map(|s| {
+                    let d = s.object.detection;
+                    let mut mask = s.object.mask;
+                    // A mask covering almost none of its box is a failed segmentation
+                    // (depth-based masks can collapse onto a few pixels): the box is a
+                    // better estimate of where the object is.
+                    if (mask.count() as f32) < MIN_MASK_FRAC * d.bbox.area() {
+                        tracing::warn!(label = %d.label, pixels = mask.count(), "mask collapsed; using the box");
+                        let (w, h) = mask.size();
+                        mask = semcell_core::Mask::from_fn(w, h, |x, y| d.bbox.contains_pixel(x, y));
+                    }
+                    CropObject {
+                        detection: d,
+                        mask,
+                        key: None,
+                    }
                 })
                 .collect())
         })

@@ -175,15 +175,15 @@ pub fn perceive_windows(
 ) -> Result<Perception> {
     let (w, h) = frame.color.size();
     let search = SearchWindows::new(regions, w, h);
-    let mut found: Vec<(SegmentedObject, Option<u64>)> = Vec::new();
-    for window in &search.windows {
+    let mut found: Vec<Found> = Vec::new();
+    for (i, window) in search.windows.iter().enumerate() {
         let crop = crop_frame(frame, window)?;
         for o in find(&crop, window)? {
             let full = paste(&o, window, w, h);
-            merge_into(&mut found, full, o.key);
+            merge_into(&mut found, full, o.key, i);
         }
     }
-    let mut objects: Vec<SegmentedObject> = found.into_iter().map(|(o, _)| o).collect();
+    let mut objects: Vec<SegmentedObject> = found.into_iter().map(|f| f.object).collect();
     objects.sort_by(|a, b| b.detection.score.total_cmp(&a.detection.score));
     Ok(Perception {
         objects,
@@ -209,24 +209,36 @@ fn paste(o: &CropObject, window: &Window, width: u32, height: u32) -> SegmentedO
     SegmentedObject::new(detection, mask)
 }
 
-fn merge_into(
-    found: &mut Vec<(SegmentedObject, Option<u64>)>,
-    o: SegmentedObject,
+/// An object found so far: which windows saw it, and its identity.
+struct Found {
+    object: SegmentedObject,
     key: Option<u64>,
-) {
-    let same = found.iter().position(|(f, k)| match (key, k) {
-        (Some(a), Some(b)) => a == *b,
+    windows: Vec<usize>,
+}
+
+/// Adds an object found in window `window`: merged with the same keyed object, or with
+/// an unkeyed one of the same class from another window whose box overlaps enough
+/// (two detections in one window are the detector's business, not duplicates).
+fn merge_into(found: &mut Vec<Found>, o: SegmentedObject, key: Option<u64>, window: usize) {
+    let same = found.iter().position(|f| match (key, f.key) {
+        (Some(a), Some(b)) => a == b,
         (None, None) => {
-            f.detection.label == o.detection.label
-                && f.detection.bbox.iou(&o.detection.bbox) >= MERGE_IOU
+            !f.windows.contains(&window)
+                && f.object.detection.label == o.detection.label
+                && f.object.detection.bbox.iou(&o.detection.bbox) >= MERGE_IOU
         }
         _ => false,
     });
     let Some(i) = same else {
-        found.push((o, key));
+        found.push(Found {
+            object: o,
+            key,
+            windows: vec![window],
+        });
         return;
     };
-    let (f, _) = &mut found[i];
+    found[i].windows.push(window);
+    let f = &mut found[i].object;
     // One object seen in two windows: the union of its masks and boxes, the best score.
     let mut mask = f.mask.clone();
     for (m, &n) in mask.pixels_mut().iter_mut().zip(o.mask.pixels()) {
