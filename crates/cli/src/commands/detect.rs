@@ -121,20 +121,47 @@ impl From<StageTimings> for Timings {
     }
 }
 
-/// An input image with its name and COCO id.
+/// An input image with its name.
 struct Input {
+    /// The file path, or the dataset frame's name.
     name: String,
+    /// True for image files (their stem may be a COCO id), false for dataset frames.
+    is_file: bool,
     image: RgbImage,
 }
 
-/// COCO's image id: the numeric file stem (`000000001503.jpg` -> 1503), else the
-/// 1-based position.
-fn image_id(name: &str, position: usize) -> u64 {
-    Path::new(name)
-        .file_stem()
-        .and_then(|s| s.to_str())
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(position as u64 + 1)
+impl Input {
+    /// The name without directories and without an image extension.
+    fn stem(&self) -> String {
+        let base = Path::new(&self.name)
+            .file_name()
+            .map_or_else(|| self.name.clone(), |s| s.to_string_lossy().into_owned());
+        match base.rsplit_once('.') {
+            Some((stem, ext))
+                if self.is_file && !stem.is_empty() && !ext.chars().all(|c| c.is_ascii_digit()) =>
+            {
+                stem.to_string()
+            }
+            _ => base,
+        }
+    }
+}
+
+/// COCO image ids: the numeric file stems when every input is a file named so
+/// (`000000001503.jpg` -> 1503) and they are unique, else the 1-based positions.
+fn image_ids(inputs: &[Input]) -> Vec<u64> {
+    let numeric: Option<Vec<u64>> = inputs
+        .iter()
+        .map(|i| {
+            let stem = i.stem();
+            let digits = i.is_file && !stem.is_empty() && stem.chars().all(|c| c.is_ascii_digit());
+            digits.then(|| stem.parse().ok()).flatten()
+        })
+        .collect();
+    match numeric {
+        Some(ids) if ids.iter().collect::<HashSet<_>>().len() == ids.len() => ids,
+        _ => (1..=inputs.len() as u64).collect(),
+    }
 }
 
 fn load_inputs(args: &Args) -> anyhow::Result<Vec<Input>> {
@@ -143,6 +170,7 @@ fn load_inputs(args: &Args) -> anyhow::Result<Vec<Input>> {
         let image = semcell_io::read_color(p).bad_input()?;
         inputs.push(Input {
             name: p.display().to_string(),
+            is_file: true,
             image,
         });
     }
@@ -152,6 +180,7 @@ fn load_inputs(args: &Args) -> anyhow::Result<Vec<Input>> {
             let frame = source.frame(i)?;
             inputs.push(Input {
                 name: frame.name.clone(),
+                is_file: false,
                 image: frame.color,
             });
         }
@@ -171,9 +200,7 @@ fn overlay_names(inputs: &[Input]) -> Vec<String> {
         .iter()
         .enumerate()
         .map(|(i, input)| {
-            let stem = Path::new(&input.name)
-                .file_stem()
-                .map_or_else(|| format!("image{i}"), |s| s.to_string_lossy().into_owned());
+            let stem = input.stem();
             let name = format!("{stem}.png");
             if seen.insert(name.clone()) {
                 name
@@ -228,11 +255,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     std::fs::create_dir_all(&args.out).with_context(|| format!("creating {:?}", args.out))?;
     let overlays = overlay_names(&inputs);
+    let ids = image_ids(&inputs);
     let (mut results, mut records) = (Vec::new(), Vec::new());
-    for (i, (input, overlay)) in inputs.iter().zip(&overlays).enumerate() {
+    for ((input, overlay), &id) in inputs.iter().zip(&overlays).zip(&ids) {
         let out = detector.detect(&input.image).map_err(perception_error)?;
         print_detections(&input.name, &out.detections, &out.timings);
-        let id = image_id(&input.name, i);
         for d in &out.detections {
             results.push(CocoResult {
                 image_id: id,
@@ -281,4 +308,44 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         args.out.join("detections.json").display()
     );
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn input(name: &str, is_file: bool) -> Input {
+        Input {
+            name: name.into(),
+            is_file,
+            image: RgbImage::filled(1, 1, [0; 3]),
+        }
+    }
+
+    #[test]
+    fn coco_ids_and_overlay_names() {
+        let coco = [
+            input("a/000000001503.jpg", true),
+            input("b/000000000139.jpg", true),
+        ];
+        assert_eq!(image_ids(&coco), vec![1503, 139]);
+        assert_eq!(
+            overlay_names(&coco),
+            vec!["000000001503.png", "000000000139.png"]
+        );
+        // TUM frame names are timestamps: kept whole, ids by position.
+        let tum = [
+            input("1305031453.359684", false),
+            input("1305031453.391690", false),
+        ];
+        assert_eq!(image_ids(&tum), vec![1, 2]);
+        assert_eq!(
+            overlay_names(&tum),
+            vec!["1305031453.359684.png", "1305031453.391690.png"]
+        );
+        // Same stem twice: ids by position, the second overlay gets its index.
+        let dup = [input("x/7.jpg", true), input("y/7.png", true)];
+        assert_eq!(image_ids(&dup), vec![1, 2]);
+        assert_eq!(overlay_names(&dup), vec!["7.png", "1_7.png"]);
+    }
 }

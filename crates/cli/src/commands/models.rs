@@ -135,10 +135,7 @@ fn list(args: &ModelArgs) -> anyhow::Result<ExitCode> {
         println!("  {}", d.display());
     }
     println!();
-    println!(
-        "{:<22} {:<8} {:<9} {}",
-        "name", "task", "file", "description"
-    );
+    println!("{:<22} {:<8} {:<9} description", "name", "task", "file");
     for (name, found) in dirs.list() {
         match found {
             Ok(m) => {
