@@ -43,6 +43,7 @@ mod error;
 mod furniture;
 mod layout;
 mod material;
+mod placement;
 mod raycast;
 mod render;
 mod rng;
