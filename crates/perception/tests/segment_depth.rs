@@ -264,3 +264,76 @@ fn empty_depth_gives_no_segment() {
     let b = BBox::new(100.0, 100.0, 200.0, 200.0);
     assert!(segment_box(&view, &b, &DepthSegConfig::default()).is_none());
 }
+
+/// TUM fr1/desk frame 0 with YOLOX-nano's boxes for the keyboard, mouse and monitor
+/// (from `semcell segment --model yolox-nano`, fixed here so detection does not enter).
+/// No truth exists for this frame; the bounds below come from looking at the overlay
+/// this test writes (target/tmp/segment_depth_tum.png): each mask follows its object
+/// and leaves out the desk; the monitor's top rows have no depth in the frame.
+#[test]
+fn real_tum_frame_keyboard_mouse_monitor() {
+    let test = "real_tum_frame_keyboard_mouse_monitor";
+    let Some(dir) = semcell_io::shared::require("data/rgbd/tum_fr1_desk", test) else {
+        return;
+    };
+    let color = semcell_io::read_color(dir.join("rgb/1305031453.359684.png")).unwrap();
+    let depth = semcell_io::read_depth(dir.join("depth/1305031453.374112.png")).unwrap();
+    let k = kinect();
+    let view = DepthView {
+        depth: &depth,
+        depth_scale: 5000.0,
+        intrinsics: &k,
+    };
+    // (label, box, fill fraction range, largest depth span in metres). Fill bounds: the
+    // object covers much of its box but not its corners (the desk shows there). Depth
+    // spans: a keyboard seen obliquely ~0.25 m, a mouse under 0.1 m, the monitor and
+    // its frame ~0.3 m; a mask leaking onto the floor (>= 1.4 m away) or the wall would
+    // exceed them.
+    let boxes = [
+        (
+            "keyboard",
+            BBox::new(0.2, 299.6, 136.7, 477.0),
+            0.4..0.9,
+            0.35,
+        ),
+        ("mouse", BBox::new(52.3, 270.0, 122.7, 303.4), 0.3..0.9, 0.1),
+        ("tv", BBox::new(0.0, 5.9, 248.5, 226.8), 0.5..0.9, 0.4),
+    ];
+    let mut objects = Vec::new();
+    for (i, (label, b, fill_range, max_span_m)) in boxes.iter().enumerate() {
+        let seg = segment_box(&view, b, &DepthSegConfig::default()).expect(label);
+        let fill = seg.mask.count() as f32 / b.area();
+        let zs: Vec<f32> = (0..H)
+            .flat_map(|y| (0..W).map(move |x| (x, y)))
+            .filter(|&(x, y)| seg.mask.get(x, y) && depth.get(x, y) > 0)
+            .map(|(x, y)| depth.get(x, y) as f32 / 5000.0)
+            .collect();
+        let (zmin, zmax) = zs
+            .iter()
+            .fold((f32::MAX, 0.0f32), |a, &z| (a.0.min(z), a.1.max(z)));
+        eprintln!(
+            "{label}: fill {fill:.2}, z {zmin:.3}..{zmax:.3} m, {} planes removed",
+            seg.removed_planes.len()
+        );
+        assert!(fill_range.contains(&fill), "{label}: fill {fill:.2}");
+        assert!(
+            zmax - zmin < *max_span_m,
+            "{label}: depth {zmin:.3}..{zmax:.3} m"
+        );
+        // The desk under each object was found and removed as support.
+        assert!(!seg.removed_planes.is_empty(), "{label}");
+        objects.push(semcell_core::SegmentedObject::new(
+            semcell_core::Detection {
+                class_index: i,
+                label: label.to_string(),
+                score: 1.0,
+                bbox: *b,
+            },
+            seg.mask,
+        ));
+    }
+    let overlay = semcell_perception::draw::draw_objects(&color, &objects, &Default::default());
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("segment_depth_tum.png");
+    semcell_io::write_color_png(&path, &overlay).unwrap();
+    eprintln!("overlay: {}", path.display());
+}
