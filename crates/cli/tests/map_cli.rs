@@ -137,3 +137,82 @@ fn map_bad_input_exits_2_with_one_line() {
         assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
     }
 }
+
+/// A 3DMatch-layout folder with two frames of a wall 1 m in front of the camera
+/// (left half label 1, right half label 2) and their label images.
+fn labelled_dataset(dir: &std::path::Path) {
+    use semcell_core::{Image, Pose};
+    std::fs::write(
+        dir.join("camera-intrinsics.txt"),
+        "100 0 31.5\n0 100 23.5\n0 0 1\n",
+    )
+    .unwrap();
+    std::fs::create_dir_all(dir.join("labels")).unwrap();
+    for i in 0..2 {
+        let name = format!("frame-{i:06}");
+        let color = Image::filled(64, 48, [200u8, 100, 50]);
+        let depth = Image::filled(64, 48, 1000u16);
+        let labels = Image::from_fn(64, 48, |u, _| if u < 32 { 1u16 } else { 2 });
+        semcell_io::write_color_png(dir.join(format!("{name}.color.png")), &color).unwrap();
+        semcell_io::write_depth_png(dir.join(format!("{name}.depth.png")), &depth).unwrap();
+        semcell_io::write_labels_png(dir.join("labels").join(format!("{name}.png")), &labels)
+            .unwrap();
+        let pose =
+            Pose::from_translation(semcell_core::glam::DVec3::new(0.01 * i as f64, 0.0, 0.0));
+        semcell_io::write_pose_txt(dir.join(format!("{name}.pose.txt")), &pose).unwrap();
+    }
+}
+
+#[test]
+fn map_with_labels_writes_label_ot_sidecar_and_labelled_ply() {
+    let tmp = tempfile::tempdir().unwrap();
+    labelled_dataset(tmp.path());
+    let (ot, ply) = (tmp.path().join("wall.ot"), tmp.path().join("wall.ply"));
+    let out = semcell()
+        .args(["map", "--resolution", "0.02", "--dataset"])
+        .arg(tmp.path())
+        .arg("--labels")
+        .arg(tmp.path().join("labels"))
+        .args(["--classes", "left,right", "-o"])
+        .arg(&ot)
+        .arg("-o")
+        .arg(&ply)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.starts_with("map: 2 frames, 6144 points"), "{stdout}");
+
+    let (tree, sidecar) = read_semantic_ot(&ot).unwrap();
+    let sidecar = sidecar.expect("label sidecar next to the .ot");
+    let names: Vec<_> = sidecar
+        .labels
+        .iter()
+        .map(|e| (e.id, e.name.clone()))
+        .collect();
+    assert_eq!(
+        names,
+        vec![(1, Some("left".into())), (2, Some("right".into()))]
+    );
+    // The wall is at z = 1 m, x from -0.32 to 0.33 m; left-half pixels have x < 0.
+    let left = tree.label_centroid(1).unwrap();
+    let right = tree.label_centroid(2).unwrap();
+    assert!(left.x < -0.1 && right.x > 0.1, "{left} {right}");
+    // Tolerance: one 2 cm cell around the wall plane.
+    assert!((left.z - 1.0).abs() < 0.02 && (right.z - 1.0).abs() < 0.02);
+
+    let cloud = semcell_io::read_ply(&ply).unwrap();
+    assert!(cloud.has_labels() && cloud.has_colors());
+    assert_eq!(cloud.len(), tree.occupied_leaf_count());
+    for (p, l) in cloud.positions.iter().zip(&cloud.labels) {
+        assert_eq!(
+            *l,
+            if p.x < 0.0 { 1 } else { 2 },
+            "label of the leaf at {p}"
+        );
+    }
+}

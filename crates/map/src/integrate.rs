@@ -29,6 +29,7 @@ use serde::{Deserialize, Serialize};
 use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
 use crate::octree::ray::{for_each_ray_lane_key, LaneKey};
 use crate::octree::{Hit, KeyCoder, OcTreeKey, Octree, Payload};
+use crate::voxel::voxel_down_sample;
 use semcell_core::{LabelImage, RgbdFrame};
 
 /// How a cloud is inserted.
@@ -121,21 +122,27 @@ pub fn insert_posed_cloud<P: Payload>(
 }
 
 /// Inserts one RGB-D frame (plus an optional label image): back-projects it with
-/// `cloud` (in the camera frame; `cloud.to_world` is ignored) and inserts it posed by
-/// the frame's `world_from_camera` (the identity when it has none, i.e. the map is in
-/// the camera frame).
+/// `cloud` (in the camera frame; `cloud.to_world` is ignored), optionally downsamples
+/// it on a voxel grid of `voxel_size_m` in the camera frame (Open3D's
+/// `voxel_down_sample`: centroids, mean colours, majority labels), and inserts it
+/// posed by the frame's `world_from_camera` (the identity when it has none, i.e. the
+/// map is in the camera frame).
 pub fn insert_frame<P: Payload>(
     tree: &mut Octree<P>,
     frame: &RgbdFrame,
     labels: Option<&LabelImage>,
     cloud: &CloudConfig,
+    voxel_size_m: Option<f64>,
     config: &InsertConfig,
 ) -> Result<InsertStats, CloudError> {
     let camera = CloudConfig {
         to_world: false,
         ..*cloud
     };
-    let points = cloud_from_rgbd(frame, labels, &camera)?;
+    let mut points = cloud_from_rgbd(frame, labels, &camera)?;
+    if let Some(v) = voxel_size_m {
+        points = voxel_down_sample(&points, v)?;
+    }
     let pose = frame.world_from_camera.unwrap_or_default();
     Ok(insert_posed_cloud(tree, &points, &pose, config))
 }

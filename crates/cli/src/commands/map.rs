@@ -30,6 +30,9 @@ Examples:
   # one frame, hits only (no free-space ray casting), every 2nd pixel
   semcell map --dataset ../shared/data/rgbd/apc_shelf --frame 0 --hits-only --stride 2 -o f0.bt
 
+  # each frame downsampled to 5 mm voxels before insertion (fewer rays, faster)
+  semcell map --dataset ../shared/data/rgbd/apc_shelf --voxel 0.005 -o shelf.bt
+
   # labelled frames: label images labels/<frame name>.png, .ot coloured by label with
   # the sidecar shelf.ot.labels.json naming the classes
   semcell map --dataset DIR --labels labels --classes table,shelf,screwdriver -o shelf.ot
@@ -62,6 +65,10 @@ pub struct Args {
     /// different free space.
     #[arg(long)]
     discretize: bool,
+    /// Downsample each frame's cloud on a voxel grid of this size first (camera frame;
+    /// centroids, mean colours, majority labels, as Open3D's voxel_down_sample), metres.
+    #[arg(long, value_name = "M")]
+    voxel: Option<f64>,
     /// Use every N-th pixel of each row and column.
     #[arg(long, value_name = "N", default_value_t = 1)]
     stride: u32,
@@ -93,6 +100,7 @@ enum OtColorsArg {
 enum Format {
     Bt,
     Ot,
+    Ply,
 }
 
 fn format_of(path: &Path) -> anyhow::Result<Format> {
@@ -104,10 +112,7 @@ fn format_of(path: &Path) -> anyhow::Result<Format> {
     {
         Some("bt") => Ok(Format::Bt),
         Some("ot") => Ok(Format::Ot),
-        // semcell-io's PLY writer is not in the tree yet; until it is, say so up front.
-        Some("ply") => Err(bad_input(anyhow::anyhow!(
-            "output {path:?}: PLY output is not available in this build yet"
-        ))),
+        Some("ply") => Ok(Format::Ply),
         _ => Err(bad_input(anyhow::anyhow!(
             "output {path:?}: unknown extension (use .bt, .ot or .ply)"
         ))),
@@ -125,6 +130,7 @@ struct Summary {
     resolution_m: f64,
     insert: InsertConfig,
     stride: u32,
+    voxel_m: Option<f64>,
     max_depth_m: f64,
     ot_colors: OtColorsArg,
     nodes: usize,
@@ -147,6 +153,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         if !(r.is_finite() && r > 0.0) {
             return Err(bad_input(anyhow::anyhow!(
                 "--max-range must be positive, got {r}"
+            )));
+        }
+    }
+    if let Some(v) = args.voxel {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(bad_input(anyhow::anyhow!(
+                "--voxel must be positive, got {v}"
             )));
         }
     }
@@ -183,9 +196,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             }
             None => None,
         };
-        let stats = insert_frame(&mut tree, &frame, labels.as_ref(), &cloud, &insert)
-            .with_context(|| format!("frame {:?}", frame.name))
-            .bad_input()?;
+        let stats = insert_frame(
+            &mut tree,
+            &frame,
+            labels.as_ref(),
+            &cloud,
+            args.voxel,
+            &insert,
+        )
+        .with_context(|| format!("frame {:?}", frame.name))
+        .bad_input()?;
         points += stats.points;
         rejected += stats.points_rejected;
         tracing::debug!(frame = %frame.name, ?stats, "integrated");
@@ -209,6 +229,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 };
                 write_semantic_ot(&tree, path, mode, classes.as_ref())?;
             }
+            Format::Ply => {
+                let cloud = tree.occupied_cloud(args.labels.is_some());
+                semcell_io::write_ply(path, &cloud, &semcell_io::CloudWriteOptions::default())?;
+            }
         }
     }
 
@@ -220,6 +244,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         resolution_m: args.resolution,
         insert,
         stride: args.stride,
+        voxel_m: args.voxel,
         max_depth_m: source.max_depth_m(),
         ot_colors,
         nodes: tree.size(),

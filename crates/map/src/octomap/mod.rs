@@ -75,6 +75,9 @@ pub enum OctomapError {
         /// Nodes read.
         read: usize,
     },
+    /// Writing the file failed (nothing was left half-written).
+    #[error(transparent)]
+    Write(semcell_io::IoError),
     /// The label sidecar is malformed.
     #[error("{path:?}: bad label sidecar: {message}")]
     Sidecar {
@@ -105,23 +108,10 @@ fn read_file(path: &Path) -> Result<Vec<u8>, OctomapError> {
     })
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same folder and a rename.
+/// Writes `bytes` to `path` atomically (temporary file in the same folder, renamed).
 fn write_file(path: &Path, bytes: &[u8]) -> Result<(), OctomapError> {
-    let io = |source| OctomapError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let mut name = path
-        .file_name()
-        .map(|n| n.to_os_string())
-        .unwrap_or_default();
-    name.push(format!(".tmp{}", std::process::id()));
-    let tmp = path.with_file_name(name);
-    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(io)
+    semcell_io::atomic_write(path, |w| std::io::Write::write_all(w, bytes))
+        .map_err(OctomapError::Write)
 }
 
 /// Writes `tree` as a `.bt` file (maximum likelihood, pruned).
