@@ -25,8 +25,8 @@
 
 pub mod backend;
 pub mod decode;
-pub mod draw;
 mod detector;
+pub mod draw;
 mod error;
 pub mod fetch;
 pub mod labels;
