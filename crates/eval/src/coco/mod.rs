@@ -14,6 +14,7 @@
 mod accumulate;
 mod confidence;
 mod evaluate;
+mod load_results;
 mod params;
 mod prepare;
 pub mod report;

@@ -61,6 +61,29 @@ impl Default for Sources {
     }
 }
 
+/// Ground-truth ids to dense indices, and image sizes.
+pub(crate) struct Index {
+    /// Image id -> index into the sorted image ids.
+    pub img: HashMap<i64, usize>,
+    /// Category id -> index into the sorted category ids.
+    pub cat: HashMap<i64, usize>,
+    /// Image id -> (height, width) as the ground truth gives them.
+    pub size: HashMap<i64, (Option<u32>, Option<u32>)>,
+}
+
+impl Index {
+    /// `(height, width)` of image `img`, needed to rasterise polygons.
+    pub fn size_of(&self, path: &Path, what: &str, img: i64) -> Result<(u32, u32), EvalError> {
+        match self.size.get(&img) {
+            Some((Some(h), Some(w))) => Ok((*h, *w)),
+            _ => Err(EvalError::invalid(
+                path,
+                format!("{what}: image {img} has no width/height, needed to rasterise polygons"),
+            )),
+        }
+    }
+}
+
 /// Ground truth and detections ready for [`super::evaluate`].
 #[derive(Debug, Clone)]
 pub struct CocoInput {
@@ -78,7 +101,8 @@ pub struct CocoInput {
 }
 
 impl CocoInput {
-    /// Groups `gt` and `results` as pycocotools' `loadRes` + `COCOeval._prepare` do.
+    /// Groups `gt` and `results` as pycocotools' `COCOeval._prepare` and `loadRes`
+    /// (see `load_results.rs`) do.
     ///
     /// Errors (pycocotools crashes or asserts on each of these): a detection on an image
     /// that is not in the ground truth, an empty results list, results whose first entry
@@ -102,20 +126,10 @@ impl CocoInput {
         }
         let cat_ids: Vec<i64> = names.keys().copied().collect();
         let cat_names: Vec<String> = names.into_values().collect();
-        let img_index: HashMap<i64, usize> =
-            img_ids.iter().enumerate().map(|(i, &id)| (id, i)).collect();
-        let cat_index: HashMap<i64, usize> =
-            cat_ids.iter().enumerate().map(|(k, &id)| (id, k)).collect();
-        let size_of = |path: &Path, what: &str, img: i64| -> Result<(u32, u32), EvalError> {
-            match img_size.get(&img) {
-                Some((Some(h), Some(w))) => Ok((*h, *w)),
-                _ => Err(EvalError::invalid(
-                    path,
-                    format!(
-                        "{what}: image {img} has no width/height, needed to rasterise polygons"
-                    ),
-                )),
-            }
+        let index = Index {
+            img: img_ids.iter().enumerate().map(|(i, &id)| (id, i)).collect(),
+            cat: cat_ids.iter().enumerate().map(|(k, &id)| (id, k)).collect(),
+            size: img_size,
         };
 
         let mut cells: BTreeMap<(usize, usize), Cell> = BTreeMap::new();
@@ -129,8 +143,8 @@ impl CocoInput {
                 ));
             }
             let (Some(&i), Some(&k)) = (
-                img_index.get(&ann.image_id),
-                cat_index.get(&ann.category_id),
+                index.img.get(&ann.image_id),
+                index.cat.get(&ann.category_id),
             ) else {
                 continue; // not evaluated by pycocotools either
             };
@@ -147,7 +161,9 @@ impl CocoInput {
                         .ok_or_else(|| need("segmentation"))?;
                     let (h, w) = match seg {
                         Segmentation::Rle(_) => (0, 0),
-                        Segmentation::Polygons(_) => size_of(&sources.gt, &what, ann.image_id)?,
+                        Segmentation::Polygons(_) => {
+                            index.size_of(&sources.gt, &what, ann.image_id)?
+                        }
                     };
                     let rle = seg
                         .to_rle(h, w)
@@ -164,104 +180,8 @@ impl CocoInput {
             cells.entry((k, i)).or_default().gt.push(obj);
         }
 
-        let Some(first) = results.first() else {
-            return Err(EvalError::invalid(
-                &sources.dt,
-                "no detections (pycocotools' loadRes cannot load an empty results list either)",
-            ));
-        };
-        // loadRes decides by the first result: boxes if it has one, else masks.
-        let box_results = first.bbox.is_some();
-        if !box_results && first.segmentation.is_none() {
-            return Err(EvalError::invalid(
-                &sources.dt,
-                "detection 0 has neither `bbox` nor `segmentation`",
-            ));
-        }
-        let mut unknown_category_dets = 0;
-        for (n, r) in results.iter().enumerate() {
-            let what = format!(
-                "detection {n} (image {}, category {})",
-                r.image_id, r.category_id
-            );
-            let Some(&i) = img_index.get(&r.image_id) else {
-                return Err(EvalError::invalid(
-                    &sources.dt,
-                    format!(
-                        "{what}: image {} is not in the ground truth {:?}",
-                        r.image_id, sources.gt
-                    ),
-                ));
-            };
-            let fail =
-                |reason: String| EvalError::invalid(&sources.dt, format!("{what}: {reason}"));
-            let (area, bbox, mask) = if box_results {
-                let b = r.bbox.ok_or_else(|| {
-                    fail("no `bbox` (the first detection has one, so all must)".into())
-                })?;
-                (b[2] * b[3], b, None)
-            } else {
-                let Some(Segmentation::Rle(json)) = &r.segmentation else {
-                    return Err(fail(
-                        "needs a compressed-RLE `segmentation` (the first detection has no box)"
-                            .into(),
-                    ));
-                };
-                if !matches!(json.counts, semcell_io::coco::RleCounts::Compressed(_)) {
-                    return Err(fail(
-                        "mask results need compressed RLE counts, as pycocotools".into(),
-                    ));
-                }
-                let rle = json.to_rle().map_err(|e| fail(e.to_string()))?;
-                let b = r.bbox.unwrap_or_else(|| rle.to_bbox());
-                (rle.area() as f64, b, Some(rle))
-            };
-            let Some(&k) = cat_index.get(&r.category_id) else {
-                unknown_category_dets += 1;
-                continue;
-            };
-            let geometry = match iou_type {
-                IouType::Bbox => Geometry::Box(bbox),
-                IouType::Segm => Geometry::Mask(match (mask, &r.segmentation) {
-                    (Some(rle), _) => rle,
-                    (None, Some(seg)) => {
-                        let (h, w) = match seg {
-                            Segmentation::Rle(_) => (0, 0),
-                            Segmentation::Polygons(_) => size_of(&sources.dt, &what, r.image_id)?,
-                        };
-                        seg.to_rle(h, w).map_err(|e| fail(e.to_string()))?
-                    }
-                    (None, None) => {
-                        // loadRes gives a box-only result the box as its polygon.
-                        let (h, w) = size_of(&sources.dt, &what, r.image_id)?;
-                        let [x, y, bw, bh] = bbox;
-                        let poly = Segmentation::Polygons(vec![vec![
-                            x,
-                            y,
-                            x,
-                            y + bh,
-                            x + bw,
-                            y + bh,
-                            x + bw,
-                            y,
-                        ]]);
-                        poly.to_rle(h, w).map_err(|e| fail(e.to_string()))?
-                    }
-                }),
-            };
-            let obj = DtObject {
-                score: r.score,
-                area,
-                geometry,
-            };
-            cells.entry((k, i)).or_default().dt.push(obj);
-        }
-        if unknown_category_dets > 0 {
-            tracing::warn!(
-                "{unknown_category_dets} detections in {:?} have categories that are not in the ground truth; ignored (as pycocotools)",
-                sources.dt
-            );
-        }
+        let unknown_category_dets =
+            super::load_results::add_results(&index, results, iou_type, sources, &mut cells)?;
         Ok(CocoInput {
             iou_type,
             img_ids,
