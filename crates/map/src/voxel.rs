@@ -38,12 +38,13 @@
 //! # Units
 //! Metres.
 
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
-
 use semcell_core::{glam::DVec3, PointCloud};
 
 use crate::cloud::CloudError;
+
+mod key_table;
+
+use key_table::KeyTable;
 
 /// A downsampled cloud with the voxel bookkeeping behind it.
 #[derive(Debug, Clone, PartialEq)]
@@ -115,14 +116,20 @@ impl VoxelGrid {
             });
         }
         let (ny, nz) = (dims.y as u64, dims.z as u64);
+        let origin = grid.origin;
         let key_of = |p: DVec3| {
-            // Eq. 3.2: voxel index; non-negative because p >= min > origin.
-            let i = ((p - grid.origin) / voxel_size_m).floor();
+            // Eq. 3.2: voxel index. The quotient is non-negative (p >= min > origin), so
+            // truncation by `as` equals Open3D's floor, and is much cheaper.
+            let i = (p - origin) / voxel_size_m;
             (i.x as u64 * ny + i.y as u64) * nz + i.z as u64
         };
-        let (slots, accs) = accumulate(cloud, key_of);
-        let mut order: Vec<u32> = (0..accs.len() as u32).collect();
-        order.sort_unstable_by_key(|&s| accs[s as usize].key);
+        let (slots, accs) = accumulate(cloud, key_of, cloud.has_labels());
+        let mut order: Vec<(u64, u32)> = accs
+            .iter()
+            .enumerate()
+            .map(|(s, a)| (a.key, s as u32))
+            .collect();
+        order.sort_unstable();
         let labels = cloud
             .has_labels()
             .then(|| majority_labels(&cloud.labels, &slots, accs.len()));
@@ -130,7 +137,7 @@ impl VoxelGrid {
         grid.indices.reserve(n);
         grid.counts.reserve(n);
         grid.cloud = PointCloud::with_capacity(n, cloud.has_colors(), labels.is_some());
-        for &s in &order {
+        for &(_, s) in &order {
             let a = &accs[s as usize];
             let iz = a.key % nz;
             let iy = (a.key / nz) % ny;
@@ -174,29 +181,51 @@ impl VoxelGrid {
     }
 }
 
-/// Sums per voxel in point order; returns each point's slot and the accumulators.
-fn accumulate(cloud: &PointCloud, key_of: impl Fn(DVec3) -> u64) -> (Vec<u32>, Vec<Acc>) {
-    let mut map: HashMap<u64, u32, BuildHasherDefault<KeyHasher>> = HashMap::default();
-    let mut accs: Vec<Acc> = Vec::new();
-    let mut slots = Vec::with_capacity(cloud.len());
+/// Entries of the direct-mapped cache in front of the key table (a power of two).
+const RECENT: usize = 1024;
+
+/// Sums per voxel in point order; returns the accumulators and, when `want_slots`,
+/// each point's slot.
+fn accumulate(
+    cloud: &PointCloud,
+    key_of: impl Fn(DVec3) -> u64,
+    want_slots: bool,
+) -> (Vec<u32>, Vec<Acc>) {
+    // Depth-image clouds at centimetre voxels have about one voxel per 10 points.
+    let mut table = KeyTable::with_capacity(cloud.len() / 8);
+    let mut accs: Vec<Acc> = Vec::with_capacity(cloud.len() / 8);
+    let mut slots = Vec::with_capacity(if want_slots { cloud.len() } else { 0 });
     let colors = cloud.has_colors();
-    // Neighbouring points of a depth image usually share a voxel: skip the hash then.
-    let mut last: Option<(u64, u32)> = None;
+    // Points of a depth image come row by row: the previous point usually shares the
+    // voxel, and the voxels of the previous row come back. A small direct-mapped cache
+    // (16 KiB, L1-resident) catches those before the big table.
+    let mut last = (u64::MAX, 0u32);
+    let mut recent = vec![(u64::MAX, 0u32); RECENT];
     for (i, &p) in cloud.positions.iter().enumerate() {
         let key = key_of(p);
-        let slot = match last {
-            Some((k, s)) if k == key => s,
-            _ => *map.entry(key).or_insert_with(|| {
-                accs.push(Acc {
-                    key,
-                    sum: DVec3::ZERO,
-                    color: [0; 3],
-                    count: 0,
-                });
-                accs.len() as u32 - 1
-            }),
+        let slot = if key == last.0 {
+            last.1
+        } else {
+            let r = (key.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> (64 - RECENT.trailing_zeros()))
+                as usize;
+            let s = if recent[r].0 == key {
+                recent[r].1
+            } else {
+                let s = table.get_or_insert(key, accs.len() as u32);
+                if s as usize == accs.len() {
+                    accs.push(Acc {
+                        key,
+                        sum: DVec3::ZERO,
+                        color: [0; 3],
+                        count: 0,
+                    });
+                }
+                recent[r] = (key, s);
+                s
+            };
+            last = (key, s);
+            s
         };
-        last = Some((key, slot));
         let a = &mut accs[slot as usize];
         a.sum += p;
         a.count += 1;
@@ -206,7 +235,9 @@ fn accumulate(cloud: &PointCloud, key_of: impl Fn(DVec3) -> u64) -> (Vec<u32>, V
             a.color[1] += c[1] as u32;
             a.color[2] += c[2] as u32;
         }
-        slots.push(slot);
+        if want_slots {
+            slots.push(slot);
+        }
     }
     (slots, accs)
 }
@@ -235,27 +266,4 @@ fn majority_labels(labels: &[u16], slots: &[u32], n_slots: usize) -> Vec<u16> {
         i = j;
     }
     best.into_iter().map(|(l, _)| l).collect()
-}
-
-/// SplitMix64's finaliser: a fast, well-mixed hash for the 64-bit voxel keys.
-#[derive(Default)]
-struct KeyHasher(u64);
-
-impl Hasher for KeyHasher {
-    fn finish(&self) -> u64 {
-        let mut z = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.0 = self.0.rotate_left(8) ^ b as u64;
-        }
-    }
-
-    fn write_u64(&mut self, v: u64) {
-        self.0 = v;
-    }
 }
