@@ -34,6 +34,9 @@ for profile in medium poor; do
     python3 reference/coco_eval.py --gt "$GT" --dt "$OUT/segm_$profile.results.json" \
         --iou-type segm --out "$OUT/segm_$profile.pycocotools.json"
 done
+# The confidence table and PR curve at an IoU that is not one of COCO's thresholds.
+python3 reference/coco_eval.py --gt "$GT" --dt "$OUT/bbox_medium.results.json" \
+    --iou-type bbox --iou 0.33 --out "$OUT/bbox_medium.iou033.pycocotools.json"
 # Box results evaluated as masks (loadRes turns each box into a polygon).
 python3 reference/coco_eval.py --gt "$GT" --dt "$OUT/bbox_medium.results.json" \
     --iou-type segm --out "$OUT/bbox_medium.segm.pycocotools.json"

@@ -121,6 +121,20 @@ fn bad_detection_inputs_exit_2_with_one_line_naming_the_file() {
         assert_eq!(err.trim_end().lines().count(), 1, "{name}: {err}");
         assert!(err.contains(name) && err.contains(expect), "{name}: {err}");
     }
+    let pred = eval_golden("coco/bbox_good.results.json");
+    let out = semcell(&[
+        "eval",
+        "detections",
+        "--gt",
+        s(&gt),
+        "--pred",
+        s(&pred),
+        "--iou",
+        "1.5",
+    ]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("1.5"), "{err}");
     let missing = dir.path().join("nope.json");
     let out = semcell(&[
         "eval",

@@ -149,6 +149,19 @@ fn boxes_equal_pycocotools_on_perturbed_detections() {
 }
 
 #[test]
+fn confidence_table_at_a_non_coco_iou_equals_pycocotools() {
+    let Some(gt) = shared_gt("confidence_table_at_a_non_coco_iou_equals_pycocotools") else {
+        return;
+    };
+    // IoU 0.33 is evaluated in the same pass; pycocotools runs it on its own.
+    check_golden(
+        &gt,
+        "bbox_medium.results.json",
+        "bbox_medium.iou033.pycocotools.json",
+    );
+}
+
+#[test]
 fn ious_exactly_on_thresholds_match_as_in_pycocotools() {
     // Integer boxes with IoU exactly 0.5, 0.6, 0.75, 0.8 and 0.9: whether each matches
     // depends on numpy's threshold bits (0.9 is one ulp below the IoU's 0.9).
