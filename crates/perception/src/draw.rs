@@ -218,15 +218,25 @@ pub fn colorize_labels(labels: &LabelImage) -> RgbImage {
     labels.map(ClassTable::color)
 }
 
-/// Draws the tags of `detections`, highest score last (on top). Each tag goes above its
-/// box (inside it when the box touches the top); when it would overlap a tag already
-/// placed it moves down by a tag height, up to 4 times.
+/// Draws the tags of `detections`, highest score last (on top). A tag goes above its
+/// box, else just inside its top edge, else further up or down by whole tag heights:
+/// the first of these places that overlaps no tag already placed (higher scores are
+/// placed first), or the one that overlaps least.
 fn draw_tags(img: &mut RgbImage, detections: &[&Detection], style: &OverlayStyle) {
     let mut order: Vec<&Detection> = detections.to_vec();
     order.sort_by(|a, b| b.score.total_cmp(&a.score));
     let mut placed: Vec<[i64; 4]> = Vec::new();
     let mut tags = Vec::new();
-    // Place by decreasing score (best spots to the best), draw by increasing score.
+    let overlap = |placed: &[[i64; 4]], r: [i64; 4]| -> i64 {
+        placed
+            .iter()
+            .map(|p| {
+                let w = (r[0] + r[2]).min(p[0] + p[2]) - r[0].max(p[0]);
+                let h = (r[1] + r[3]).min(p[1] + p[3]) - r[1].max(p[1]);
+                w.max(0) * h.max(0)
+            })
+            .sum()
+    };
     for d in order {
         let text = if style.scores {
             format!("{} {:.2}", d.label, d.score)
@@ -238,16 +248,14 @@ fn draw_tags(img: &mut RgbImage, detections: &[&Detection], style: &OverlayStyle
         let (w, h) = (tw as i64 + pad, th as i64 + pad);
         let x = d.bbox.x0.max(0.0).floor() as i64;
         let top = d.bbox.y0.max(0.0).floor() as i64;
-        let mut y = if top >= h { top - h } else { top };
-        for _ in 0..4 {
-            let overlaps = placed
-                .iter()
-                .any(|r| x < r[0] + r[2] && r[0] < x + w && y < r[1] + r[3] && r[1] < y + h);
-            if !overlaps {
-                break;
-            }
-            y += h;
-        }
+        let (above, inside) = (top - h, top);
+        let candidates = (0..4)
+            .flat_map(|i| [above - i * h, inside + i * h])
+            .filter(|&y| y >= 0 && y + h <= img.height() as i64);
+        let y = candidates
+            .map(|y| (overlap(&placed, [x, y, w, h]), y))
+            .min_by_key(|&(o, _)| o)
+            .map_or(inside, |(_, y)| y);
         placed.push([x, y, w, h]);
         tags.push((x, y, text, class_color(d.class_index)));
     }
