@@ -11,7 +11,7 @@
 //! 3. pixels are visited row by row, left to right, so the point order is the pixel
 //!    order of the kept pixels;
 //! 4. `z = d` (widened to double), `x = (u - cx) * z / fx`, `y = (v - cy) * z / fy`
-//!    (Eq. 3.1, pinhole back-projection, in that operation order).
+//!    (pinhole back-projection, in that operation order).
 //!
 //! Differences, all documented: the raw value 65535 is "no measurement" here (as in
 //! 7-Scenes) while Open3D keeps it when it is below the truncation; an optional pixel

@@ -4,7 +4,7 @@
 //!
 //! 1. the grid origin is the cloud's minimum corner minus half a voxel,
 //!    `origin = min_bound - voxel_size * 0.5`, so the grid depends on the data;
-//! 2. a point's voxel index is `floor((p - origin) / voxel_size)` per axis (Eq. 3.2);
+//! 2. a point's voxel index is `floor((p - origin) / voxel_size)` per axis;
 //! 3. a voxel's position is the centroid of its points, summed in point order and
 //!    divided by the count, so it is bit-identical to Open3D's;
 //! 4. its colour is the mean of its points' colours (rounded to the nearest 8-bit
@@ -118,7 +118,7 @@ impl VoxelGrid {
         let (ny, nz) = (dims.y as u64, dims.z as u64);
         let origin = grid.origin;
         let key_of = |p: DVec3| {
-            // Eq. 3.2: voxel index. The quotient is non-negative (p >= min > origin), so
+            // The voxel index. The quotient is non-negative (p >= min > origin), so
             // truncation by `as` equals Open3D's floor, and is much cheaper.
             let i = (p - origin) / voxel_size_m;
             (i.x as u64 * ny + i.y as u64) * nz + i.z as u64

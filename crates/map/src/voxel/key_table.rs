@@ -1,7 +1,7 @@
 //! The hash table behind voxel downsampling.
 
 /// An open-addressing hash table from voxel key to slot (linear probing, Fibonacci
-/// hashing, at most half full): several times faster than `std`'s map for this job.
+/// hashing, at most half full), with keys and slots side by side.
 pub(super) struct KeyTable {
     /// `(key, slot)`, side by side so that a probe touches one cache line.
     entries: Vec<(u64, u32)>,
