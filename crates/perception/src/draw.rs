@@ -8,12 +8,13 @@
 //! ```
 //! use semcell_core::{BBox, Detection, Image};
 //! use semcell_perception::draw::{draw_detections, OverlayStyle};
-//! let img = Image::filled(64, 48, [255u8; 3]);
+//! let img = Image::filled(64, 64, [255u8; 3]);
 //! let det = Detection { class_index: 0, label: "cup".into(), score: 0.9,
-//!                       bbox: BBox::new(10.0, 20.0, 40.0, 40.0) };
+//!                       bbox: BBox::new(10.0, 30.0, 40.0, 60.0) };
 //! let out = draw_detections(&img, &[det], &OverlayStyle::default());
-//! assert_ne!(out.get(10, 30), [255, 255, 255]); // the box's left edge
-//! assert_eq!(out.get(25, 30), [255, 255, 255]); // its inside
+//! assert_ne!(out.get(10, 45), [255, 255, 255]); // the box's left edge
+//! assert_eq!(out.get(25, 45), [255, 255, 255]); // its inside
+//! assert_ne!(out.get(12, 20), [255, 255, 255]); // the tag, above the box
 //! ```
 //!
 //! # Coordinate system
