@@ -18,6 +18,8 @@ use serde::Serialize;
 use crate::exit::{bad_input, ResultExt};
 use crate::frame_args::FrameArgs;
 
+mod prefetch;
+
 const EXAMPLES: &str = "\
 Examples:
   # 50 posed frames at 1 cm, OctoMap binary and full (coloured) trees
@@ -181,25 +183,19 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let start = Instant::now();
     let progress = progress_bar(source.len());
     let (mut points, mut rejected) = (0, 0);
-    for i in 0..source.len() {
-        let frame = source.frame(i)?;
-        if frame.world_from_camera.is_none() && source.len() > 1 {
+    let several = source.len() > 1;
+    prefetch::for_each_frame(&source, args.labels.as_deref(), 2, 4, |loaded| {
+        let frame = &loaded.frame;
+        if frame.world_from_camera.is_none() && several {
             return Err(bad_input(anyhow::anyhow!(
                 "frame {:?} has no pose: a sequence needs world_from_camera for every frame",
                 frame.name
             )));
         }
-        let labels = match &args.labels {
-            Some(dir) => {
-                let path = dir.join(format!("{}.png", frame.name));
-                Some(semcell_io::read_labels(&path).bad_input()?)
-            }
-            None => None,
-        };
         let stats = insert_frame(
             &mut tree,
-            &frame,
-            labels.as_ref(),
+            frame,
+            loaded.labels.as_ref(),
             &cloud,
             args.voxel,
             &insert,
@@ -210,7 +206,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         rejected += stats.points_rejected;
         tracing::debug!(frame = %frame.name, ?stats, "integrated");
         progress.inc(1);
-    }
+        Ok(())
+    })?;
     progress.finish_and_clear();
     let seconds = start.elapsed().as_secs_f64();
 
