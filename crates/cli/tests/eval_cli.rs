@@ -292,3 +292,104 @@ fn synthetic_cell_truth_scores_perfectly_against_itself() {
         (Some(1.0), Some(1.0))
     );
 }
+
+#[test]
+fn real_detector_end_to_end_equals_live_pycocotools() {
+    let test = "real_detector_end_to_end_equals_live_pycocotools";
+    let (Some(gt), Some(images), Some(_)) = (
+        semcell_io::shared::require("data/coco/instances_val2017_indoor_a.json", test),
+        semcell_io::shared::require("data/coco/val2017", test),
+        semcell_io::shared::require("models/yolox-nano/yolox_nano.onnx", test),
+    ) else {
+        return;
+    };
+    let probe = ["-c", "import pycocotools"];
+    if semcell_io::shared::require_tool("python3", &probe, "python3 with pycocotools", test)
+        .is_none()
+    {
+        return;
+    }
+    let root = semcell_io::shared::workspace_root();
+    let dir = tempfile::tempdir().unwrap();
+    let mut jpgs: Vec<PathBuf> = std::fs::read_dir(&images)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "jpg"))
+        .collect();
+    jpgs.sort();
+    assert_eq!(jpgs.len(), 30);
+    // semcell's own detector writes the results; semcell and pycocotools evaluate them.
+    let out = Command::new(env!("CARGO_BIN_EXE_semcell"))
+        .current_dir(&root)
+        .arg("detect")
+        .args(&jpgs)
+        .args([
+            "--model",
+            "yolox-nano",
+            "--no-overlay",
+            "--out",
+            s(dir.path()),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let results = dir.path().join("detections.json");
+    let want = dir.path().join("pycocotools.json");
+    let status = Command::new("python3")
+        .arg(root.join("reference/coco_eval.py"))
+        .args(["--gt", s(&gt), "--dt", s(&results), "--out", s(&want)])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let out = semcell(&[
+        "eval",
+        "detections",
+        "--gt",
+        s(&gt),
+        "--pred",
+        s(&results),
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let ours: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let want = read_json(&want);
+    let ours: Vec<f64> = [
+        "ap",
+        "ap50",
+        "ap75",
+        "ap_small",
+        "ap_medium",
+        "ap_large",
+        "ar1",
+        "ar10",
+        "ar100",
+        "ar_small",
+        "ar_medium",
+        "ar_large",
+    ]
+    .iter()
+    .map(|k| ours["stats"][k].as_f64().unwrap())
+    .collect();
+    for (i, (a, b)) in ours
+        .iter()
+        .zip(want["stats"].as_array().unwrap())
+        .enumerate()
+    {
+        // Same arithmetic as pycocotools (see eval's tests); 1e-12 only allows another
+        // numpy's summation order.
+        let b = b.as_f64().unwrap();
+        assert!(
+            (a - b).abs() < 1e-12,
+            "stats[{i}]: semcell {a} vs pycocotools {b}"
+        );
+    }
+    assert!(ours[0] > 0.1, "yolox-nano finds objects: AP {}", ours[0]);
+}
