@@ -6,7 +6,8 @@ Two-stage: for each COCO ground-truth box of a class VOC knows (so the test isol
 segmentation from detection), crop the box grown by a margin (clamped, whole pixels),
 cv2.resize to 257x257 (INTER_LINEAR), x / 127.5 - 1, run, cv2.resize the 21 logits back
 to the crop size (INTER_LINEAR), argmax == the class, keep pixels whose centre lies in the
-box, paste into the full image. Raw: the whole image resized to 257x257, logits resized
+box, paste into the full image. Also the probability rule: the class's softmax per cell,
+cv2.resize to the crop, >= MIN_PROBABILITY. Raw: the whole image resized to 257x257, logits resized
 back to the image, argmax per pixel.
 
 It runs the original opset-9 file (onnxruntime accepts its Upsample); semcell runs the
@@ -52,6 +53,8 @@ COCO_TO_VOC = {
 }
 SIZE = 257
 MARGIN = 0.1
+# Threshold of the probability rule, also written into the golden.
+MIN_PROBABILITY = 0.7
 MIN_SIDE = 40.0
 PER_IMAGE = 4
 
@@ -86,12 +89,19 @@ def window(box, width, height):
     return wx0, wy0, wx1 - wx0, wy1 - wy0
 
 
-def two_stage(net, rgb, box, voc_class):
+def two_stage(net, rgb, box, voc_class, min_probability=None):
+    """The box's mask by argmax == class, or (min_probability given) by the class's
+    per-cell softmax probability, resized to the crop, >= min_probability."""
     h, w = rgb.shape[:2]
     wx, wy, ww, wh = window(box, w, h)
     logits = net.logits(rgb[wy:wy + wh, wx:wx + ww])
-    back = cv2.resize(logits, (ww, wh), interpolation=cv2.INTER_LINEAR)
-    crop_mask = np.argmax(back, axis=-1) == voc_class
+    if min_probability is None:
+        back = cv2.resize(logits, (ww, wh), interpolation=cv2.INTER_LINEAR)
+        crop_mask = np.argmax(back, axis=-1) == voc_class
+    else:
+        e = np.exp(logits - logits.max(axis=-1, keepdims=True))
+        p = np.ascontiguousarray(e[..., voc_class] / e.sum(axis=-1))
+        crop_mask = cv2.resize(p, (ww, wh), interpolation=cv2.INTER_LINEAR) >= min_probability
     full = np.zeros((h, w), bool)
     full[wy:wy + wh, wx:wx + ww] = crop_mask
     # Pixel centres inside the box (the margin is context only).
@@ -169,6 +179,7 @@ def main():
             x, y, bw, bh = a["bbox"]
             box = [round(x, 2), round(y, 2), round(x + bw, 2), round(y + bh, 2)]
             mask, win = two_stage(net, rgb, box, cls)
+            mask_p, _ = two_stage(net, rgb, box, cls, MIN_PROBABILITY)
             objects.append({
                 "image": rel,
                 "annotation_id": a["id"],
@@ -178,6 +189,7 @@ def main():
                 "window": list(win),
                 "area": int(mask.sum()),
                 "mask": rle_json(mask),
+                "mask_probability": rle_json(mask_p),
             })
 
     raws = []
@@ -197,6 +209,7 @@ def main():
         "decoded_by": "semcell" if args.decoded else "opencv",
         "image_checksums": images_in.hashes,
         "margin_frac": MARGIN,
+        "min_probability": MIN_PROBABILITY,
         "objects": objects,
         "raw": raws,
     }

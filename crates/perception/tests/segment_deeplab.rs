@@ -16,7 +16,7 @@ use semcell_core::{BBox, Detection, Mask, RgbImage};
 use semcell_io::coco::RleJson;
 use semcell_io::shared::{require, require_tool, shared_dir, workspace_root};
 use semcell_perception::segment::{
-    segment_detections, segment_raw, CropWindow, SegmentConfig, Segmenter,
+    segment_detections, segment_raw, CropWindow, MaskRule, SegmentConfig, Segmenter,
 };
 use semcell_perception::{BackendOptions, ModelDirs};
 use serde::Deserialize;
@@ -28,6 +28,7 @@ struct Golden {
     decoded_by: String,
     image_checksums: BTreeMap<String, String>,
     margin_frac: f32,
+    min_probability: f32,
     objects: Vec<Object>,
     raw: Vec<Raw>,
 }
@@ -41,6 +42,7 @@ struct Object {
     window: [u32; 4],
     area: u64,
     mask: RleJson,
+    mask_probability: RleJson,
 }
 
 #[derive(Deserialize)]
@@ -210,6 +212,11 @@ fn check_two_stage(golden: &Golden) {
         margin_frac: golden.margin_frac,
         ..Default::default()
     };
+    let config_p = SegmentConfig {
+        mask_rule: MaskRule::Probability,
+        min_probability: golden.min_probability,
+        ..config.clone()
+    };
     let mut images: BTreeMap<&str, RgbImage> = BTreeMap::new();
     let mut ious = Vec::new();
     for o in &golden.objects {
@@ -237,7 +244,7 @@ fn check_two_stage(golden: &Golden) {
             score: 1.0,
             bbox,
         };
-        let out = segment_detections(img, None, &[det], Some(&seg), &config).unwrap();
+        let out = segment_detections(img, None, &[det.clone()], Some(&seg), &config).unwrap();
         let ours = &out.objects[0];
         assert_eq!(ours.method.name(), "segmenter", "{}", o.label);
         let theirs = decode(&o.mask);
@@ -256,12 +263,23 @@ fn check_two_stage(golden: &Golden) {
             ours.object.mask.count(),
             theirs.count()
         );
+        // The probability rule (softmax per cell, interpolated, >= threshold): same
+        // tolerance and reason.
+        let out = segment_detections(img, None, &[det], Some(&seg), &config_p).unwrap();
+        let iou_p = out.objects[0].object.mask.iou(&decode(&o.mask_probability));
+        assert!(
+            iou_p >= 0.99,
+            "{} {}: probability rule IoU {iou_p:.4}",
+            o.image,
+            o.label
+        );
+        ious.push(iou_p);
     }
     let min = ious.iter().copied().fold(1.0, f64::min);
     let mean = ious.iter().sum::<f64>() / ious.len() as f64;
     eprintln!(
-        "{} objects: mask IoU min {min:.4}, mean {mean:.5}",
-        ious.len()
+        "{} objects x 2 rules: mask IoU min {min:.4}, mean {mean:.5}",
+        golden.objects.len()
     );
 }
 
