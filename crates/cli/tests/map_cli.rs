@@ -47,6 +47,20 @@ fn map_apc_shelf_sequence_is_read_by_octomap_with_the_same_answers() {
     assert!(summary["points"].as_u64().unwrap() > 1_000_000);
     assert!(tmp.path().join("shelf.bt.map.json").exists());
 
+    // The command's tree is the library's, frame by frame in order (the CLI decodes
+    // frames ahead on reader threads): the .ot bytes are identical.
+    let ds = semcell_io::Dataset::open(&data).unwrap();
+    let mut lib = semcell_map::semantic::SemanticOctree::new(0.01).unwrap();
+    for i in 0..ds.len() {
+        let frame = ds.frame(i).unwrap();
+        let cloud = semcell_map::cloud::CloudConfig::default();
+        let insert = semcell_map::integrate::InsertConfig::default();
+        semcell_map::integrate::insert_frame(&mut lib, &frame, None, &cloud, None, &insert)
+            .unwrap();
+    }
+    let colors = semcell_map::octomap::OtColors::default();
+    assert!(semcell_map::octomap::encode_ot(&lib, &colors) == std::fs::read(&ot).unwrap());
+
     // Our tree, exactly as written (the .ot keeps every node and f32 log-odds; the
     // round trip itself is tested in crates/map/tests/octree_files.rs).
     let (ours, _) = read_semantic_ot(&ot).unwrap();
