@@ -10,11 +10,14 @@ ratio ours / Open3D (below 1 means semcell is faster):
     python3 bench/open3d_peer.py -- --dataset ../shared/data/rgbd/apc_shelf --max-depth 0.8
     python3 bench/open3d_peer.py --ours ours.json      # a saved `semcell bench cloud --json`
 
-Cases, each the same work on both sides, one thread:
+Cases, each the same work on both sides:
+  read_frame         decode the colour and depth files: Open3D io.read_image twice
+                     (semcell decodes the two on two threads)
   rgbd_to_cloud      raw 16-bit depth + 8-bit colour in memory -> coloured point cloud:
                      Open3D RGBDImage.create_from_color_and_depth (depth to float,
                      truncation) + PointCloud.create_from_rgbd_image
   voxel_down_sample  that cloud -> one point per voxel: Open3D voxel_down_sample
+The last two run on one thread on both sides.
 """
 import argparse
 import json
@@ -89,6 +92,7 @@ def main() -> int:
         )
     w, r = ours["warmup"], ours["repeats"]
     theirs = {
+        "read_frame": measure(lambda: (o3d.io.read_image(inp["color"]), o3d.io.read_image(inp["depth"])), w, r),
         "rgbd_to_cloud": measure(to_cloud, w, r),
         "voxel_down_sample": measure(lambda: pcd.voxel_down_sample(voxel), w, r),
     }

@@ -1,11 +1,13 @@
-//! `semcell bench cloud`: RGB-D to point cloud and voxel downsampling on one real
-//! 640x480 frame, in-process: `--warmup` untimed runs, then `--repeats` timed runs;
-//! median, 90th percentile and minimum are reported. Both operations run on one thread,
-//! as Open3D's do.
+//! `semcell bench cloud`: reading an RGB-D frame (image decoding), RGB-D to point cloud
+//! and voxel downsampling on one real 640x480 frame, in-process: `--warmup` untimed
+//! runs, then `--repeats` timed runs; median, 90th percentile and minimum are reported.
+//! The cloud and voxel cases run on one thread, as Open3D's do; reading decodes colour
+//! and depth on two threads.
 //!
-//! `bench/open3d_peer.py` runs this with `--json`, times Open3D's
-//! `create_from_color_and_depth` + `create_from_rgbd_image` and `voxel_down_sample` on
-//! the same files with the same settings, and prints the two side by side with ratios.
+//! `bench/open3d_peer.py` runs this with `--json`, times Open3D's `io.read_image` (both
+//! files), `create_from_color_and_depth` + `create_from_rgbd_image` and
+//! `voxel_down_sample` on the same files with the same settings, and prints the two
+//! side by side with ratios.
 
 use std::process::ExitCode;
 use std::time::Instant;
@@ -138,6 +140,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let grid = VoxelGrid::from_cloud(&cloud, args.voxel_size).bad_input()?;
     let pixels = (frame.depth.width() * frame.depth.height()) as usize;
 
+    let read = measure(args.warmup, args.repeats, || source.frame(0));
     let to_cloud = measure(args.warmup, args.repeats, || {
         cloud_from_rgbd(&frame, None, &config)
     });
@@ -175,6 +178,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         warmup: args.warmup,
         repeats: args.repeats,
         results: vec![
+            timing("read_frame", &read, pixels),
             timing("rgbd_to_cloud", &to_cloud, pixels),
             timing("voxel_down_sample", &to_voxels, cloud.len()),
         ],
