@@ -3,6 +3,9 @@
 //! which task.
 //!
 //! What an object lies on or in ([`placement`]):
+//! Points more than `plane_tolerance_m` below a support are ignored for it (the floor
+//! seen past a desk's edge inside a box-shaped mask), provided they are a minority.
+//!
 //! - **on a work surface** when its lowest points (the 2nd percentile of their height
 //!   above the plane) are within `plane_tolerance_m` of the surface's plane and its
 //!   centroid, dropped onto the plane, falls inside the surface's extent (grown by
@@ -30,6 +33,7 @@
 
 use semcell_core::glam::DVec3;
 use semcell_core::{Aabb, BBox, Pose};
+use semcell_perception::plane::Plane;
 use serde::{Deserialize, Serialize};
 
 use crate::config::SupportConfig;
@@ -181,27 +185,28 @@ pub fn placement(
             (s.aabb_m, s.plane)
         };
         let Some(aabb) = aabb else { continue };
-        let candidate = match plane.map(|p| p.plane()) {
-            Some(plane) => {
-                let gap = quantile(&pts, |p| plane.signed_distance(p), 0.02)?;
-                let on_plane = c - plane.normal * plane.signed_distance(c);
-                (gap.abs() <= tol && expanded(&aabb, margin).contains(on_plane))
-                    .then_some((true, gap))
+        let height = support_height(&aabb, plane.map(|p| p.plane()), frame.up);
+        // Points more than the tolerance below the support are what is seen beyond
+        // its edge (the floor past a desk), not the object: they do not count.
+        let above: Vec<DVec3> = pts.iter().copied().filter(|&p| height(p) >= -tol).collect();
+        let mut candidate = None;
+        if !above.is_empty() && 2 * above.len() >= pts.len() {
+            let gap = quantile(&above, &height, 0.02)?;
+            let ca = above.iter().copied().sum::<DVec3>() / above.len() as f64;
+            // The centroid dropped (or raised) onto the support.
+            let at_support = ca - frame_normal(plane.map(|p| p.plane()), frame.up) * height(ca);
+            let grow = if plane.is_some() {
+                margin
+            } else {
+                margin + tol
+            };
+            if gap.abs() <= tol && expanded(&aabb, grow).contains(at_support) {
+                candidate = Some((true, gap));
             }
-            None => {
-                let top = corners(&aabb)
-                    .iter()
-                    .map(|p| p.dot(frame.up))
-                    .fold(f64::NEG_INFINITY, f64::max);
-                let gap = quantile(&pts, |p| p.dot(frame.up), 0.02)? - top;
-                let at_top = c + frame.up * (top - c.dot(frame.up));
-                if gap.abs() <= tol && expanded(&aabb, margin + tol).contains(at_top) {
-                    Some((true, gap))
-                } else {
-                    expanded(&aabb, margin).contains(c).then_some((false, 0.0))
-                }
-            }
-        };
+        }
+        if candidate.is_none() && plane.is_none() && expanded(&aabb, margin).contains(c) {
+            candidate = Some((false, 0.0));
+        }
         let Some((on, gap)) = candidate else { continue };
         let size = aabb.size();
         let rank = if on {
@@ -227,6 +232,50 @@ pub fn placement(
         }
     }
     best.map(|(_, _, _, p)| p)
+}
+
+/// Height above a static object's support, working frame: the signed distance to a
+/// surface's plane (normal up), or the height above the top of its 3D box along `up`.
+fn support_height(aabb: &Aabb, plane: Option<Plane>, up: DVec3) -> impl Fn(DVec3) -> f64 {
+    let top = corners(aabb)
+        .iter()
+        .map(|p| p.dot(up))
+        .fold(f64::NEG_INFINITY, f64::max);
+    move |p: DVec3| match plane {
+        Some(pl) => pl.signed_distance(p),
+        None => p.dot(up) - top,
+    }
+}
+
+fn frame_normal(plane: Option<Plane>, up: DVec3) -> DVec3 {
+    plane.map_or(up, |p| p.normal)
+}
+
+/// The camera-frame points of an object placed on `s` that are not below its support
+/// (see [`placement`]); all points for other placements.
+pub fn supported_points(
+    points: &[DVec3],
+    s: &StaticObject,
+    placement: &Placement,
+    frame: &SupportFrame,
+    config: &SupportConfig,
+) -> Vec<DVec3> {
+    let (aabb, plane) = if frame.world {
+        (s.aabb_world_m, s.plane_world)
+    } else {
+        (s.aabb_m, s.plane)
+    };
+    match (placement.relation, aabb) {
+        (Relation::On, Some(aabb)) => {
+            let height = support_height(&aabb, plane.map(|p| p.plane()), frame.up);
+            points
+                .iter()
+                .copied()
+                .filter(|&p| height(frame.from_camera * p) >= -config.plane_tolerance_m)
+                .collect()
+        }
+        _ => points.to_vec(),
+    }
 }
 
 /// The placement of an object without 3D evidence: the static whose region held it.

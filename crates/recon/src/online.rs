@@ -19,7 +19,8 @@ use semcell_core::{BBox, RgbdFrame, SegmentedObject};
 use semcell_ontology::Ontology;
 
 use crate::answer::{
-    placement, region_placement, summarize, Answer, FoundObject, SearchedRegion, SupportFrame,
+    placement, region_placement, summarize, supported_points, Answer, FoundObject, SearchedRegion,
+    SupportFrame,
 };
 use crate::config::OnlineConfig;
 use crate::geometry::{geometry_of_points, mask_points};
@@ -247,12 +248,22 @@ fn found_object(
     config: &OnlineConfig,
 ) -> FoundObject {
     let points = mask_points(frame, &o.mask, config.geometry.max_depth_m);
+    let placed = placement(&points, survey, support, related, &config.support);
+    // Points below the support it rests on are background seen past the support's
+    // edge: the 3D centroid and box are of the rest.
+    let kept = match placed
+        .as_ref()
+        .and_then(|p| Some((p, survey.objects.iter().find(|s| s.id == p.static_id)?)))
+    {
+        Some((p, s)) => supported_points(&points, s, p, support, &config.support),
+        None => points,
+    };
     let g = geometry_of_points(
-        &points,
+        &kept,
         frame.world_from_camera.as_ref(),
         config.geometry.aabb_trim_frac,
     );
-    let placement = placement(&points, survey, support, related, &config.support).or_else(|| {
+    let placement = placed.or_else(|| {
         home.and_then(|id| survey.objects.iter().find(|s| s.id == id))
             .map(region_placement)
     });
