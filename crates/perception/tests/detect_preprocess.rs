@@ -111,12 +111,23 @@ fn bilinear_resize_equals_opencv_byte_for_byte() {
 #[test]
 fn image_decoding_is_close_to_opencv() {
     let test = "image_decoding_is_close_to_opencv";
-    let (Some(()), Some(images)) = (opencv_available(test), require("data/images", test)) else {
+    let (Some(()), Some(shared)) = (opencv_available(test), require("data", test)) else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
-    for name in ["000000001503.jpg", "zidane.jpg", "bus.jpg"] {
-        let path = images.join(name);
+    let tum = std::fs::read_dir(shared.join("rgbd/tum_fr1_desk/rgb"))
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap()
+        .path();
+    let files = [
+        shared.join("images/000000001503.jpg"),
+        shared.join("images/zidane.jpg"),
+        shared.join("images/bus.jpg"),
+        tum,
+    ];
+    for path in files {
         let ours = semcell_io::read_color(&path).unwrap();
         let theirs = opencv_decode(&path, &dir.path().join("dec.rgb"));
         assert_eq!(ours.size(), theirs.size());
@@ -129,6 +140,19 @@ fn image_decoding_is_close_to_opencv() {
         let n = ours.pixels().len() * 3;
         let exact = hist[0] as f64 / n as f64;
         let max = hist.iter().rposition(|&c| c > 0).unwrap();
-        eprintln!("{name}: {:.4} of values equal, max |diff| {max}", exact);
+        eprintln!("{path:?}: {exact:.4} of values equal, max |diff| {max}");
+        if path.extension().is_some_and(|e| e == "png") {
+            // PNG is lossless: the same bytes.
+            assert_eq!(max, 0, "{path:?}");
+        } else {
+            // JPEG decoders may differ in IDCT rounding and chroma upsampling (the
+            // image crate's vs OpenCV's libjpeg-turbo): measured up to 4 levels on
+            // 13% of values. Tolerance: 8 levels, 80% identical. This is why the
+            // golden tests feed OpenCV-decoded pixels to our detectors.
+            assert!(
+                max <= 8 && exact >= 0.8,
+                "{path:?}: {exact:.4} equal, max {max}"
+            );
+        }
     }
 }
