@@ -137,7 +137,12 @@ pub fn run_demo(out: &Path, source: DemoSource, dirs: &ModelDirs) -> Result<Demo
                     message: e.to_string(),
                 })?;
             let oracle = Arc::new(OraclePerceiver::from_cell(&synth));
-            let engine = Engine::open(&cell, oracle.clone(), oracle, Default::default())?;
+            // Exact synthetic depth is good beyond Open3D's 3 m default truncation: the
+            // shelf at the back of the room gets its 3D answer too.
+            let mut stages = crate::config::StageConfig::default();
+            stages.offline.geometry.max_depth_m = config.max_depth_m;
+            stages.online.geometry.max_depth_m = config.max_depth_m;
+            let engine = Engine::open(&cell, oracle.clone(), oracle, stages)?;
             let frame = synth.frames[0].frame.clone();
             let input = json!({"synthetic": synth_dir, "seed": DEMO_SEED, "frame": 0});
             (
