@@ -248,3 +248,69 @@ fn open3d_reads_our_files() {
         assert_eq!(labels, expected.labels, "{}", path.display());
     }
 }
+
+#[test]
+fn we_read_what_open3d_writes() {
+    let test = "we_read_what_open3d_writes";
+    if require_tool(
+        "python3",
+        &["-c", "import open3d"],
+        "Open3D (python3 -c 'import open3d')",
+        test,
+    )
+    .is_none()
+    {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let mut cloud = sample_cloud(3000);
+    cloud.labels.clear(); // Open3D's legacy writer keeps points and colours only.
+    let src = dir.path().join("src.ply");
+    write_cloud(&src, &cloud, &options(false, true)).unwrap();
+    let out = dir.path().join("open3d");
+    let status = Command::new("python3")
+        .arg(workspace_root().join("reference/open3d_write_cloud.py"))
+        .arg(&src)
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    for (name, double) in [
+        ("compressed.pcd", false),
+        ("binary.pcd", false),
+        ("ascii.pcd", false),
+        ("binary.ply", true),
+        ("ascii.ply", true),
+    ] {
+        let back = read_cloud(out.join(name)).unwrap();
+        // Binary files are exact: Open3D writes PCD positions as F 4, PLY as double,
+        // and colours as the bytes it read.
+        let expected = if double {
+            cloud.clone()
+        } else {
+            as_f32(&cloud)
+        };
+        // Tolerances, relative to the coordinate: Open3D prints ASCII PLY doubles with
+        // 6 significant digits (%g: 5e-6), and ASCII PCD with 10, which read back as
+        // f32 can land one f32 ulp (1.2e-7) off by double rounding.
+        let tol = match name {
+            "ascii.ply" => 5e-6,
+            "ascii.pcd" => f32::EPSILON as f64,
+            _ => 0.0,
+        };
+        if tol > 0.0 {
+            assert_eq!(back.len(), expected.len(), "{name}");
+            for (a, b) in back.positions.iter().zip(&expected.positions) {
+                for (x, y) in a.to_array().into_iter().zip(b.to_array()) {
+                    assert!(
+                        (x - y).abs() <= tol * y.abs().max(1e-3),
+                        "{name}: {a} vs {b}"
+                    );
+                }
+            }
+            assert_eq!(back.colors, expected.colors, "{name}");
+        } else {
+            assert_same(&back, &expected, name);
+        }
+    }
+}
