@@ -244,7 +244,8 @@ fn check_two_stage(golden: &Golden) {
             score: 1.0,
             bbox,
         };
-        let out = segment_detections(img, None, &[det.clone()], Some(&seg), &config).unwrap();
+        let out =
+            segment_detections(img, None, std::slice::from_ref(&det), Some(&seg), &config).unwrap();
         let ours = &out.objects[0];
         assert_eq!(ours.method.name(), "segmenter", "{}", o.label);
         let theirs = decode(&o.mask);

@@ -71,7 +71,8 @@ fn explicit_methods_that_cannot_run_are_errors() {
     let d = det("cup", 41, 0.9, BBox::new(10.0, 5.0, 20.0, 15.0));
     let mut config = SegmentConfig::default();
     config.methods.insert("cup".into(), Method::Depth);
-    let err = segment_detections(&image(), None, &[d.clone()], None, &config).unwrap_err();
+    let err =
+        segment_detections(&image(), None, std::slice::from_ref(&d), None, &config).unwrap_err();
     assert!(matches!(err, SegmentError::NoDepth { ref label } if label == "cup"));
     assert!(err.to_string().contains("no depth image"), "{err}");
     assert!(err.is_bad_input());
