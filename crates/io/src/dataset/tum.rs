@@ -6,6 +6,10 @@
 //! timestamp is interpolated (translation linearly, rotation by slerp) between the two
 //! groundtruth rows around it, provided both are within [`MAX_DT_S`] of it; otherwise
 //! the frame has no pose, which is an error.
+//!
+//! Pairs are associated over the full listings (as `associate.py` would), then pairs
+//! whose files are absent are skipped, logged at info level: trimmed copies of TUM
+//! sequences (such as ../shared's, 9 of 573 pairs) keep the full listings.
 
 use std::path::Path;
 
