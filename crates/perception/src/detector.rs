@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 
 use semcell_core::{Detection, RgbImage};
 
-use crate::backend::{self, Backend, BackendOptions};
+use crate::backend::{self, Backend, BackendOptions, Tensor, TensorInfo};
 use crate::decode::{Candidate, DecodeContext, DecoderSpec};
 use crate::labels::read_labels;
 use crate::model_dirs::ResolvedModel;
@@ -85,12 +85,9 @@ impl Model {
         let path = model.model_path.clone();
         let backend = backend::load(&path, &spec.input.name, &spec.input.shape(), options)?;
         if let Some(decoder) = &spec.decoder {
-            let classes = decoder.check_outputs(
-                &path,
-                backend.outputs(),
-                spec.input.width,
-                spec.input.height,
-            )?;
+            let outputs = output_shapes(&path, backend.as_ref())?;
+            let classes =
+                decoder.check_outputs(&path, &outputs, spec.input.width, spec.input.height)?;
             check_label_count(&labels_path, &path, labels.len(), classes)?;
         }
         if let Some(seg) = &spec.segmenter {
@@ -109,6 +106,31 @@ impl Model {
             backend,
         })
     }
+}
+
+/// The outputs with every dimension known: the declared shapes, or, when the model
+/// leaves some open (ONNX Runtime reports dynamic axes), those of one run on zeros.
+fn output_shapes(path: &Path, backend: &dyn Backend) -> Result<Vec<TensorInfo>, PerceptionError> {
+    let declared = backend.outputs();
+    if declared.iter().all(|o| o.fixed_shape().is_some()) {
+        return Ok(declared.to_vec());
+    }
+    let shape: Vec<usize> = backend
+        .input()
+        .shape
+        .iter()
+        .map(|d| d.unwrap_or(1))
+        .collect();
+    let len = shape.iter().product();
+    let outputs = backend.run(Tensor::from_parts(shape, vec![0.0; len]))?;
+    tracing::debug!(?path, "output shapes from a dry run");
+    Ok(outputs
+        .iter()
+        .map(|(name, t)| TensorInfo {
+            name: name.to_string(),
+            shape: t.shape().iter().map(|&d| Some(d)).collect(),
+        })
+        .collect())
 }
 
 fn check_label_count(

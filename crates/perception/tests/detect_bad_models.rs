@@ -73,6 +73,60 @@ fn identity_model(dims: &[u64]) -> Vec<u8> {
     .concat()
 }
 
+/// `ValueInfoProto` with symbolic dimensions (`dim_param`) where `dims` has `None`.
+fn value_info_symbolic(name: &str, dims: &[Option<u64>]) -> Vec<u8> {
+    let shape: Vec<u8> = dims
+        .iter()
+        .enumerate()
+        .flat_map(|(i, d)| match d {
+            Some(v) => field_bytes(1, &field_varint(1, *v)),
+            None => field_bytes(1, &field_bytes(2, format!("d{i}").as_bytes())),
+        })
+        .collect();
+    let tensor = [field_varint(1, 1), field_bytes(2, &shape)].concat();
+    [
+        field_bytes(1, name.as_bytes()),
+        field_bytes(2, &field_bytes(1, &tensor)),
+    ]
+    .concat()
+}
+
+/// `y = Reshape(x, [1, 6, 2])` with `x: [1, 3, 2, 2]` and `y` declared `[1, ?, ?]`:
+/// an ultralytics-shaped output (2 classes, 2 anchors) whose shape only a run tells.
+fn reshape_model() -> Vec<u8> {
+    let target: Vec<u8> = [1i64, 6, 2].iter().flat_map(|v| v.to_le_bytes()).collect();
+    let init = [
+        field_varint(1, 3),
+        field_varint(2, 7),
+        field_bytes(8, b"s"),
+        field_bytes(9, &target),
+    ]
+    .concat();
+    let node = [
+        field_bytes(1, b"x"),
+        field_bytes(1, b"s"),
+        field_bytes(2, b"y"),
+        field_bytes(3, b"r"),
+        field_bytes(4, b"Reshape"),
+    ]
+    .concat();
+    let graph = [
+        field_bytes(1, &node),
+        field_bytes(2, b"g"),
+        field_bytes(5, &init),
+        field_bytes(11, &value_info("x", &[1, 3, 2, 2])),
+        field_bytes(12, &value_info_symbolic("y", &[Some(1), None, None])),
+    ]
+    .concat();
+    let opset = [field_bytes(1, b""), field_varint(2, 13)].concat();
+    [
+        field_varint(1, 8),
+        field_bytes(8, &opset),
+        field_bytes(7, &graph),
+    ]
+    .concat()
+}
+
 const SPEC: &str = "file = \"m.onnx\"\nlabels = \"labels.txt\"\n[input]\nwidth = 4\nheight = 4\n[decoder]\nkind = \"ultralytics\"\n";
 
 /// A models directory with `m.toml` (the spec text), `m.onnx` and a label file.
@@ -222,4 +276,45 @@ fn missing_model_file_says_how_to_get_it() {
         msg.contains("yolov12n.onnx") && msg.contains("semcell models fetch yolov12n"),
         "{msg}"
     );
+}
+
+#[test]
+fn label_count_is_checked_when_output_shapes_are_symbolic() {
+    let spec = SPEC.replace("width = 4\nheight = 4", "width = 2\nheight = 2");
+    let mut kinds = vec![semcell_perception::BackendKind::Tract];
+    let ort_present = semcell_io::shared::require_tool(
+        "python3",
+        &["-c", "import onnxruntime"],
+        "python3 with onnxruntime",
+        "label_count_is_checked_when_output_shapes_are_symbolic",
+    )
+    .is_some();
+    if cfg!(feature = "ort") && ort_present {
+        // ONNX Runtime reports the declared (symbolic) output shape: a dry run gives it.
+        kinds.push(semcell_perception::BackendKind::Ort);
+    }
+    for kind in kinds {
+        let opts = BackendOptions { kind, threads: 1 };
+        let (_d, good) = setup(&spec, &reshape_model(), 2);
+        let dirs = ModelDirs::new(vec![good.parent().unwrap().to_path_buf()]);
+        let d = Detector::load(&dirs.load(&good).unwrap(), &opts)
+            .unwrap_or_else(|e| panic!("{kind}: {e}"));
+        assert_eq!(d.labels().len(), 2);
+        let (_d, bad) = setup(&spec, &reshape_model(), 3);
+        let dirs = ModelDirs::new(vec![bad.parent().unwrap().to_path_buf()]);
+        let err = Detector::load(&dirs.load(&bad).unwrap(), &opts)
+            .err()
+            .unwrap();
+        assert!(
+            matches!(
+                err,
+                PerceptionError::LabelCount {
+                    expected: 2,
+                    got: 3,
+                    ..
+                }
+            ),
+            "{kind}: {err}"
+        );
+    }
 }
