@@ -18,7 +18,10 @@ use serde::Serialize;
 use crate::exit::{bad_input, ResultExt};
 use crate::frame_args::FrameArgs;
 
+mod outputs;
 mod prefetch;
+
+use outputs::{format_of, record_path, Format};
 
 const EXAMPLES: &str = "\
 Examples:
@@ -96,29 +99,6 @@ enum OtColorsArg {
     Rgb,
     /// Display colour of each cell's dominant label (with a .labels.json sidecar).
     Labels,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Format {
-    Bt,
-    Ot,
-    Ply,
-}
-
-fn format_of(path: &Path) -> anyhow::Result<Format> {
-    match path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .as_deref()
-    {
-        Some("bt") => Ok(Format::Bt),
-        Some("ot") => Ok(Format::Ot),
-        Some("ply") => Ok(Format::Ply),
-        _ => Err(bad_input(anyhow::anyhow!(
-            "output {path:?}: unknown extension (use .bt, .ot or .ply)"
-        ))),
-    }
 }
 
 /// The effective settings and what the run produced (printed with --json and written
@@ -273,16 +253,6 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         );
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// `<output>.map.json`.
-fn record_path(output: &Path) -> PathBuf {
-    let mut name = output
-        .file_name()
-        .map(|n| n.to_os_string())
-        .unwrap_or_default();
-    name.push(".map.json");
-    output.with_file_name(name)
 }
 
 /// `a,b,c` or a file with one class name per line (blank lines and `#` comments
