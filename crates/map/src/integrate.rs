@@ -2,7 +2,7 @@
 //!
 //! [`insert_point_cloud`] follows OctoMap's `insertPointCloud` step for step: each end
 //! point within the maximum range marks its cell occupied and the cells its ray
-//! traverses free ([`compute_ray_keys`]); a ray longer than the range is cut there and
+//! traverses free ([`crate::octree::compute_ray_keys`]); a ray longer than the range is cut there and
 //! its end is not marked; a cell hit by any point of the scan is not also cleared
 //! (occupied wins); each cell is updated once per scan. With `ray_casting` off only
 //! the hits are integrated: the cheap insertion for single views.
