@@ -62,11 +62,9 @@ pub struct DepthSegConfig {
 impl Default for DepthSegConfig {
     fn default() -> Self {
         Self {
-            ransac: RansacConfig {
-                distance_m: 0.01,
-                max_iterations: 500,
-                ..RansacConfig::default()
-            },
+            // RANSAC's own defaults (1 cm band), so a config file that sets only some
+            // of its fields gets the same values for the others.
+            ransac: RansacConfig::default(),
             context_frac: 0.25,
             max_plane_points: 3000,
             max_planes: 2,
