@@ -2,6 +2,7 @@
 //! image) pair and area range, detections in score order greedily take the unmatched
 //! ground truth of highest IoU at each threshold.
 
+use rayon::prelude::*;
 use semcell_io::coco::iou;
 
 use super::prepare::{Cell, CocoInput, DtObject, Geometry, GtObject};
@@ -40,9 +41,10 @@ impl Matches {
 
 /// Matches every cell of `input` at every IoU threshold of `params`.
 pub(crate) fn match_all(input: &CocoInput, params: &Params) -> Matches {
+    // Cells are independent; collected in (category, image) order.
     let cells = input
         .cells
-        .iter()
+        .par_iter()
         .map(|(&(k, i), cell)| (k, i, match_cell(cell, params)))
         .collect();
     Matches { cells }

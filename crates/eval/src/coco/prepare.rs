@@ -5,7 +5,8 @@
 use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
-use semcell_io::coco::{Dataset, DetectionResult, Rle, Segmentation};
+use rayon::prelude::*;
+use semcell_io::coco::{Annotation, Dataset, DetectionResult, Rle, Segmentation};
 
 use super::IouType;
 use crate::EvalError;
@@ -35,6 +36,9 @@ pub(crate) struct DtObject {
     pub area: f64,
     pub geometry: Geometry,
 }
+
+/// A cell's (category index, image index).
+pub(crate) type CellKey = (usize, usize);
 
 /// The objects of one (category, image) pair.
 #[derive(Debug, Clone, Default)]
@@ -132,52 +136,27 @@ impl CocoInput {
             size: img_size,
         };
 
-        let mut cells: BTreeMap<(usize, usize), Cell> = BTreeMap::new();
         let mut seen_ids = HashSet::new();
-        for ann in &gt.annotations {
-            let what = format!("annotation {}", ann.id);
-            if !seen_ids.insert(ann.id) {
-                return Err(EvalError::invalid(
-                    &sources.gt,
-                    format!("{what} appears twice (annotation ids must be unique)"),
-                ));
+        if let Some(dup) = gt.annotations.iter().find(|a| !seen_ids.insert(a.id)) {
+            return Err(EvalError::invalid(
+                &sources.gt,
+                format!(
+                    "annotation {} appears twice (annotation ids must be unique)",
+                    dup.id
+                ),
+            ));
+        }
+        // Rasterising polygons is the expensive part: in parallel, kept in file order.
+        let objects: Vec<_> = gt
+            .annotations
+            .par_iter()
+            .map(|ann| gt_object(ann, &index, iou_type, &sources.gt))
+            .collect();
+        let mut cells: BTreeMap<(usize, usize), Cell> = BTreeMap::new();
+        for obj in objects {
+            if let Some((key, obj)) = obj? {
+                cells.entry(key).or_default().gt.push(obj);
             }
-            let (Some(&i), Some(&k)) = (
-                index.img.get(&ann.image_id),
-                index.cat.get(&ann.category_id),
-            ) else {
-                continue; // not evaluated by pycocotools either
-            };
-            let need =
-                |field: &str| EvalError::invalid(&sources.gt, format!("{what} has no `{field}`"));
-            let area = ann.area.ok_or_else(|| need("area"))?;
-            let crowd = ann.iscrowd.ok_or_else(|| need("iscrowd"))?;
-            let geometry = match iou_type {
-                IouType::Bbox => Geometry::Box(ann.bbox.ok_or_else(|| need("bbox"))?),
-                IouType::Segm => {
-                    let seg = ann
-                        .segmentation
-                        .as_ref()
-                        .ok_or_else(|| need("segmentation"))?;
-                    let (h, w) = match seg {
-                        Segmentation::Rle(_) => (0, 0),
-                        Segmentation::Polygons(_) => {
-                            index.size_of(&sources.gt, &what, ann.image_id)?
-                        }
-                    };
-                    let rle = seg
-                        .to_rle(h, w)
-                        .map_err(|e| EvalError::invalid(&sources.gt, format!("{what}: {e}")))?;
-                    Geometry::Mask(rle)
-                }
-            };
-            let obj = GtObject {
-                id: ann.id,
-                area,
-                crowd,
-                geometry,
-            };
-            cells.entry((k, i)).or_default().gt.push(obj);
         }
 
         let unknown_category_dets =
@@ -216,4 +195,48 @@ impl CocoInput {
     pub fn unknown_category_detections(&self) -> usize {
         self.unknown_category_dets
     }
+}
+
+/// One annotation as COCOeval sees it, with its (category, image) cell; `None` when its
+/// image or category is not evaluated (pycocotools skips those too).
+fn gt_object(
+    ann: &Annotation,
+    index: &Index,
+    iou_type: IouType,
+    path: &Path,
+) -> Result<Option<(CellKey, GtObject)>, EvalError> {
+    let (Some(&i), Some(&k)) = (
+        index.img.get(&ann.image_id),
+        index.cat.get(&ann.category_id),
+    ) else {
+        return Ok(None);
+    };
+    let what = format!("annotation {}", ann.id);
+    let need = |field: &str| EvalError::invalid(path, format!("{what} has no `{field}`"));
+    let area = ann.area.ok_or_else(|| need("area"))?;
+    let crowd = ann.iscrowd.ok_or_else(|| need("iscrowd"))?;
+    let geometry = match iou_type {
+        IouType::Bbox => Geometry::Box(ann.bbox.ok_or_else(|| need("bbox"))?),
+        IouType::Segm => {
+            let seg = ann
+                .segmentation
+                .as_ref()
+                .ok_or_else(|| need("segmentation"))?;
+            let (h, w) = match seg {
+                Segmentation::Rle(_) => (0, 0),
+                Segmentation::Polygons(_) => index.size_of(path, &what, ann.image_id)?,
+            };
+            let rle = seg
+                .to_rle(h, w)
+                .map_err(|e| EvalError::invalid(path, format!("{what}: {e}")))?;
+            Geometry::Mask(rle)
+        }
+    };
+    let obj = GtObject {
+        id: ann.id,
+        area,
+        crowd,
+        geometry,
+    };
+    Ok(Some(((k, i), obj)))
 }

@@ -93,14 +93,24 @@ impl DetectionReport {
         dt_path: &Path,
         config: &DetectionConfig,
     ) -> Result<DetectionReport, EvalError> {
+        let t = std::time::Instant::now();
         let gt = semcell_io::coco::read_dataset(gt_path)?;
         let dt = semcell_io::coco::read_results(dt_path)?;
+        tracing::debug!(
+            "read {gt_path:?} and {dt_path:?} in {:.3} s",
+            t.elapsed().as_secs_f64()
+        );
         let sources = Sources {
             gt: gt_path.to_path_buf(),
             dt: dt_path.to_path_buf(),
         };
+        let t = std::time::Instant::now();
         let input = CocoInput::new(&gt, &dt, config.iou_type, &sources)?;
-        Self::compute(&input, dt.len(), config)
+        tracing::debug!("prepared in {:.3} s", t.elapsed().as_secs_f64());
+        let t = std::time::Instant::now();
+        let report = Self::compute(&input, dt.len(), config);
+        tracing::debug!("evaluated in {:.3} s", t.elapsed().as_secs_f64());
+        report
     }
 
     /// Computes the report on prepared input (`detections` is only reported).
