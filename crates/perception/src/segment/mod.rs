@@ -213,3 +213,32 @@ impl SegmentError {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn config_round_trips_through_toml_and_names_unknown_keys() {
+        let config = SegmentConfig::default();
+        let text = toml::to_string(&config).unwrap();
+        let back: SegmentConfig = toml::from_str(&text).unwrap();
+        assert_eq!(back, config);
+        let dir = std::env::temp_dir().join(format!("semcell-segcfg-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("seg.toml");
+        std::fs::write(
+            &path,
+            "mask_rule = \"probability\"\n[depth]\nmax_step = 0.1\n",
+        )
+        .unwrap();
+        let err = SegmentConfig::from_file(&path).unwrap_err().to_string();
+        assert!(err.contains("seg.toml") && err.contains("line 3"), "{err}");
+        assert!(err.contains("max_step") && !err.contains('\n'), "{err}");
+        std::fs::write(&path, "[methods]\ncup = \"depth\"\n").unwrap();
+        let c = SegmentConfig::from_file(&path).unwrap();
+        assert_eq!(c.methods["cup"], Method::Depth);
+        assert_eq!(c.margin_frac, SegmentConfig::default().margin_frac);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
