@@ -7,7 +7,7 @@
 //! 2. a point's voxel index is `floor((p - origin) / voxel_size)` per axis;
 //! 3. a voxel's position is the centroid of its points, summed in point order and
 //!    divided by the count, so it is bit-identical to Open3D's;
-//! 4. its colour is the mean of its points' colours (rounded to the nearest 8-bit
+//! 4. its colour is the mean of its points' colours (rounded half up to an 8-bit
 //!    value, where Open3D keeps the double mean).
 //!
 //! Additions: a voxel's label is the majority label of its points (ties go to the
@@ -147,9 +147,10 @@ impl VoxelGrid {
             let n = a.count as f64;
             grid.cloud.positions.push(a.sum / n);
             if cloud.has_colors() {
-                grid.cloud
-                    .colors
-                    .push(a.color.map(|c| (c as f64 / n).round() as u8));
+                // The mean rounded half up, in integers: floor((2 sum + n) / 2n).
+                let n2 = 2 * a.count as u64;
+                let mean = |c: u32| ((2 * c as u64 + a.count as u64) / n2) as u8;
+                grid.cloud.colors.push(a.color.map(mean));
             }
             if let Some(l) = &labels {
                 grid.cloud.labels.push(l[s as usize]);
