@@ -149,11 +149,11 @@ pub fn search(
     for t in &targets {
         let related = ontology.static_for(t).map(String::from);
         let mut instances = Vec::new();
-        for (o, home) in found.remove(t).unwrap_or_default() {
+        for (mut o, home) in found.remove(t).unwrap_or_default() {
             instances.push(found_object(
                 frame,
                 survey,
-                &o,
+                &mut o,
                 home,
                 &support,
                 related.as_deref(),
@@ -241,14 +241,26 @@ fn support_frame(
 fn found_object(
     frame: &RgbdFrame,
     survey: &Survey,
-    o: &SegmentedObject,
+    o: &mut SegmentedObject,
     home: Option<u32>,
     support: &SupportFrame,
     related: Option<&str>,
     config: &OnlineConfig,
 ) -> FoundObject {
-    let points = mask_points(frame, &o.mask, config.geometry.max_depth_m);
+    let mut points = mask_points(frame, &o.mask, config.geometry.max_depth_m);
     let placed = placement(&points, survey, support, related, &config.support);
+    if let Some(s) = placed
+        .as_ref()
+        .and_then(|p| survey.objects.iter().find(|s| s.id == p.static_id))
+    {
+        if is_box_mask(o) {
+            if let Some(refined) = above_plane_mask(frame, o, s, support, config) {
+                o.mask = refined;
+                o.centroid_px = o.mask.centroid();
+                points = mask_points(frame, &o.mask, config.geometry.max_depth_m);
+            }
+        }
+    }
     // Points below the support it rests on are background seen past the support's
     // edge: the 3D centroid and box are of the rest.
     let kept = match placed
@@ -283,6 +295,50 @@ fn found_object(
         placement,
         region_of: home,
     }
+}
+
+/// True when the mask is exactly its box (a detector-only or fallback mask).
+fn is_box_mask(o: &SegmentedObject) -> bool {
+    let b = o.detection.bbox;
+    let (w, h) = o.mask.size();
+    o.mask.count() > 0 && (0..h).all(|y| (0..w).all(|x| o.mask.get(x, y) == b.contains_pixel(x, y)))
+}
+
+/// A box mask placed on a work surface, reduced to the pixels standing above the
+/// surface's plane by more than the survey's plane band (`surfaces.distance_m` is not
+/// known here: the support tolerance's third, 1.7 cm by default): the object without
+/// the desk around it. `None` when the support has no plane or too little remains.
+fn above_plane_mask(
+    frame: &RgbdFrame,
+    o: &SegmentedObject,
+    s: &crate::records::StaticObject,
+    support: &SupportFrame,
+    config: &OnlineConfig,
+) -> Option<semcell_core::Mask> {
+    let plane = if support.world {
+        s.plane_world
+    } else {
+        s.plane
+    }?
+    .plane();
+    let band = config.support.plane_tolerance_m / 3.0;
+    let k = &frame.intrinsics;
+    let mut mask = o.mask.clone();
+    for y in 0..mask.height() {
+        for x in 0..mask.width() {
+            if !mask.get(x, y) {
+                continue;
+            }
+            let keep = frame.depth_m(x, y).is_some_and(|z| {
+                let p = support.from_camera * k.unproject(x as f64, y as f64, z as f64);
+                plane.signed_distance(p) > band
+            });
+            mask.set(x, y, keep);
+        }
+    }
+    let kept = crate::surfaces::largest_component(&mask);
+    // A tenth of the box at least: else the detection is flat or not on this plane.
+    (kept.count() * 10 >= o.mask.count()).then_some(kept)
 }
 
 fn or_into(acc: &mut semcell_core::Mask, m: &semcell_core::Mask) {
