@@ -61,6 +61,50 @@ pub fn read_label_png(path: &Path) -> Result<LabelImage, EvalError> {
     LabelImage::from_vec(info.width, info.height, data).map_err(|e| fail(e.to_string()))
 }
 
+/// The PASCAL VOC colour map: label `i`'s colour from the bits of `i` (VOC's
+/// `labelcolormap`), so label 1 is (128, 0, 0) and the ignore label 255 (224, 224, 192).
+pub fn voc_palette() -> [[u8; 3]; 256] {
+    let mut pal = [[0u8; 3]; 256];
+    for (i, c) in pal.iter_mut().enumerate() {
+        let mut id = i;
+        for j in 0..8 {
+            for (ch, value) in c.iter_mut().enumerate() {
+                *value |= (((id >> ch) & 1) as u8) << (7 - j);
+            }
+            id >>= 3;
+        }
+    }
+    pal
+}
+
+/// Writes `labels` as a VOC-style palette PNG (the index is the label, colours from
+/// [`voc_palette`]), atomically. Labels above 255 do not fit and are an error.
+pub fn write_voc_png(path: &Path, labels: &LabelImage) -> Result<(), EvalError> {
+    if let Some(&big) = labels.pixels().iter().find(|&&l| l > 255) {
+        return Err(EvalError::Labels {
+            path: path.to_path_buf(),
+            reason: format!(
+                "label {big} does not fit a palette PNG (0..=255); write 16-bit instead"
+            ),
+        });
+    }
+    let indices: Vec<u8> = labels.pixels().iter().map(|&l| l as u8).collect();
+    let palette: Vec<u8> = voc_palette().iter().flatten().copied().collect();
+    let (w, h) = labels.size();
+    semcell_io::atomic_write(path, |f| {
+        let mut enc = png::Encoder::new(f, w, h);
+        enc.set_color(png::ColorType::Indexed);
+        enc.set_depth(png::BitDepth::Eight);
+        enc.set_palette(palette);
+        let mut writer = enc.write_header().map_err(std::io::Error::other)?;
+        writer
+            .write_image_data(&indices)
+            .map_err(std::io::Error::other)?;
+        writer.finish().map_err(std::io::Error::other)
+    })?;
+    Ok(())
+}
+
 /// Pairs `gt_dir/NAME` with `pred_dir/NAME` for every file in `gt_dir` whose name ends
 /// in `suffix` (case-insensitive, e.g. `.png`), sorted by name. A ground-truth image
 /// without a prediction is an error; predictions without ground truth are ignored
@@ -136,6 +180,24 @@ mod tests {
             enc.set_palette(vec![0u8; 3 * (1 << depth as u32)]);
         }
         enc.write_header().unwrap().write_image_data(data).unwrap();
+    }
+
+    #[test]
+    fn voc_png_roundtrip_with_voc_colours() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("voc.png");
+        let labels = LabelImage::from_vec(3, 2, vec![0, 1, 15, 255, 20, 1]).unwrap();
+        write_voc_png(&path, &labels).unwrap();
+        assert_eq!(read_label_png(&path).unwrap(), labels);
+        // Any PNG reader that expands the palette sees VOC's colours (person = 15).
+        let rgb = semcell_io::read_color(&path).unwrap();
+        assert_eq!(rgb.pixels()[..3], [[0, 0, 0], [128, 0, 0], [192, 128, 128]]);
+        assert_eq!(rgb.pixels()[3], [224, 224, 192]);
+        let too_big = LabelImage::filled(2, 2, 300);
+        assert!(write_voc_png(&path, &too_big)
+            .unwrap_err()
+            .to_string()
+            .contains("300"));
     }
 
     #[test]

@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 
 pub use coco_masks::{coco_label_pairs, LabelPair};
 pub use confusion::{ClassMetrics, ConfusionMatrix, MaskMetrics};
-pub use labels::{pair_label_folders, read_label_png};
+pub use labels::{pair_label_folders, read_label_png, voc_palette, write_voc_png};
 
 use crate::EvalError;
 
