@@ -164,16 +164,19 @@ fn insert_f32<P: Payload>(
     let mut rejected = 0;
     let discrete: Vec<[f32; 3]>;
     let ends: &[[f32; 3]] = if config.discretize && config.ray_casting {
-        let mut seen = std::collections::HashSet::new();
-        let mut v = Vec::new();
-        for &p in points {
-            match coder.key_checked_f32(p) {
-                Some(k) if seen.insert(k) => v.push(coder.center(k).map(|c| c as f32)),
-                Some(_) => {}
-                None => rejected += 1,
-            }
-        }
-        discrete = v;
+        // The distinct cells, by sorting their codes (OctoMap uses a KeySet; the order
+        // of the rays does not change the key sets).
+        let mut cells: Vec<u64> = points
+            .par_iter()
+            .filter_map(|&p| coder.key_checked_f32(p).map(|k| k.morton()))
+            .collect();
+        rejected += points.len() - cells.len();
+        cells.par_sort_unstable();
+        cells.dedup();
+        discrete = cells
+            .into_iter()
+            .map(|m| coder.center(OcTreeKey::from_morton(m)).map(|c| c as f32))
+            .collect();
         &discrete
     } else {
         points
@@ -197,7 +200,8 @@ fn insert_f32<P: Payload>(
     cells.par_sort_unstable();
     cells.dedup();
     let mut hits: Vec<P::Hit> = vec![P::Hit::default(); cells.len()];
-    if colors.is_some() || labels.is_some() {
+    // Occupancy-only payloads keep no attributes: skip the pass.
+    if std::mem::size_of::<P::Hit>() > 0 && (colors.is_some() || labels.is_some()) {
         for (i, p) in points.iter().enumerate() {
             let Some(k) = coder.key_checked_f32(*p) else {
                 continue;
