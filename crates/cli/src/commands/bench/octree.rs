@@ -1,7 +1,9 @@
 //! `semcell bench octree`: octree insertion of one real 640x480 frame's cloud, with ray
 //! casting (OctoMap `insertPointCloud` semantics), with OctoMap's `discretize`, and hits
-//! only, at several resolutions. Each case inserts into a fresh tree: one warm-up run,
-//! then `--repeats` timed runs; the median and the minimum are reported.
+//! only, at several resolutions, into an occupancy-only tree (what OctoMap's `OcTree`
+//! stores), plus ray casting into the semantic tree (colours) that `semcell map`
+//! builds. Each case inserts into a fresh tree: one warm-up run, then `--repeats` timed
+//! runs; the median and the minimum are reported.
 //!
 //! `--export DIR` writes the exact cloud (`cloud.f64`, raw little-endian x y z
 //! doubles in the world frame) and `meta.json` (origin, resolutions), which
@@ -14,9 +16,11 @@ use std::time::Instant;
 
 use anyhow::Context;
 use semcell_core::glam::DVec3;
+use semcell_core::PointCloud;
 use semcell_map::cloud::cloud_from_rgbd;
 use semcell_map::integrate::{insert_point_cloud, InsertConfig};
-use semcell_map::octree::{Occupancy, Octree};
+use semcell_map::octree::{Occupancy, Octree, Payload};
+use semcell_map::semantic::SemanticPayload;
 use serde::Serialize;
 
 use crate::exit::{bad_input, ResultExt};
@@ -102,6 +106,41 @@ fn modes() -> [(&'static str, InsertConfig); 3] {
     ]
 }
 
+/// Times `repeats` insertions of `cloud` into fresh `Octree<P>`s after one warm-up.
+fn measure<P: Payload>(
+    name: &str,
+    res: f64,
+    cloud: &PointCloud,
+    origin: DVec3,
+    config: &InsertConfig,
+    repeats: usize,
+) -> anyhow::Result<CaseResult> {
+    let mut times = Vec::with_capacity(repeats);
+    let mut last = None;
+    for run in 0..=repeats {
+        let mut tree = Octree::<P>::new(res).bad_input()?;
+        let t = Instant::now();
+        insert_point_cloud(&mut tree, cloud, origin, config);
+        let ms = t.elapsed().as_secs_f64() * 1e3;
+        if run > 0 {
+            times.push(ms);
+        }
+        last = Some(tree);
+    }
+    times.sort_by(f64::total_cmp);
+    let tree = last.expect("at least one run");
+    let median_ms = times[times.len() / 2];
+    Ok(CaseResult {
+        case: name.to_string(),
+        resolution_m: res,
+        median_ms,
+        min_ms: times[0],
+        points_per_s: cloud.len() as f64 / (median_ms / 1e3),
+        leaves: tree.leaf_count(),
+        nodes: tree.size(),
+    })
+}
+
 /// Runs `semcell bench octree`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if args.repeats == 0 {
@@ -153,31 +192,24 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut results = Vec::new();
     for &res in &args.resolutions {
         for (name, config) in modes() {
-            let mut times = Vec::with_capacity(args.repeats);
-            let mut last = None;
-            for run in 0..=args.repeats {
-                let mut tree = Octree::<Occupancy>::new(res).bad_input()?;
-                let t = Instant::now();
-                insert_point_cloud(&mut tree, &cloud, origin, &config);
-                let ms = t.elapsed().as_secs_f64() * 1e3;
-                if run > 0 {
-                    times.push(ms);
-                }
-                last = Some(tree);
-            }
-            times.sort_by(f64::total_cmp);
-            let tree = last.expect("at least one run");
-            let median_ms = times[times.len() / 2];
-            results.push(CaseResult {
-                case: name.to_string(),
-                resolution_m: res,
-                median_ms,
-                min_ms: times[0],
-                points_per_s: cloud.len() as f64 / (median_ms / 1e3),
-                leaves: tree.leaf_count(),
-                nodes: tree.size(),
-            });
+            results.push(measure::<Occupancy>(
+                name,
+                res,
+                &cloud,
+                origin,
+                &config,
+                args.repeats,
+            )?);
         }
+        let semantic = measure::<SemanticPayload>(
+            "rays, semantic",
+            res,
+            &cloud,
+            origin,
+            &InsertConfig::default(),
+            args.repeats,
+        )?;
+        results.push(semantic);
     }
     let report = Report {
         input: format!("{} frame {}", source.describe(), frame.name),
