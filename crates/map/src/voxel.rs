@@ -212,7 +212,7 @@ fn accumulate(
             let s = if recent[r].0 == key {
                 recent[r].1
             } else {
-                let s = table.get_or_insert(key, accs.len() as u32);
+                let s = table.get_or_insert(key, accs.len() as u32, |s| accs[s as usize].key);
                 if s as usize == accs.len() {
                     accs.push(Acc {
                         key,
