@@ -23,14 +23,16 @@
 //! # Units
 //! Metres; raw depth divided by the depth scale in `f32`, as [`RgbdFrame::depth_m`].
 
-use std::collections::VecDeque;
-
 use semcell_core::glam::DVec3;
 use semcell_core::{BBox, DepthImage, Intrinsics, Mask, RgbdFrame};
 use serde::{Deserialize, Serialize};
 
 use super::CropWindow;
 use crate::plane::{fit_plane, Plane, RansacConfig};
+
+mod grid;
+
+use grid::{fill_missing_depth_holes, pick_region, WindowDepth};
 
 /// Parameters of depth-based box segmentation. The defaults suit Kinect-class depth of
 /// tabletop objects at 0.5-3 m.
@@ -222,176 +224,5 @@ fn central_third(window: &CropWindow) -> CropWindow {
         y0: window.y0 + (window.height - h3) / 2,
         width: w3,
         height: h3,
-    }
-}
-
-/// Depths and camera-frame points of the pixels of a window, row-major.
-struct WindowDepth {
-    window: CropWindow,
-    z: Vec<f32>,
-    points: Vec<Option<DVec3>>,
-}
-
-impl WindowDepth {
-    fn new(view: &DepthView, window: &CropWindow) -> Self {
-        let n = window.width as usize * window.height as usize;
-        let (mut z, mut points) = (Vec::with_capacity(n), Vec::with_capacity(n));
-        for y in window.y0..window.y0 + window.height {
-            for x in window.x0..window.x0 + window.width {
-                let d = view.z(x, y);
-                z.push(d.unwrap_or(0.0));
-                points.push(d.map(|d| view.point(x, y, d)));
-            }
-        }
-        Self {
-            window: *window,
-            z,
-            points,
-        }
-    }
-
-    fn len(&self) -> usize {
-        self.z.len()
-    }
-
-    /// Full-image pixel of local index `i`.
-    fn pixel(&self, i: usize) -> (u32, u32) {
-        let w = self.window.width as usize;
-        (
-            self.window.x0 + (i % w) as u32,
-            self.window.y0 + (i / w) as u32,
-        )
-    }
-
-    /// Local index of full-image pixel `(x, y)` (inside the window).
-    fn index(&self, x: u32, y: u32) -> usize {
-        (y - self.window.y0) as usize * self.window.width as usize + (x - self.window.x0) as usize
-    }
-
-    /// Fraction of the valid pixels of `region` within `tau` of `plane` (0 if none).
-    fn fraction_on(&self, plane: &Plane, region: &CropWindow, tau: f64) -> f64 {
-        let (mut on, mut valid) = (0usize, 0usize);
-        for y in region.y0..region.y0 + region.height {
-            for x in region.x0..region.x0 + region.width {
-                if let Some(p) = self.points[self.index(x, y)] {
-                    valid += 1;
-                    on += (plane.signed_distance(p).abs() <= tau) as usize;
-                }
-            }
-        }
-        if valid == 0 {
-            0.0
-        } else {
-            on as f64 / valid as f64
-        }
-    }
-
-    /// Connected regions of the candidate pixels (4-connected, depth steps of at most
-    /// `max_step_frac * z`): region index per pixel, `None` for non-candidates.
-    fn regions(&self, candidate: &[bool], max_step_frac: f32) -> Vec<Option<usize>> {
-        let (w, h) = (self.window.width as usize, self.window.height as usize);
-        let mut label = vec![None; self.len()];
-        let mut queue = VecDeque::new();
-        let mut next = 0;
-        for start in 0..self.len() {
-            if !candidate[start] || label[start].is_some() {
-                continue;
-            }
-            label[start] = Some(next);
-            queue.push_back(start);
-            while let Some(i) = queue.pop_front() {
-                let (x, y) = (i % w, i / w);
-                let neighbours = [
-                    (x > 0).then(|| i - 1),
-                    (x + 1 < w).then(|| i + 1),
-                    (y > 0).then(|| i - w),
-                    (y + 1 < h).then(|| i + w),
-                ];
-                for j in neighbours.into_iter().flatten() {
-                    if candidate[j]
-                        && label[j].is_none()
-                        && (self.z[i] - self.z[j]).abs() <= max_step_frac * self.z[i].min(self.z[j])
-                    {
-                        label[j] = Some(next);
-                        queue.push_back(j);
-                    }
-                }
-            }
-            next += 1;
-        }
-        label
-    }
-}
-
-/// The region covering most of the central third; else the region of the candidate
-/// pixel nearest the box centre. `None` when there is no region at all.
-fn pick_region(
-    regions: &[Option<usize>],
-    grid: &WindowDepth,
-    centre: &CropWindow,
-    bbox: &BBox,
-) -> Option<usize> {
-    let count = regions.iter().flatten().max()? + 1;
-    let mut in_centre = vec![0usize; count];
-    for y in centre.y0..centre.y0 + centre.height {
-        for x in centre.x0..centre.x0 + centre.width {
-            if let Some(r) = regions[grid.index(x, y)] {
-                in_centre[r] += 1;
-            }
-        }
-    }
-    // Most central pixels; ties to the lower region index (the first in scan order).
-    let (best, &n) = in_centre
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(&a.0)))?;
-    if n > 0 {
-        return Some(best);
-    }
-    let [cx, cy] = bbox.center();
-    let dist = |i: usize| {
-        let (x, y) = grid.pixel(i);
-        let (dx, dy) = (x as f32 + 0.5 - cx, y as f32 + 0.5 - cy);
-        dx * dx + dy * dy
-    };
-    (0..regions.len())
-        .filter(|&i| regions[i].is_some())
-        .min_by(|&a, &b| dist(a).total_cmp(&dist(b)))
-        .and_then(|i| regions[i])
-}
-
-/// Adds to `mask` the pixels without depth that the mask encloses: those not reachable
-/// from the window border through pixels outside the mask.
-fn fill_missing_depth_holes(mask: &mut [bool], grid: &WindowDepth) {
-    let (w, h) = (grid.window.width as usize, grid.window.height as usize);
-    let mut outside = vec![false; mask.len()];
-    let mut queue: VecDeque<usize> = (0..mask.len())
-        .filter(|&i| {
-            let (x, y) = (i % w, i / w);
-            (x == 0 || y == 0 || x + 1 == w || y + 1 == h) && !mask[i]
-        })
-        .collect();
-    for &i in &queue {
-        outside[i] = true;
-    }
-    while let Some(i) = queue.pop_front() {
-        let (x, y) = (i % w, i / w);
-        let neighbours = [
-            (x > 0).then(|| i - 1),
-            (x + 1 < w).then(|| i + 1),
-            (y > 0).then(|| i - w),
-            (y + 1 < h).then(|| i + w),
-        ];
-        for j in neighbours.into_iter().flatten() {
-            if !mask[j] && !outside[j] {
-                outside[j] = true;
-                queue.push_back(j);
-            }
-        }
-    }
-    for i in 0..mask.len() {
-        if !mask[i] && !outside[i] && grid.points[i].is_none() {
-            mask[i] = true;
-        }
     }
 }
