@@ -144,3 +144,22 @@ fn free_leaves_prune_on_log_odds_and_drop_labels() {
     assert!(p.labels.is_empty());
     assert_eq!(t.size(), 16);
 }
+
+#[test]
+fn boxes_outside_the_tree_or_empty_select_nothing() {
+    let mut t = SemanticOctree::new(0.1).unwrap();
+    let c = cloud(&[(DVec3::new(0.05, 0.05, 0.05), [1, 2, 3], 1)]);
+    insert_hits(&mut t, &c, DVec3::ZERO, None);
+    let far = Aabb::new(DVec3::splat(5000.0), DVec3::splat(6000.0));
+    assert_eq!(t.leaves_in_box(&far).count(), 0);
+    assert_eq!(t.leaves_in_box(&Aabb::EMPTY).count(), 0);
+    // A box reaching past the tree's range still finds the leaf inside it.
+    let huge = Aabb::new(DVec3::splat(-1e9), DVec3::splat(1e9));
+    assert_eq!(t.leaves_in_box(&huge).count(), 1);
+    // Face-exact: the cell [0, 0.1) is selected by a box ending at 0.0 and not by one
+    // starting at 0.1 (keys computed as OctoMap's, times 1 / resolution).
+    let touching = Aabb::new(DVec3::splat(-0.5), DVec3::splat(0.0));
+    assert_eq!(t.leaves_in_box(&touching).count(), 1);
+    let after = Aabb::new(DVec3::splat(0.1), DVec3::splat(0.5));
+    assert_eq!(t.leaves_in_box(&after).count(), 0);
+}

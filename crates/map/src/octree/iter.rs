@@ -121,16 +121,20 @@ impl<P: Payload> Octree<P> {
     pub fn leaves_in_box(&self, aabb: &Aabb) -> Leaves<'_, P> {
         let mut it = self.leaves();
         let coder = *self.coder();
-        let clamp = |c: f64| -> u16 {
-            let scaled = (c / coder.resolution()).floor() + TREE_MAX_VAL as f64;
-            scaled.clamp(0.0, (2 * TREE_MAX_VAL - 1) as f64) as u16
-        };
-        if aabb.is_empty() {
+        // The key formula of `KeyCoder` (times 1 / resolution, as OctoMap), unclamped.
+        let factor = 1.0 / coder.resolution();
+        let scaled = |c: f64| (c * factor).floor() + TREE_MAX_VAL as f64;
+        let top = (2 * TREE_MAX_VAL - 1) as f64;
+        let (lo_f, hi_f) = (
+            aabb.min.to_array().map(scaled),
+            aabb.max.to_array().map(scaled),
+        );
+        if aabb.is_empty() || (0..3).any(|a| hi_f[a] < 0.0 || lo_f[a] > top) {
             it.stack.clear();
             return it;
         }
-        let lo = aabb.min.to_array().map(clamp);
-        let hi = aabb.max.to_array().map(clamp);
+        let lo = lo_f.map(|v| v.clamp(0.0, top) as u16);
+        let hi = hi_f.map(|v| v.clamp(0.0, top) as u16);
         it.bounds = Some((lo, hi));
         it
     }
