@@ -75,6 +75,10 @@ struct Acc {
     sum: DVec3,
     color: [u32; 3],
     count: u32,
+    /// The first point's label.
+    label: u16,
+    /// True once a point with another label arrived.
+    mixed: bool,
 }
 
 impl VoxelGrid {
@@ -132,7 +136,7 @@ impl VoxelGrid {
         order.sort_unstable();
         let labels = cloud
             .has_labels()
-            .then(|| majority_labels(&cloud.labels, &slots, accs.len()));
+            .then(|| majority_labels(&cloud.labels, &slots, &accs));
         let n = accs.len();
         grid.indices.reserve(n);
         grid.counts.reserve(n);
@@ -219,6 +223,8 @@ fn accumulate(
                         sum: DVec3::ZERO,
                         color: [0; 3],
                         count: 0,
+                        label: if want_slots { cloud.labels[i] } else { 0 },
+                        mixed: false,
                     });
                 }
                 recent[r] = (key, s);
@@ -237,21 +243,25 @@ fn accumulate(
             a.color[2] += c[2] as u32;
         }
         if want_slots {
+            a.mixed |= cloud.labels[i] != a.label;
             slots.push(slot);
         }
     }
     (slots, accs)
 }
 
-/// The most frequent label per slot, ties to the smallest id.
-fn majority_labels(labels: &[u16], slots: &[u32], n_slots: usize) -> Vec<u16> {
+/// The most frequent label per slot, ties to the smallest id. Most voxels hold one
+/// label only; the others are counted by sorting their `(slot, label)` pairs.
+fn majority_labels(labels: &[u16], slots: &[u32], accs: &[Acc]) -> Vec<u16> {
+    let mut out: Vec<u16> = accs.iter().map(|a| a.label).collect();
     let mut pairs: Vec<u64> = slots
         .iter()
         .zip(labels)
+        .filter(|(&s, _)| accs[s as usize].mixed)
         .map(|(&s, &l)| (s as u64) << 16 | l as u64)
         .collect();
     pairs.sort_unstable();
-    let mut best = vec![(0u16, 0u32); n_slots];
+    let mut best_run = 0u32;
     let mut i = 0;
     while i < pairs.len() {
         let mut j = i;
@@ -259,12 +269,16 @@ fn majority_labels(labels: &[u16], slots: &[u32], n_slots: usize) -> Vec<u16> {
             j += 1;
         }
         let (slot, label) = ((pairs[i] >> 16) as usize, pairs[i] as u16);
+        if i == 0 || pairs[i] >> 16 != pairs[i - 1] >> 16 {
+            best_run = 0; // first run of a new slot
+        }
         let run = (j - i) as u32;
         // Labels of a slot arrive in increasing order, so `>` keeps the smallest on ties.
-        if run > best[slot].1 {
-            best[slot] = (label, run);
+        if run > best_run {
+            best_run = run;
+            out[slot] = label;
         }
         i = j;
     }
-    best.into_iter().map(|(l, _)| l).collect()
+    out
 }
