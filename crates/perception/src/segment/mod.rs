@@ -28,6 +28,7 @@ mod raw;
 pub mod remap;
 mod results;
 mod scores;
+mod segmenter;
 mod two_stage;
 
 use std::collections::BTreeMap;
@@ -42,9 +43,9 @@ pub use self::raw::{segment_raw, RawSegmentation};
 pub use self::remap::{CropWindow, ResizeMap, Sampling};
 pub use self::results::{coco_results, raw_results, SegmentResult};
 pub use self::scores::ScoreMap;
+pub use self::segmenter::{Segmenter, SegmenterOutput};
 pub use self::two_stage::{
     label_image, segment_detections, segmenter_mask, SegmentTimings, Segmented, SegmentedDetection,
-    Segmenter, SegmenterOutput,
 };
 use crate::PerceptionError;
 
