@@ -26,14 +26,20 @@ Examples:
   # A TUM frame with the default detector (run `semcell models fetch` once)
   semcell offline --cell desk-cell --dataset ../shared/data/rgbd/tum_fr1_desk --frame 0
   # Explicit files
-  semcell offline --cell c --color rgb.png --depth depth.png --intrinsics 525,525,319.5,239.5
+  semcell offline --cell c --color rgb.png --depth d.png --intrinsics 525,525,319.5,239.5
   # A COCO image (2D only: no depth, so no 3D and no surfaces)
   semcell offline --cell coco-cell --image ../shared/data/images/000000002431.jpg
   # A synthetic cell with oracle perception (its truth labels instead of a network)
-  semcell synth --out synth --seed 1 && semcell offline --cell synth-cell --dataset synth --oracle
+  semcell synth --out synth --seed 1
+  semcell offline --cell synth-cell --dataset synth --oracle
   # Another set of static classes
   echo '{\"offline\": {\"static_classes\": [\"dining table\", \"surface\"]}}' > stages.json
-  semcell offline --cell c --dataset ../shared/data/rgbd/tum_fr1_desk --config stages.json";
+  semcell offline --cell c --dataset ../shared/data/rgbd/tum_fr1_desk --config stages.json
+Config fields (all optional): offline.static_classes, offline.geometry {max_depth_m,
+aabb_trim_frac}, offline.surfaces {stride, distance_m, max_tilt_deg, ...},
+offline.world_up [0, 0, 1]; online.roi {margin_frac, margin_px, clearance_m},
+online.support {plane_tolerance_m, extent_margin_m}, online.map {resolution_m,
+ray_casting, stride}; each run's effective config is written next to its results.";
 
 /// Where the cell, the frame and the perception come from.
 #[derive(Debug, Clone, clap::Args)]

@@ -18,10 +18,12 @@ config.json. An object not found is reported (exit code 0); --fallback then sear
 the whole frame.
 
 Examples:
+  TUM=../shared/data/rgbd/tum_fr1_desk
+  semcell offline --cell desk-cell --dataset $TUM --frame 0
   semcell ontology set keyboard --on surface --task typing --cell desk-cell
-  semcell online --cell desk-cell --dataset ../shared/data/rgbd/tum_fr1_desk --frame 0 --find keyboard
+  semcell online --cell desk-cell --dataset $TUM --frame 0 --find keyboard
   # Every object the ontology names, whole frame when not in its regions
-  semcell online --cell desk-cell --dataset ../shared/data/rgbd/tum_fr1_desk --fallback
+  semcell online --cell desk-cell --dataset $TUM --fallback
   # 2D only (a COCO image): cups searched only in the dining table's box
   semcell ontology set cup --on \"dining table\" --task drinking --cell coco-cell
   semcell online --cell coco-cell --image ../shared/data/images/000000002431.jpg --find cup
