@@ -7,10 +7,11 @@ checked against OctoMap's code, not a re-implementation.
 
 Usage:
   octomap_insert.py CLOUD OUT.ot --resolution R --origin X Y Z
-                    [--max-range M] [--discretize] [--scans K]
+                    [--max-range M] [--discretize] [--scans K] [--bt OUT.bt]
 
 CLOUD is raw little-endian float64, N rows of x y z (metres, map frame). With
---scans K the same cloud is inserted K times (to reach clamping). Prints one JSON
+--scans K the same cloud is inserted K times (to reach clamping). With --bt the tree
+is also written with OctoMap's writeBinary (maximum likelihood). Prints one JSON
 line: {"size": nodes, "leaves": leaf count}.
 """
 import argparse
@@ -30,6 +31,7 @@ def main() -> int:
     ap.add_argument("--max-range", type=float, default=-1.0)
     ap.add_argument("--discretize", action="store_true")
     ap.add_argument("--scans", type=int, default=1)
+    ap.add_argument("--bt")
     a = ap.parse_args()
 
     points = np.fromfile(a.cloud, dtype="<f8").reshape(-1, 3)
@@ -42,7 +44,12 @@ def main() -> int:
     if not tree.write(a.out):
         print(f"error: could not write {a.out}", file=sys.stderr)
         return 1
-    print(json.dumps({"size": tree.size(), "leaves": tree.getNumLeafNodes()}))
+    summary = {"size": tree.size(), "leaves": tree.getNumLeafNodes()}
+    # writeBinary converts the tree to maximum likelihood, so it comes last.
+    if a.bt and not tree.writeBinary(a.bt):
+        print(f"error: could not write {a.bt}", file=sys.stderr)
+        return 1
+    print(json.dumps(summary))
     return 0
 
 

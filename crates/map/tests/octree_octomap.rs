@@ -1,16 +1,17 @@
 //! Our insertion against OctoMap's own `insertPointCloud` (pyoctomap, run live by
 //! `reference/octomap_insert.py`) on real apc_shelf frames: the two trees must be equal
-//! node for node, with bit-identical f32 log-odds, inner nodes included.
+//! node for node, with bit-identical f32 log-odds, inner nodes included; and the `.bt`
+//! OctoMap writes of its tree, read by our reader, answers like our tree at 1000 points.
 
 mod octree_common;
 
-use octree_common::{have_pyoctomap, run_reference, world_cloud, write_points};
+use octree_common::{have_pyoctomap, run_reference, sample_points, world_cloud, write_points};
 use semcell_core::glam::DVec3;
 use semcell_core::PointCloud;
 use semcell_io::shared::require;
 use semcell_io::Dataset;
 use semcell_map::integrate::{insert_point_cloud, InsertConfig};
-use semcell_map::octomap::{encode_ot, read_ot, OtColors};
+use semcell_map::octomap::{encode_ot, read_bt, read_ot, OtColors};
 use semcell_map::octree::{Occupancy, Octree};
 
 struct Case<'a> {
@@ -25,6 +26,7 @@ fn compare(cloud: &PointCloud, origin: DVec3, case: &Case) {
     let points = dir.path().join("cloud.f64");
     write_points(&points, &cloud.positions);
     let out = dir.path().join("octomap.ot");
+    let out_bt = dir.path().join("octomap.bt");
     let res = case.resolution_m.to_string();
     let (ox, oy, oz) = (
         origin.x.to_string(),
@@ -43,6 +45,8 @@ fn compare(cloud: &PointCloud, origin: DVec3, case: &Case) {
         &oz,
         "--scans",
         &scans,
+        "--bt",
+        out_bt.to_str().unwrap(),
     ];
     let range = case.config.max_range_m.map(|r| r.to_string());
     if let Some(r) = &range {
@@ -83,6 +87,16 @@ fn compare(cloud: &PointCloud, origin: DVec3, case: &Case) {
         "{}: inner nodes differ",
         case.name
     );
+    // OctoMap's own .bt (writeBinary) read by our reader: the same occupancy everywhere.
+    let their_bt = read_bt(&out_bt).unwrap();
+    for p in sample_points(&ours, 7, 1000) {
+        assert_eq!(
+            their_bt.state_at(p).name(),
+            ours.state_at(p).name(),
+            "{}: .bt at {p}",
+            case.name
+        );
+    }
     let occupied = ours.occupied_leaf_count();
     assert!(
         occupied > 200,
