@@ -82,6 +82,12 @@ fn tum_desk_is_a_surface_and_the_keyboard_lies_on_it() {
             && (b.min.y - 0.03..=b.max.y + 0.03).contains(&c.y)
     });
     assert!(on, "keyboard at {c} is on no surface: {}", a.summary);
+    // And the answer says so, from 3D geometry.
+    let p = k.placement.as_ref().expect("placement");
+    assert_eq!(
+        (p.relation, p.static_label.as_str()),
+        (semcell_recon::answer::Relation::On, "surface")
+    );
     // Only the surfaces' regions were searched.
     let regions: Vec<_> = a.searched.iter().map(|r| r.bbox).collect();
     let union = SearchWindows::new(Some(&regions), 640, 480).examined;
