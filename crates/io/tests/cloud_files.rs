@@ -138,6 +138,15 @@ fn bad_files_are_clear_errors() {
         "{err}"
     );
 
+    std::fs::write(&pcd, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1000000000000\nPOINTS 1000000000000\nDATA binary\n\0\0\0\0").unwrap();
+    let err = read_cloud(&pcd).unwrap_err().to_string();
+    assert!(
+        err.contains(
+            "declares 1000000000000 points (12000000000000 bytes), the file holds 4 bytes"
+        ),
+        "{err}"
+    );
+
     let inconsistent = PointCloud {
         positions: vec![DVec3::ZERO; 2],
         colors: vec![[0; 3]],

@@ -2,7 +2,9 @@
 
 /// Decompresses `input` into exactly `out_len` bytes; `None` on corrupt input.
 pub(crate) fn decompress(input: &[u8], out_len: usize) -> Option<Vec<u8>> {
-    let mut out = Vec::with_capacity(out_len);
+    // A back reference of at most 264 bytes costs 2 or 3 input bytes, so the output is
+    // at most ~132 times the input: a bound for a lying header.
+    let mut out = Vec::with_capacity(out_len.min(input.len().saturating_mul(133)));
     let mut i = 0;
     while i < input.len() {
         let ctrl = input[i] as usize;

@@ -30,7 +30,21 @@ pub fn read_pcd(path: impl AsRef<Path>) -> Result<PointCloud> {
     let rgb = find("rgb").or(find("rgba"));
     let label = find("label");
     let record: usize = fields.iter().map(|f| f.scalar.size() * f.count).sum();
-    let mut cloud = PointCloud::with_capacity(points, rgb.is_some(), label.is_some());
+    let Some(data_bytes) = points.checked_mul(record) else {
+        return Err(IoError::invalid(
+            path,
+            format!("PCD declares {points} points of {record} bytes"),
+        ));
+    };
+    if data == "binary" && data_bytes > body.len() {
+        return Err(IoError::invalid(
+            path,
+            format!("PCD declares {points} points ({data_bytes} bytes), the file holds {} bytes of data", body.len()),
+        ));
+    }
+    // Every point takes at least a byte in any encoding: a bound for a lying header.
+    let capacity = points.min(body.len());
+    let mut cloud = PointCloud::with_capacity(capacity, rgb.is_some(), label.is_some());
     let mut push = |i: usize, get: &dyn Fn(usize) -> Option<(f64, u32)>| -> Result<()> {
         let short = || IoError::invalid(path, format!("PCD ends inside point {i} of {points}"));
         let p = DVec3::new(
@@ -113,7 +127,7 @@ pub fn read_pcd(path: impl AsRef<Path>) -> Result<PointCloud> {
             };
             let bad = || IoError::invalid(path, "PCD binary_compressed data is corrupt");
             let (packed, size) = (word(0).ok_or_else(bad)?, word(4).ok_or_else(bad)?);
-            if size != record * points {
+            if size != data_bytes {
                 return Err(IoError::invalid(
                     path,
                     format!("PCD compressed size {size} != {points} points x {record} bytes"),
