@@ -30,6 +30,21 @@ paths:
           content:
             application/json:
               schema: { $ref: "#/components/schemas/State" }
+  /api/cell:
+    get:
+      summary: What the cell's service runs on (perception and data), shown in the page's header.
+      responses:
+        "200":
+          description: The cell.
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  cell: { type: string, description: The cell directory. }
+                  perception: { type: string, description: "What perceives, e.g. the detector and segmenter, or the synthetic cell's oracle." }
+                  data: { type: string, description: Where the frames come from. }
+                  note: { type: [string, "null"], description: Why this perception was chosen when it was not asked for. }
   /api/survey:
     post:
       summary: Start an offline survey of the static objects.

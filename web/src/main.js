@@ -12,6 +12,7 @@ const $ = (id) => document.getElementById(id);
 const UPLOAD = '__upload__';
 
 const app = {
+  cell: null,
   state: null,
   labels: null,
   ontology: [],
@@ -148,6 +149,23 @@ function selectTab(name) {
   if (name === 'view3d') renderView3d(app, true).catch((e) => app.error(e));
 }
 
+// What the cell runs on (perception and data), and why, under the bar.
+function renderAbout(info) {
+  const el = $('about');
+  el.replaceChildren();
+  const item = (label, text, cls) => {
+    const span = document.createElement('span');
+    if (cls) span.className = cls;
+    const b = document.createElement('strong');
+    b.textContent = `${label}: `;
+    span.append(b, document.createTextNode(text));
+    el.append(span);
+  };
+  item('Perception', info.perception);
+  item('Frames', info.data);
+  if (info.note) item('Note', info.note, 'note');
+}
+
 function setupFrames() {
   const sel = $('frame');
   sel.replaceChildren();
@@ -170,7 +188,9 @@ async function init() {
   $('reconstruct').onclick = () => app.run('reconstruct');
   setupOntology(app);
   await app.guard(async () => {
-    const [labels, frames, ontology] = await Promise.all([api('/api/labels'), api('/api/frames'), api('/api/ontology')]);
+    const [cell, labels, frames, ontology] = await Promise.all([api('/api/cell'), api('/api/labels'), api('/api/frames'), api('/api/ontology')]);
+    app.cell = cell;
+    renderAbout(cell);
     app.labels = labels;
     app.frames = frames;
     app.ontology = ontology.ontologies;

@@ -2,16 +2,19 @@
 // survey -> set ontology -> find, asserting on what the page shows, checking that the
 // 3D canvas is not all background, and writing a screenshot of each tab.
 //
-// Usage: node tests/e2e.mjs BASE_URL OUT_DIR [DYNAMIC STATIC TASK]
+// Usage: node tests/e2e.mjs BASE_URL OUT_DIR [DYNAMIC STATIC TASK [PERCEPTION]]
+// PERCEPTION: a text the page's "Perception" line must contain (e.g. "oracle").
+// E2E_JOB_TIMEOUT_MS: how long a survey or reconstruction may take (default 60000).
 // Started by crates/server/tests/browser.rs (the README's test command runs it).
 import { chromium } from 'playwright-core';
 import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-const [base, out, dynamic = 'screwdriver', staticObject = 'table', task = 'screwing'] = process.argv.slice(2);
+const [base, out, dynamic = 'screwdriver', staticObject = 'table', task = 'screwing', perception = ''] = process.argv.slice(2);
+const jobTimeout = Number(process.env.E2E_JOB_TIMEOUT_MS) || 60000;
 if (!base || !out) {
-  console.error('usage: node tests/e2e.mjs BASE_URL OUT_DIR [DYNAMIC STATIC TASK]');
+  console.error('usage: node tests/e2e.mjs BASE_URL OUT_DIR [DYNAMIC STATIC TASK [PERCEPTION]]');
   process.exit(2);
 }
 mkdirSync(out, { recursive: true });
@@ -39,7 +42,7 @@ page.on('pageerror', (e) => errors.push(e.message));
 page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
 page.on('response', (r) => r.status() >= 400 && errors.push(`${r.status()} ${r.url()}`));
 const phase = () => page.locator('#phase').textContent();
-const waitPhase = (p, timeout = 60000) =>
+const waitPhase = (p, timeout = jobTimeout) =>
   page.waitForFunction((want) => document.getElementById('phase').textContent === want, p, { timeout });
 const tab = async (name) => {
   await page.click(`.tabs button[data-tab="${name}"]`);
@@ -52,6 +55,9 @@ try {
   await page.waitForFunction(() => ['idle', 'ready'].includes(document.getElementById('phase').textContent));
   const startPhase = await phase();
   log(`start phase ${startPhase}`);
+  await page.waitForFunction(() => document.getElementById('about').textContent.includes('Perception'));
+  const about = await page.locator('#about').textContent();
+  check(about.includes(perception), `the page says what perceives: "${about}"`);
   if (startPhase === 'idle') {
     check(await page.locator('#reconstruct').isDisabled(), 'Reconstruct disabled before any survey');
   }
@@ -102,6 +108,9 @@ try {
   await tab('detections');
   await page.waitForFunction(() => [...document.querySelectorAll('#det-rows .tag')].some((t) => t.textContent === 'dynamic'));
   await shot('5-detections-online');
+  await tab('masks');
+  await page.waitForFunction((d) => document.getElementById('mask-legend').textContent.includes(d), dynamic);
+  await shot('6-masks-online');
 
   // 3D.
   await tab('view3d');
@@ -124,7 +133,7 @@ try {
     if (text.includes('camera frame')) picked = text;
   }
   check(!!picked, `picking a point shows "${picked}"`);
-  await shot('6-3d');
+  await shot('7-3d');
   check(errors.length === 0, `no page errors (${errors.join(' | ')})`);
   log('passed');
 } catch (e) {

@@ -133,8 +133,9 @@ impl App {
 
 /// Every route as `(method, path)`, exactly as `api/openapi.yaml` lists them (a test
 /// checks both directions, and that each one is routed).
-pub const ROUTES: [(&str, &str); 13] = [
+pub const ROUTES: [(&str, &str); 14] = [
     ("get", "/api/state"),
+    ("get", "/api/cell"),
     ("post", "/api/survey"),
     ("post", "/api/reconstruct"),
     ("get", "/api/labels"),
@@ -154,6 +155,7 @@ pub fn router(app: Arc<App>) -> Router {
     let limit = app.config.body_limit_bytes;
     Router::new()
         .route("/api/state", get(api::jobs::state))
+        .route("/api/cell", get(api::ontology::cell))
         .route("/api/survey", post(api::jobs::survey))
         .route("/api/reconstruct", post(api::jobs::reconstruct))
         .route("/api/labels", get(api::ontology::labels))

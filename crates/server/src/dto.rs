@@ -36,6 +36,21 @@ pub struct Labels {
     pub dynamic_objects: Vec<String>,
 }
 
+/// What a cell's service runs on: shown in the page's header and logged at start.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct CellInfo {
+    /// The cell directory.
+    pub cell: String,
+    /// What perceives, e.g. `"yolov12n + deeplabv3 (two-stage; ...)"` or
+    /// `"oracle (synthetic ground-truth labels)"`.
+    pub perception: String,
+    /// Where the frames come from, e.g. `"the synthetic work cell (seed 1)"`.
+    pub data: String,
+    /// Why this perception was chosen when it was not asked for (e.g. the default
+    /// detector is not installed).
+    pub note: Option<String>,
+}
+
 /// A frame named in a request body. JSON, tagged by `kind`:
 /// `{"kind": "current"}`, `{"kind": "dataset", "path": "tum_fr1_desk", "index": 0}`,
 /// `{"kind": "files", "color": "a/rgb.png", "depth": "a/depth.png"}`. Relative paths are

@@ -2,6 +2,8 @@
 //!
 //! - [`CellService`]: the seam to the engine (survey, reconstruct, ontology, labels);
 //!   the server holds one `Arc<dyn CellService>` and runs one job at a time.
+//! - [`EngineService`]: the real one, over `semcell_recon::Engine` (models or the
+//!   synthetic cell with oracle perception; dataset frames and uploads).
 //! - [`Machine`]: the state machine (`idle`, `surveying`, `ready`, `reconstructing`,
 //!   `error`) with its transition table; the page enables its buttons from it.
 //! - [`dto`]: the JSON shapes (results, relations, labels, frame references).
@@ -28,6 +30,7 @@ pub mod assets;
 pub mod config;
 pub mod dto;
 pub mod encode;
+pub mod engine_service;
 pub mod error;
 pub mod png;
 pub mod roots;
@@ -36,6 +39,7 @@ pub mod state;
 
 pub use app::{router, run_blocking, serve, App, RunError, ROUTES};
 pub use config::ServerConfig;
+pub use engine_service::{EngineService, EngineServiceConfig, PerceptionChoice};
 pub use error::{ApiError, ServiceError};
 pub use service::{CellService, FrameSource, Progress, ProgressSnapshot};
 pub use state::{JobKind, Machine, Phase};

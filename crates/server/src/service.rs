@@ -2,8 +2,8 @@
 //!
 //! The server owns the state machine, request parsing, path checks and encoding; a
 //! service owns perception, the cell store and the ontology. The engine of
-//! `semcell-recon` implements this trait in a small adapter; the server's tests use a
-//! test implementation.
+//! `semcell-recon` implements this trait in [`crate::EngineService`]; the server's tests
+//! also use a test implementation to check the API contract.
 
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -11,7 +11,7 @@ use std::sync::{Arc, Mutex};
 use semcell_core::Intrinsics;
 use serde::Serialize;
 
-use crate::dto::{FrameOption, Labels, OnlineResult, Relation, SurveyResult};
+use crate::dto::{CellInfo, FrameOption, Labels, OnlineResult, Relation, SurveyResult};
 use crate::error::ServiceError;
 
 /// Where the frame of a survey or reconstruction comes from.
@@ -113,6 +113,9 @@ impl Progress {
 /// Clouds, centroids, boxes and octree leaves in results are in the camera frame of the
 /// processed frame (x right, y down, z forward), metres.
 pub trait CellService: Send + Sync + 'static {
+    /// What the service runs on (perception, data), for the page and the log.
+    fn info(&self) -> CellInfo;
+
     /// The models' label lists: static classes the survey can find, dynamic classes the
     /// online stage can find.
     fn labels(&self) -> Result<Labels, ServiceError>;

@@ -1,63 +1,112 @@
 //! `semcell serve`: the HTTP API and the operator page for one work cell.
 
 use std::net::SocketAddr;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
 
 use anyhow::Context;
-use semcell_server::{CellService, ServerConfig};
+use semcell_recon::config::StageConfig;
+use semcell_server::{
+    CellService, EngineService, EngineServiceConfig, PerceptionChoice, ServerConfig, ServiceError,
+};
 
-use crate::exit::ResultExt;
+use super::models::ModelArgs;
+use crate::exit::{bad_input, ResultExt};
 
-const EXAMPLES: &str = "Examples:
-  semcell serve --cell cells/bench1
-      # the page at http://127.0.0.1:8080 (loopback only)
-  semcell serve --cell cells/bench1 --data ../shared/data/rgbd --addr 127.0.0.1:9000
-      # requests may also name frames under ../shared/data/rgbd
+const EXAMPLES: &str = "\
+Serves one work cell: the operator page at http://ADDR/ (survey, ontology, find, 2D and
+3D results) and the JSON API under /api. Models are loaded once. The perception is the
+default detector (yolov12n, plus DeepLabV3 when on the models path) when installed, else
+the synthetic work cell with oracle perception (the rule of `semcell demo`); the log and
+the page's header say which. A synthetic cell is written into CELL/synthetic-seed-N/ and
+its ontology becomes the cell's when the cell has none.
+
+Examples:
+  # A real cell: TUM fr1/desk frames with yolov12n (run `semcell models fetch` once)
+  semcell serve --cell cells/desk --data ../shared/data/rgbd/tum_fr1_desk
+      # then open http://127.0.0.1:8080 (loopback only)
+  # The synthetic work cell with oracle perception (no model needed)
+  semcell serve --cell cells/synth --synthetic 1
+  # Every dataset under a folder, ONNX Runtime, another port
+  semcell serve --cell cells/desk --data ../shared/data/rgbd --backend ort --addr 127.0.0.1:9000
+
+  # The same story from a shell
   curl -X POST 'http://127.0.0.1:8080/api/survey?wait=true'
   curl -X PUT http://127.0.0.1:8080/api/ontology -H 'content-type: application/json' \\
        -d '{\"dynamic\": \"keyboard\", \"static\": \"surface\", \"task\": \"typing\"}'
   curl -X POST 'http://127.0.0.1:8080/api/reconstruct?wait=true' \\
        -H 'content-type: application/json' -d '{\"object\": \"keyboard\"}'
   curl http://127.0.0.1:8080/api/results/online
+  # Upload a frame (16-bit depth PNG; intrinsics default to the surveyed camera's)
+  curl -X POST 'http://127.0.0.1:8080/api/survey?wait=true' -F color=@rgb.png -F depth=@depth.png \\
+       -F depth_scale=5000
 
 The API is described in api/openapi.yaml (also served at /api/openapi.yaml). One job runs
-at a time: a survey or reconstruction requested while one runs is refused with 409.";
+at a time: a survey or reconstruction requested while one runs is refused with 409.
+Request paths must lie in the cell directory or a --data root (403 otherwise).";
 
 /// Arguments of `semcell serve`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = EXAMPLES)]
+#[command(after_help = EXAMPLES, verbatim_doc_comment)]
 pub struct Args {
-    /// The cell directory (its store: ontology, survey, online results).
-    #[arg(long)]
+    /// The cell directory (its store: ontology, survey, online results); created when
+    /// missing.
+    #[arg(long, value_name = "DIR")]
     pub cell: PathBuf,
     /// Address to listen on. Loopback by default; a non-loopback address exposes the
     /// cell to the network without authentication.
     #[arg(long, default_value = "127.0.0.1:8080")]
     pub addr: SocketAddr,
-    /// A further directory request paths may name (repeatable); paths outside the cell
-    /// and these are refused with 403.
-    #[arg(long = "data")]
+    /// A dataset, or a folder of datasets, whose frames the page offers (repeatable);
+    /// request paths outside the cell and these are refused with 403.
+    #[arg(long = "data", value_name = "DIR")]
     pub data_roots: Vec<PathBuf>,
+    /// Serve the synthetic work cell of this seed with oracle perception, even when the
+    /// models are installed.
+    #[arg(long, value_name = "SEED")]
+    pub synthetic: Option<u64>,
+    /// Stage config (JSON: {"offline": {...}, "online": {...}}; every field optional).
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
     /// Largest request body accepted, MiB.
     #[arg(long, default_value_t = 32)]
     pub body_limit_mib: usize,
+    #[command(flatten)]
+    pub models: ModelArgs,
 }
 
 /// Runs `semcell serve`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    if !args.cell.is_dir() {
-        return Err(anyhow::anyhow!(
-            "cell directory {:?} does not exist",
-            args.cell
-        ))
-        .bad_input();
+    if args.cell.exists() && !args.cell.is_dir() {
+        return Err(anyhow::anyhow!("cell {:?} is not a directory", args.cell)).bad_input();
     }
     for d in &args.data_roots {
         if !d.is_dir() {
             return Err(anyhow::anyhow!("data root {d:?} is not a directory")).bad_input();
         }
+    }
+    let stages = match &args.config {
+        Some(p) => StageConfig::from_file(p).bad_input()?,
+        None => StageConfig::default(),
+    };
+    let service = EngineService::open(&EngineServiceConfig {
+        cell_dir: args.cell.clone(),
+        data_roots: args.data_roots.clone(),
+        perception: args
+            .synthetic
+            .map_or(PerceptionChoice::Auto, PerceptionChoice::Synthetic),
+        model_dirs: args.models.models.clone(),
+        backend: args.models.backend_options(),
+        stages,
+    })
+    .map_err(service_error)
+    .with_context(|| format!("opening cell {:?}", args.cell))?;
+    let info = service.info();
+    eprintln!("semcell: perception: {}", info.perception);
+    eprintln!("semcell: frames: {}", info.data);
+    if let Some(note) = &info.note {
+        eprintln!("semcell: note: {note}");
     }
     let config = ServerConfig {
         addr: args.addr,
@@ -65,7 +114,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         data_roots: args.data_roots.clone(),
         body_limit_bytes: args.body_limit_mib.saturating_mul(1024 * 1024),
     };
-    let service = open_service(&args.cell)?;
+    let service: Arc<dyn CellService> = Arc::new(service);
     semcell_server::run_blocking(service, config, |addr| {
         eprintln!(
             "semcell: serving cell {} at http://{addr} (Ctrl-C stops)",
@@ -76,14 +125,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// The engine behind the server, as a [`CellService`].
-///
-/// The long-lived engine of `semcell-recon` (issue 4) is not built yet; when it is, its
-/// adapter is returned here and nothing else in the server changes.
-fn open_service(cell: &Path) -> anyhow::Result<Arc<dyn CellService>> {
-    anyhow::bail!(
-        "cannot serve cell {cell:?}: the reconstruction engine (semcell-recon) does not \
-         implement semcell_server::CellService yet; the server and page are tested against \
-         the test service in crates/server/tests"
-    )
+/// A service error at start, marked as bad input when it is the user's.
+fn service_error(e: ServiceError) -> anyhow::Error {
+    match e {
+        ServiceError::Failed(_) => anyhow::Error::new(e),
+        other => bad_input(other),
+    }
 }

@@ -1,4 +1,4 @@
-//! `GET /api/labels`, `GET /api/frames`, `GET|PUT /api/ontology`,
+//! `GET /api/cell`, `GET /api/labels`, `GET /api/frames`, `GET|PUT /api/ontology`,
 //! `DELETE /api/ontology/{dynamic}`.
 //!
 //! A relation is checked before the service sees it: names must be in the models' label
@@ -14,7 +14,7 @@ use serde::Serialize;
 use crate::api::body::read_bytes;
 use crate::api::jobs::blocking;
 use crate::app::App;
-use crate::dto::{FrameOption, Labels, Relation};
+use crate::dto::{CellInfo, FrameOption, Labels, Relation};
 use crate::error::{ApiError, ServiceError};
 
 /// Longest name or task accepted, in characters.
@@ -25,6 +25,11 @@ pub const MAX_NAME_CHARS: usize = 80;
 pub struct OntologyView {
     /// The relations, in file order.
     pub ontologies: Vec<Relation>,
+}
+
+/// `GET /api/cell`: what the cell's service runs on.
+pub async fn cell(State(app): State<Arc<App>>) -> Json<CellInfo> {
+    Json(app.service().info())
 }
 
 /// `GET /api/labels`.

@@ -59,6 +59,15 @@ impl TestService {
 }
 
 impl CellService for TestService {
+    fn info(&self) -> CellInfo {
+        CellInfo {
+            cell: self.cell.display().to_string(),
+            perception: "test perception (colour lookup)".into(),
+            data: "the test cell".into(),
+            note: None,
+        }
+    }
+
     fn labels(&self) -> Result<Labels, ServiceError> {
         let pick = |s: bool| {
             CLASSES

@@ -1,0 +1,165 @@
+//! What the page shows of a run: overlays as PNG bytes (boxes and tags for the
+//! Detections tab, the label image blended in for the Masks tab) and the 3D scene
+//! (semantic cloud and occupied octree leaves).
+//!
+//! Colours follow the label image: a class with id `i` in the run's class table is drawn
+//! in `ClassTable::color(i)` everywhere (overlays, cloud, voxels, legend).
+//!
+//! # Coordinate system
+//! Overlays in image pixels; clouds and leaves in the camera frame (x right, y down,
+//! z forward).
+//!
+//! # Units
+//! Metres.
+
+use std::path::Path;
+
+use image::ImageEncoder;
+use semcell_core::glam::DVec3;
+use semcell_core::{ClassTable, Detection, LabelImage, PointCloud, RgbImage, RgbdFrame};
+use semcell_map::cloud::{cloud_from_rgbd, CloudConfig};
+use semcell_map::integrate::{insert_point_cloud, InsertConfig};
+use semcell_map::octree::Payload;
+use semcell_map::semantic::SemanticOctree;
+use semcell_perception::draw::{draw_box, draw_detections, draw_label_image, OverlayStyle};
+use semcell_recon::answer::Answer;
+use semcell_recon::config::OnlineConfig;
+use semcell_recon::records::Survey;
+
+use crate::dto::{Detected, OctreeLeaf, Scene3d};
+use crate::error::ServiceError;
+
+/// Colour of the regions searched in the online Detections overlay.
+pub const REGION_COLOR: [u8; 3] = [255, 255, 255];
+
+/// The frame with the survey's boxes and tags.
+pub(crate) fn survey_boxes(frame: &RgbdFrame, survey: &Survey) -> Result<Vec<u8>, ServiceError> {
+    let classes = ClassTable::from_names(&survey.classes);
+    let dets: Vec<Detection> = survey
+        .objects
+        .iter()
+        .map(|o| detection(&classes, &o.label, o.score, o.bbox))
+        .collect();
+    png_rgb(&draw_detections(
+        &frame.color,
+        &dets,
+        &OverlayStyle::default(),
+    ))
+}
+
+/// The frame with the regions searched (white, 1 px), then every static and dynamic
+/// detection's box and tag.
+pub(crate) fn online_boxes(
+    frame: &RgbdFrame,
+    detections: &[Detected],
+    answers: &[Answer],
+    classes: &ClassTable,
+) -> Result<Vec<u8>, ServiceError> {
+    let mut img = frame.color.clone();
+    for r in answers.iter().flat_map(|a| &a.searched) {
+        draw_box(&mut img, &r.bbox, REGION_COLOR, 1);
+    }
+    let dets: Vec<Detection> = detections
+        .iter()
+        .map(|d| detection(classes, &d.label, d.score, d.bbox))
+        .collect();
+    png_rgb(&draw_detections(&img, &dets, &OverlayStyle::default()))
+}
+
+/// A detection whose drawing colour is its class's label-image colour.
+fn detection(classes: &ClassTable, label: &str, score: f32, bbox: semcell_core::BBox) -> Detection {
+    Detection {
+        class_index: classes.id(label).map_or(0, |id| id.max(1) as usize - 1),
+        label: label.to_string(),
+        score,
+        bbox,
+    }
+}
+
+/// The frame with `labels` blended in and a legend naming `names` (ids from 1).
+pub(crate) fn label_overlay(
+    frame: &RgbdFrame,
+    labels: &LabelImage,
+    names: &[String],
+) -> Result<Vec<u8>, ServiceError> {
+    let name = |id: u16| names.get(id as usize - 1).cloned();
+    png_rgb(&draw_label_image(
+        &frame.color,
+        labels,
+        name,
+        &OverlayStyle::default(),
+    ))
+}
+
+/// The semantic cloud and the occupied leaves of `octree` (dominant label, 0 when none).
+pub(crate) fn scene3d(classes: &ClassTable, cloud: PointCloud, octree: &SemanticOctree) -> Scene3d {
+    let params = *octree.params();
+    let leaves = octree
+        .leaves()
+        .filter(|l| params.is_occupied(l.payload.log_odds()))
+        .map(|l| OctreeLeaf {
+            center_m: l.center.as_vec3().to_array(),
+            size_m: l.size_m as f32,
+            label: l.payload.label().unwrap_or(0),
+        })
+        .collect();
+    Scene3d {
+        classes: classes.clone(),
+        cloud,
+        resolution_m: octree.resolution(),
+        leaves,
+    }
+}
+
+/// The surveyed frame in 3D: its static labels projected with depth into a cloud and an
+/// octree, with the online stage's map settings (what a reconstruction will show, before
+/// any tool is searched). `None` for a frame without depth.
+pub(crate) fn static_scene(
+    frame: &RgbdFrame,
+    labels: &LabelImage,
+    names: &[String],
+    config: &OnlineConfig,
+) -> Result<Option<Scene3d>, ServiceError> {
+    let failed = |e: String| ServiceError::Failed(format!("static scene of {}: {e}", frame.name));
+    let cloud_config = CloudConfig {
+        max_depth_m: config.geometry.max_depth_m,
+        stride: config.map.stride,
+        to_world: false,
+    };
+    let cloud =
+        cloud_from_rgbd(frame, Some(labels), &cloud_config).map_err(|e| failed(e.to_string()))?;
+    if cloud.is_empty() {
+        return Ok(None);
+    }
+    let mut octree =
+        SemanticOctree::new(config.map.resolution_m).map_err(|e| failed(e.to_string()))?;
+    let insert = InsertConfig {
+        max_range_m: Some(config.geometry.max_depth_m),
+        ray_casting: config.map.ray_casting,
+        discretize: false,
+    };
+    insert_point_cloud(&mut octree, &cloud, DVec3::ZERO, &insert);
+    octree.prune();
+    let classes = ClassTable::from_names(names);
+    Ok(Some(scene3d(&classes, cloud, &octree)))
+}
+
+/// PNG bytes of an RGB image (fast compression: served once over the local network).
+pub(crate) fn png_rgb(img: &RgbImage) -> Result<Vec<u8>, ServiceError> {
+    let (w, h) = img.size();
+    let bytes: Vec<u8> = img.pixels().iter().flatten().copied().collect();
+    let mut out = Vec::with_capacity(bytes.len() / 2);
+    image::codecs::png::PngEncoder::new_with_quality(
+        &mut out,
+        image::codecs::png::CompressionType::Fast,
+        image::codecs::png::FilterType::Adaptive,
+    )
+    .write_image(&bytes, w, h, image::ExtendedColorType::Rgb8)
+    .map_err(|e| ServiceError::Failed(format!("encoding an overlay PNG: {e}")))?;
+    Ok(out)
+}
+
+/// The bytes of a PNG the cell store wrote.
+pub(crate) fn read_png(path: &Path) -> Result<Vec<u8>, ServiceError> {
+    std::fs::read(path).map_err(|e| ServiceError::Failed(format!("{}: {e}", path.display())))
+}
