@@ -28,5 +28,6 @@ pub mod figures;
 pub mod masks;
 pub mod plot;
 pub mod text;
+pub mod trials;
 
 pub use error::EvalError;
