@@ -66,6 +66,18 @@ CASES = [
             "cy": 247.51919555664062,
         },
     },
+    {
+        # Redwood living room (JPEG colour), first frame, Open3D's PrimeSense default
+        # intrinsics. Only in --full (live) runs: JPEG decoders differ slightly, so its
+        # colours are compared with a tolerance and it gets no golden file.
+        "name": "open3d_redwood",
+        "golden": False,
+        "color": "data/rgbd/open3d_redwood/RGBD/color/00000.jpg",
+        "depth": "data/rgbd/open3d_redwood/RGBD/depth/00000.png",
+        "depth_scale": 1000.0,
+        "depth_trunc_m": 3.0,
+        "intrinsics": {"width": 640, "height": 480, "fx": 525.0, "fy": 525.0, "cx": 319.5, "cy": 239.5},
+    },
 ]
 
 
@@ -139,7 +151,7 @@ def main() -> int:
     for case in CASES:
         points, voxels = run_case(case, shared)
         g = golden(case, points, voxels)
-        for d in [args.out, args.full]:
+        for d in [args.out if case.get("golden", True) else None, args.full]:
             if d:
                 d.mkdir(parents=True, exist_ok=True)
                 (d / f"{case['name']}.json").write_text(json.dumps(g, indent=None, separators=(",", ":")) + "\n")

@@ -18,6 +18,9 @@
 //! stride (Open3D offers one only for depth-only clouds, where it keeps pixels whose row
 //! and column are multiples of the stride; so do we); an optional label image carried
 //! as per-point labels; an optional transform to the world frame with the frame's pose.
+//! Colours are the decoded image's: PNG decodes identically everywhere, but JPEG
+//! decoders round their inverse DCT differently (up to 3 levels on 0.6% of the channels
+//! of a Redwood frame against Open3D's libjpeg-turbo).
 //!
 //! ```
 //! use semcell_core::{Image, Intrinsics, RgbdFrame};

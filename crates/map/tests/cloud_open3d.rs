@@ -1,7 +1,8 @@
 //! Our point clouds and voxel grids against Open3D on real frames (tum_fr1_desk,
 //! apc_shelf): first against the committed goldens of reference/open3d_clouds.py, then
 //! (when Open3D is importable; required in CI) against a live run, every point and
-//! every voxel.
+//! every voxel, plus a JPEG case (open3d_redwood) whose colours may differ by the
+//! decoders' rounding.
 //!
 //! Tolerances: 1e-6 m per coordinate (the bar). We measure 0: the depth
 //! conversion and back-projection are the same operations in the same order as
@@ -82,7 +83,7 @@ fn match_voxel(grid: &VoxelGrid, p: DVec3) -> Option<(usize, f64)> {
 
 /// Checks Open3D voxels `[x, y, z, r, g, b]` (colours 0-255) against our grid; every
 /// one must match a distinct voxel of ours. Returns the largest position error.
-fn check_voxels(grid: &VoxelGrid, theirs: &[[f64; 6]], what: &str) -> f64 {
+fn check_voxels(grid: &VoxelGrid, theirs: &[[f64; 6]], what: &str, tol_color: f64) -> f64 {
     let mut used = vec![false; grid.len()];
     let mut max_err = 0.0f64;
     for (i, v) in theirs.iter().enumerate() {
@@ -99,7 +100,7 @@ fn check_voxels(grid: &VoxelGrid, theirs: &[[f64; 6]], what: &str) -> f64 {
         for c in 0..3 {
             let d = (grid.cloud.colors[n][c] as f64 - v[3 + c]).abs();
             assert!(
-                d <= TOL_COLOR,
+                d <= tol_color,
                 "{what}: voxel {i} colour {:?} vs {:?}",
                 grid.cloud.colors[n],
                 &v[3..]
@@ -164,7 +165,7 @@ fn clouds_and_voxels_match_committed_open3d_goldens() {
             .iter()
             .map(|r| std::array::from_fn(|c| f(&r[c])))
             .collect();
-        let vmax = check_voxels(&grid, &theirs, name);
+        let vmax = check_voxels(&grid, &theirs, name, TOL_COLOR);
         eprintln!(
             "{name}: max deviation from the Open3D golden: points {max_err:e} m, voxels {vmax:e} m"
         );
@@ -205,7 +206,13 @@ fn every_point_and_voxel_match_live_open3d() {
         .status()
         .unwrap();
     assert!(status.success(), "reference/open3d_clouds.py failed");
-    for name in ["tum_fr1_desk", "apc_shelf"] {
+    // JPEG decoders differ in their inverse DCT (zune-jpeg here, libjpeg-turbo in
+    // Open3D): colours of the JPEG case may differ by a few levels; PNG is lossless.
+    for (name, jpeg_levels) in [
+        ("tum_fr1_desk", 0.0),
+        ("apc_shelf", 0.0),
+        ("open3d_redwood", 3.0),
+    ] {
         let g: Value = serde_json::from_str(
             &std::fs::read_to_string(dir.path().join(format!("{name}.json"))).unwrap(),
         )
@@ -224,12 +231,22 @@ fn every_point_and_voxel_match_live_open3d() {
                 ours.positions[i],
                 &p[..3]
             );
-            // Exact: Open3D stores the byte divided by 255.
-            assert_eq!(
-                ours.colors[i].map(|c| c as f64 / 255.0).to_vec(),
-                p[3..].to_vec(),
-                "{name}: colour {i}"
-            );
+            // PNG: exact, as Open3D stores the byte divided by 255 (and so the test
+            // compares bits); JPEG: within `jpeg_levels`.
+            if jpeg_levels == 0.0 {
+                let ours_c = ours.colors[i].map(|c| c as f64 / 255.0).to_vec();
+                assert_eq!(ours_c, p[3..].to_vec(), "{name}: colour {i}");
+            } else {
+                for c in 0..3 {
+                    let d = (ours.colors[i][c] as f64 - p[3 + c] * 255.0).abs();
+                    assert!(
+                        d <= jpeg_levels + 1e-9,
+                        "{name}: colour {i}: {:?} vs {:?}",
+                        ours.colors[i],
+                        &p[3..]
+                    );
+                }
+            }
             max_err = max_err.max(err);
         }
         let grid = VoxelGrid::from_cloud(&ours, 0.01).unwrap();
@@ -240,7 +257,7 @@ fn every_point_and_voxel_match_live_open3d() {
             }
         }
         assert_eq!(grid.len(), voxels.len(), "{name}: voxel count");
-        let vmax = check_voxels(&grid, &voxels, name);
+        let vmax = check_voxels(&grid, &voxels, name, TOL_COLOR + jpeg_levels);
         eprintln!("{name}: {} points, {} voxels; max deviation from live Open3D: points {max_err:e} m, voxels {vmax:e} m", points.len(), voxels.len());
     }
 }
