@@ -4,21 +4,24 @@
 //! settings.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Context;
-use semcell_core::{LabelImage, RgbImage, RgbdFrame};
+use semcell_core::{RgbImage, RgbdFrame};
 use semcell_perception::draw::{draw_label_image, draw_objects, OverlayStyle};
 use semcell_perception::segment::{
     coco_results, label_image, raw_results, segment_detections, segment_raw, DepthView, Method,
-    SegmentConfig, SegmentError, SegmentResult, Segmenter,
+    SegmentConfig, SegmentError, Segmenter,
 };
 use semcell_perception::{BackendKind, BackendOptions, Detector, ModelDirs, PerceptionError};
-use serde::Serialize;
 
 use crate::exit::{bad_input, ResultExt};
 use crate::frame_args::FrameArgs;
+
+mod output;
+
+use output::{file_stem, id_from_name, write_outputs, RunRecord};
 
 const EXAMPLES: &str = "\
 Examples:
@@ -95,21 +98,6 @@ pub struct Args {
     // Last, so that its help heading applies to its own arguments only.
     #[command(flatten)]
     frames: FrameArgs,
-}
-
-/// What the run used, written next to the results (`<name>.run.json`).
-#[derive(Serialize)]
-struct RunRecord<'a> {
-    input: String,
-    mode: &'static str,
-    detector: Option<String>,
-    segmenter: Option<String>,
-    backend: BackendKind,
-    threads: usize,
-    config: &'a SegmentConfig,
-    /// Label PNG value -> class name.
-    labels: BTreeMap<u16, String>,
-    timings_ms: BTreeMap<&'static str, f64>,
 }
 
 /// Runs `semcell segment`.
@@ -298,63 +286,6 @@ fn load_segmenter(
     Segmenter::load(&resolved, options)
         .map(Some)
         .map_err(segment_error)
-}
-
-fn write_outputs(
-    dir: &Path,
-    name: &str,
-    results: &[SegmentResult],
-    overlay: &RgbImage,
-    labels: &LabelImage,
-    record: &RunRecord,
-) -> anyhow::Result<Vec<String>> {
-    let path = |suffix: &str| dir.join(format!("{name}.{suffix}"));
-    let json = |p: &Path, value: &dyn erased::Json| {
-        semcell_io::atomic_write(p, |w| value.write(w))
-            .with_context(|| format!("writing {}", p.display()))
-    };
-    let files = [
-        path("results.json"),
-        path("overlay.png"),
-        path("labels.png"),
-        path("run.json"),
-    ];
-    json(&files[0], &results)?;
-    semcell_io::write_color_png(&files[1], overlay)?;
-    semcell_io::write_labels_png(&files[2], labels)?;
-    json(&files[3], record)?;
-    Ok(files.iter().map(|p| p.display().to_string()).collect())
-}
-
-/// JSON writing through a trait object, so one closure serves several value types.
-mod erased {
-    /// A value that writes itself as pretty JSON.
-    pub trait Json {
-        fn write(&self, w: &mut dyn std::io::Write) -> std::io::Result<()>;
-    }
-
-    impl<T: serde::Serialize + ?Sized> Json for T {
-        fn write(&self, w: &mut dyn std::io::Write) -> std::io::Result<()> {
-            serde_json::to_writer_pretty(&mut *w, self)?;
-            w.write_all(b"\n")
-        }
-    }
-}
-
-/// COCO file names are the image id with leading zeros (`000000000139.jpg` -> 139).
-fn id_from_name(name: &str) -> i64 {
-    let digits: String = name.chars().filter(|c| c.is_ascii_digit()).collect();
-    if digits.len() == name.len() {
-        digits.parse().unwrap_or(0)
-    } else {
-        0
-    }
-}
-
-fn file_stem(path: &Path) -> String {
-    path.file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "frame".into())
 }
 
 fn model_error(e: PerceptionError) -> anyhow::Error {

@@ -8,7 +8,6 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Duration;
 
 use anyhow::Context;
 use semcell_core::{BBox, Detection, RgbImage};
@@ -19,6 +18,10 @@ use semcell_perception::{BackendKind, BackendOptions, Detector, ModelDirs, Perce
 use serde::Serialize;
 
 use crate::exit::{bad_input, ResultExt};
+
+mod stats;
+
+use stats::{measure, print_table, rows_for, Report, Row};
 
 const EXAMPLES: &str = "\
 Examples:
@@ -72,30 +75,6 @@ pub struct Args {
     /// Write frame.png, boxes.json and meta.json here for bench/python_pipeline.py.
     #[arg(long, value_name = "DIR")]
     export: Option<PathBuf>,
-}
-
-/// One measured stage.
-#[derive(Debug, Serialize)]
-struct Row {
-    backend: BackendKind,
-    case: String,
-    stage: &'static str,
-    mean_ms: f64,
-    std_ms: f64,
-    median_ms: f64,
-}
-
-#[derive(Serialize)]
-struct Report {
-    frame: String,
-    width: u32,
-    height: u32,
-    detector: String,
-    segmenter: String,
-    threads: usize,
-    warmup: usize,
-    repeats: usize,
-    rows: Vec<Row>,
 }
 
 /// The boxes the two-stage cases segment (exported for the peer).
@@ -235,69 +214,13 @@ fn pick_boxes(
         .collect()
 }
 
-/// Warm-up, then `repeats` runs of `f`, each returning its stage durations.
-fn measure<const N: usize>(
-    args: &Args,
-    mut f: impl FnMut() -> anyhow::Result<[Duration; N]>,
-) -> anyhow::Result<Vec<[Duration; N]>> {
-    for _ in 0..args.warmup {
-        f()?;
-    }
-    (0..args.repeats).map(|_| f()).collect()
-}
-
-fn rows_for<const N: usize>(
-    kind: BackendKind,
-    case: &str,
-    stages: [&'static str; N],
-    samples: &[[Duration; N]],
-) -> Vec<Row> {
-    let mut rows: Vec<Row> = (0..N)
-        .map(|i| stats(kind, case, stages[i], samples.iter().map(|s| s[i])))
-        .collect();
-    rows.push(stats(
-        kind,
-        case,
-        "total",
-        samples.iter().map(|s| s.iter().sum()),
-    ));
-    rows
-}
-
-fn stats(
-    kind: BackendKind,
-    case: &str,
-    stage: &'static str,
-    d: impl Iterator<Item = Duration>,
-) -> Row {
-    let mut ms: Vec<f64> = d.map(|d| d.as_secs_f64() * 1e3).collect();
-    ms.sort_by(f64::total_cmp);
-    let n = ms.len() as f64;
-    let mean = ms.iter().sum::<f64>() / n;
-    let var = ms.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-    let mid = ms.len() / 2;
-    let median = if ms.len() % 2 == 1 {
-        ms[mid]
-    } else {
-        0.5 * (ms[mid - 1] + ms[mid])
-    };
-    Row {
-        backend: kind,
-        case: case.to_string(),
-        stage,
-        mean_ms: mean,
-        std_ms: var.sqrt(),
-        median_ms: median,
-    }
-}
-
 fn bench_detector(
     detector: &Detector,
     image: &RgbImage,
     kind: BackendKind,
     args: &Args,
 ) -> Vec<Row> {
-    let samples = measure(args, || {
+    let samples = measure(args.warmup, args.repeats, || {
         let t = detector.detect(image)?.timings;
         Ok([t.preprocess, t.inference, t.decode, t.nms])
     });
@@ -323,7 +246,7 @@ fn bench_two_stage(
     kind: BackendKind,
     args: &Args,
 ) -> anyhow::Result<Vec<Row>> {
-    let samples = measure(args, || {
+    let samples = measure(args.warmup, args.repeats, || {
         let mut t = SegmentTimings::default();
         for b in boxes {
             let bbox = BBox::new(b.bbox[0], b.bbox[1], b.bbox[2], b.bbox[3]);
@@ -347,7 +270,7 @@ fn bench_raw(
     kind: BackendKind,
     args: &Args,
 ) -> anyhow::Result<Vec<Row>> {
-    let samples = measure(args, || {
+    let samples = measure(args.warmup, args.repeats, || {
         let t = segment_raw(image, segmenter, config.sampling)?.timings;
         Ok([t.crop_resize, t.inference, t.remap])
     })?;
@@ -381,26 +304,4 @@ fn export(
         Ok(())
     })?;
     Ok(())
-}
-
-fn print_table(r: &Report) {
-    println!(
-        "{} ({}x{}), detector {}, segmenter {}, {} thread(s), {} warm-up + {} runs",
-        r.frame, r.width, r.height, r.detector, r.segmenter, r.threads, r.warmup, r.repeats
-    );
-    println!(
-        "{:<7} {:<12} {:<12} {:>9} {:>8} {:>9}",
-        "backend", "case", "stage", "mean ms", "std ms", "median ms"
-    );
-    for row in &r.rows {
-        println!(
-            "{:<7} {:<12} {:<12} {:>9.2} {:>8.2} {:>9.2}",
-            row.backend.name(),
-            row.case,
-            row.stage,
-            row.mean_ms,
-            row.std_ms,
-            row.median_ms
-        );
-    }
 }
