@@ -18,9 +18,6 @@
 //! }
 //! ```
 
-// Shared API for every frame-reading command; not each one uses every method.
-#![allow(dead_code)]
-
 use std::ops::Range;
 use std::path::PathBuf;
 

@@ -43,6 +43,7 @@ impl FrameSource {
     }
 
     /// True when no frame is selected (never, for an opened source).
+    #[allow(dead_code)] // the pair of `len`, for clippy's len_without_is_empty
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
