@@ -289,3 +289,79 @@ fn bad_input_exits_2_with_one_line_and_writes_nothing() {
         assert_bad_input(&o, "no-such-model", &out);
     }
 }
+
+/// `semcell bench perception` measures every stage, and the Python peer reads its export
+/// and prints a ratio per stage (one timed run each: this checks the plumbing, not speed).
+#[test]
+fn bench_perception_rows_and_python_peer() {
+    let test = "bench_perception_rows_and_python_peer";
+    if require("data/rgbd/tum_fr1_desk", test).is_none() || !models_present(test) {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_semcell"))
+        .args([
+            "bench",
+            "perception",
+            "--backend",
+            "tract",
+            "--objects",
+            "2",
+        ])
+        .args(["--warmup", "0", "--repeats", "2", "--json", "--export"])
+        .arg(tmp.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = report["rows"].as_array().unwrap();
+    // detect: 4 stages + total; two_stage_1, two_stage_2 and raw: 3 stages + total.
+    assert_eq!(rows.len(), 5 + 3 * 4);
+    for r in rows {
+        let (mean, median) = (
+            r["mean_ms"].as_f64().unwrap(),
+            r["median_ms"].as_f64().unwrap(),
+        );
+        assert!(mean >= 0.0 && median >= 0.0 && r["std_ms"].as_f64().unwrap() >= 0.0);
+    }
+    let total = |case: &str| {
+        rows.iter()
+            .find(|r| r["case"] == case && r["stage"] == "total")
+            .and_then(|r| r["median_ms"].as_f64())
+            .unwrap()
+    };
+    // Two segmenter runs take longer than one (each is tens of milliseconds).
+    assert!(total("two_stage_2") > total("two_stage_1"));
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tmp.path().join("meta.json")).unwrap())
+            .unwrap();
+    assert_eq!(meta["boxes"].as_array().unwrap().len(), 2);
+    assert!(tmp.path().join("frame.png").is_file());
+
+    let python = "python3 with onnxruntime and opencv";
+    let probe = ["-c", "import onnxruntime, cv2, numpy"];
+    if require_tool("python3", &probe, python, test).is_none() {
+        return;
+    }
+    std::fs::write(tmp.path().join("ours.json"), &o.stdout).unwrap();
+    let peer = Command::new("python3")
+        .arg(semcell_io::shared::workspace_root().join("bench/python_pipeline.py"))
+        .arg(tmp.path())
+        .args(["--repeats", "2"])
+        .output()
+        .unwrap();
+    assert!(
+        peer.status.success(),
+        "{}",
+        String::from_utf8_lossy(&peer.stderr)
+    );
+    let text = String::from_utf8(peer.stdout).unwrap();
+    assert!(text.contains("tract/Py"), "{text}");
+    // One line per (case, stage) with a ratio column for tract.
+    let ratio_lines = text
+        .lines()
+        .filter(|l| l.starts_with("detect") || l.starts_with("two_stage") || l.starts_with("raw"))
+        .filter(|l| l.split_whitespace().count() == 5)
+        .count();
+    assert_eq!(ratio_lines, rows.len(), "{text}");
+}
