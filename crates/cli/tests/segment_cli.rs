@@ -7,6 +7,7 @@ use std::process::{Command, Output};
 
 use semcell_io::coco::RleJson;
 use semcell_io::shared::{require, require_tool};
+use semcell_perception::segment::LabelMap;
 use serde::Deserialize;
 
 const DETECTOR: &str = "models/yolox-nano/yolox_nano.onnx";
@@ -60,6 +61,12 @@ fn living_room_two_stage_masks_and_outputs() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let entries = results(tmp.path(), "000000000139");
     assert!(entries.len() >= 4, "{entries:?}");
+    let voc_file = require("models/deeplabv3-mnv2-voc/voc_labels.txt", test).unwrap();
+    let voc: Vec<String> = std::fs::read_to_string(voc_file)
+        .unwrap()
+        .lines()
+        .map(String::from)
+        .collect();
     for e in &entries {
         // COCO's file name gives the image id; COCO-80 labels use COCO's category ids.
         assert_eq!(e.image_id, 139);
@@ -76,19 +83,8 @@ fn living_room_two_stage_masks_and_outputs() {
                 e.label
             );
         }
-        let voc = [
-            "person",
-            "chair",
-            "dining table",
-            "tv",
-            "couch",
-            "potted plant",
-        ];
-        let expected = if voc.contains(&e.label.as_str()) {
-            "segmenter"
-        } else {
-            "box"
-        };
+        let known = LabelMap::default().resolve(&e.label, &voc).is_some();
+        let expected = if known { "segmenter" } else { "box" };
         assert_eq!(
             e.method, expected,
             "{} (no depth: unknown classes get their box)",
