@@ -3,14 +3,16 @@
 //!
 //! - [`Segmenter`]: a semantic segmentation model (DeepLabV3 MobileNetV2 VOC) loaded from
 //!   its spec; it runs on an image and returns per-cell class scores ([`ScoreMap`]).
-//! - [`segment_detections`] (two-stage): for each [`Detection`](semcell_core::Detection), crop its box (with a
-//!   margin, clamped), stretch the crop to the segmenter's input, run, read the
-//!   detection's class through the [`LabelMap`], threshold ([`MaskRule`]), and map the
-//!   mask back to the full image ([`remap`], Eq. 4.1-4.4). Classes the segmenter does not
-//!   know use depth ([`depth::segment_box`]) or the box itself ([`Method`]).
+//! - [`segment_detections`] (two-stage): for each detection, crop its box (with a margin,
+//!   clamped), stretch the crop to the segmenter's input, run, read the detection's
+//!   class through the [`LabelMap`], threshold ([`MaskRule`]), and map the mask back to
+//!   the full image ([`remap`], Eq. 4.1-4.4); [`segmenter_mask`] is that path for one
+//!   box. Classes the segmenter does not know use depth ([`depth::segment_box`]) or the
+//!   box itself ([`Method`]); [`SegmentConfig`] chooses per class.
 //! - [`segment_raw`]: the segmenter on the whole frame, a label image and per-class masks.
 //! - Masks go into COCO results files as run-length encodings with
-//!   [`semcell_io::coco::Rle`] (pycocotools' format); see [`coco_results`].
+//!   [`semcell_io::coco::Rle`] (pycocotools' format); see [`coco_results`]. A label image
+//!   of the objects is [`label_image`]; overlays are in [`crate::draw`].
 //!
 //! ```
 //! use semcell_core::BBox;
