@@ -70,7 +70,7 @@ pub struct FrameArgs {
     pub pose: Option<PathBuf>,
     /// Intrinsics: Open3D or plain JSON, a 3x3 matrix text file, or `fx,fy,cx,cy`;
     /// overrides the dataset's.
-    #[arg(long, value_name = "FILE|fx,fy,cx,cy", allow_hyphen_values = true)]
+    #[arg(long, value_name = "FILE|fx,fy,cx,cy")]
     pub intrinsics: Option<String>,
     /// Depth units per metre (1000 = mm, 5000 = TUM); overrides the dataset's
     /// [default: the layout's; 1000 for --depth files].
