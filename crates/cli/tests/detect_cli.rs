@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use semcell_io::shared::{references_required, require, require_tool, workspace_root};
+use semcell_io::shared::{require, require_tool, workspace_root};
 
 fn semcell(args: &[&str], dir: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_semcell"))
@@ -25,12 +25,10 @@ fn yolov12n(test: &str) -> Option<PathBuf> {
     if p.is_file() {
         return Some(p);
     }
-    let why = "models/yolov12n/yolov12n.onnx absent (run `semcell models fetch`)";
-    assert!(
-        !references_required(),
-        "{test}: {why}, and SEMCELL_REQUIRE_REFERENCES=1"
+    semcell_io::shared::skip(
+        test,
+        "models/yolov12n/yolov12n.onnx absent (run `semcell models fetch`)",
     );
-    eprintln!("SKIP {test}: {why}");
     None
 }
 

@@ -65,7 +65,9 @@ pub fn require_tool(program: &str, args: &[&str], what: &str, test: &str) -> Opt
     }
 }
 
-fn skip(test: &str, why: &str) {
+/// Skips the calling test with a message saying `why`, or panics when
+/// [`references_required`] (so CI can never pass by skipping). Tests `return` after it.
+pub fn skip(test: &str, why: &str) {
     if references_required() {
         panic!("{test}: {why}, and SEMCELL_REQUIRE_REFERENCES=1");
     }

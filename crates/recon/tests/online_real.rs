@@ -15,8 +15,9 @@ use serde_json::json;
 fn model(test: &str) -> Option<Arc<ModelPerceiver>> {
     let dirs = semcell_perception::ModelDirs::discover(&[]);
     if !ModelPerceiver::default_installed(&dirs) {
-        eprintln!(
-            "SKIP {test}: the default detector is not installed (run `semcell models fetch`)"
+        semcell_io::shared::skip(
+            test,
+            "the default detector is not installed (run `semcell models fetch`)",
         );
         return None;
     }

@@ -182,10 +182,7 @@ pub fn require_model(model: &semcell_perception::ResolvedModel, test: &str) -> b
         "set SEMCELL_SHARED to the shared folder".to_string()
     };
     let why = format!("model file {:?} not found ({how})", model.model_path);
-    if semcell_io::shared::references_required() {
-        panic!("{test}: {why}, and SEMCELL_REQUIRE_REFERENCES=1");
-    }
-    eprintln!("SKIP {test}: {why}");
+    semcell_io::shared::skip(test, &why);
     false
 }
 
