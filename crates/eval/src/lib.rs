@@ -27,6 +27,7 @@ mod error;
 pub mod figures;
 pub mod masks;
 pub mod plot;
+pub mod sweep;
 pub mod text;
 pub mod trials;
 

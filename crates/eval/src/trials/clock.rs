@@ -20,14 +20,20 @@ pub const STAGES: [&str; 8] = [
     "segment.depth",
 ];
 
-/// Time spent in each of [`STAGES`].
+/// Time spent in each of [`STAGES`], and how many detector runs it took.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct StageTimes(pub [Duration; 8]);
+pub struct StageTimes {
+    /// Per stage, in [`STAGES`] order.
+    pub times: [Duration; 8],
+    /// Detector runs (one per search window).
+    pub detector_runs: u32,
+}
 
 impl StageTimes {
     /// Adds one detector run.
     pub fn add_detect(&mut self, t: &StageTimings) {
-        for (acc, d) in self.0[..4]
+        self.detector_runs += 1;
+        for (acc, d) in self.times[..4]
             .iter_mut()
             .zip([t.preprocess, t.inference, t.decode, t.nms])
         {
@@ -37,9 +43,10 @@ impl StageTimes {
 
     /// Adds one segmentation call (any number of objects, or a raw frame).
     pub fn add_segment(&mut self, t: &SegmentTimings) {
-        for (acc, d) in self.0[4..]
-            .iter_mut()
-            .zip([t.crop_resize, t.inference, t.remap, t.depth])
+        for (acc, d) in
+            self.times[4..]
+                .iter_mut()
+                .zip([t.crop_resize, t.inference, t.remap, t.depth])
         {
             *acc += d;
         }
@@ -47,7 +54,7 @@ impl StageTimes {
 
     /// The sum over all stages.
     pub fn sum(&self) -> Duration {
-        self.0.iter().sum()
+        self.times.iter().sum()
     }
 }
 
@@ -94,8 +101,10 @@ mod tests {
         clock.record(|t| t.add_detect(&det));
         clock.record(|t| t.add_segment(&seg));
         let t = clock.take();
-        assert_eq!(t.0[1], ms(20));
-        assert_eq!(t.0[5], ms(20));
+        assert_eq!(
+            (t.times[1], t.times[5], t.detector_runs),
+            (ms(20), ms(20), 2)
+        );
         assert_eq!(t.sum(), ms(2 * 13 + 32));
         assert_eq!(clock.take(), StageTimes::default());
     }

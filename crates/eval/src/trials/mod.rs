@@ -33,6 +33,7 @@ mod figures;
 pub mod perceivers;
 mod report;
 mod runner;
+pub mod setup;
 mod stats;
 
 use std::sync::Arc;

@@ -86,22 +86,23 @@ pub fn trial_table(r: &TrialReport) -> String {
     );
     let _ = writeln!(
         s,
-        "  {:>3} {:<10} {:>9} {:>8} {:>9} {:>9} {:>6} {:>9}  found",
-        "obj", "mode", "mean ms", "std ms", "median ms", "p90 ms", "inst", "pixels"
+        "  {:>3} {:<10} {:>9} {:>8} {:>9} {:>9} {:>4} {:>9} {:>5}  found",
+        "obj", "mode", "mean ms", "std ms", "median ms", "p90 ms", "det", "pixels", "inst"
     );
     for t in &r.trials {
         for mr in &t.modes {
             let _ = writeln!(
                 s,
-                "  {:>3} {:<10} {:>9.2} {:>8.2} {:>9.2} {:>9.2} {:>6} {:>9}  {}/{} {}",
+                "  {:>3} {:<10} {:>9.2} {:>8.2} {:>9.2} {:>9.2} {:>4} {:>9} {:>5}  {}/{} {}",
                 t.objects,
                 mr.mode.name(),
                 mr.total.mean_ms,
                 mr.total.std_ms,
                 mr.total.median_ms,
                 mr.total.p90_ms,
-                mr.instances,
+                mr.detector_runs,
                 mr.examined_px,
+                mr.instances,
                 mr.found.len(),
                 t.targets.len(),
                 if mr.found.is_empty() {
@@ -112,6 +113,10 @@ pub fn trial_table(r: &TrialReport) -> String {
             );
         }
     }
+    let _ = writeln!(
+        s,
+        "  (det: detector runs per run; pixels: searched; inst: instances found)"
+    );
     let _ = writeln!(s, "\nStage means in ms (the pipeline's own timings)");
     for t in &r.trials {
         let _ = writeln!(s, "  {} object(s): {}", t.objects, t.targets.join(", "));

@@ -40,6 +40,8 @@ pub struct ModeResult {
     pub instances: usize,
     /// Pixels handed to the perceiver in one run.
     pub examined_px: usize,
+    /// Detector runs in one run (one per search window; 0 without a detector).
+    pub detector_runs: u32,
     /// Every run's total, in run order.
     pub samples_ms: Vec<f64>,
 }
@@ -201,25 +203,17 @@ fn run_once(
 
 fn summarize(mode: &ModeSetup, runs: &[Run]) -> ModeResult {
     let samples_ms: Vec<f64> = runs.iter().map(|r| ms(r.total)).collect();
-    // Durations are finite and `runs` is not empty, so `Summary::of` always answers.
-    let of = |v: &[f64]| {
-        Summary::of(v).unwrap_or(Summary {
-            n: v.len(),
-            mean_ms: 0.0,
-            std_ms: 0.0,
-            median_ms: 0.0,
-            p90_ms: 0.0,
-            min_ms: 0.0,
-            max_ms: 0.0,
-        })
-    };
+    let of = Summary::or_zero;
     let stages = STAGES
         .iter()
         .enumerate()
-        .filter(|(i, _)| runs.iter().any(|r| !r.stages.0[*i].is_zero()))
+        .filter(|(i, _)| runs.iter().any(|r| !r.stages.times[*i].is_zero()))
         .map(|(i, name)| StageSummary {
             stage: name.to_string(),
-            summary: of(&runs.iter().map(|r| ms(r.stages.0[i])).collect::<Vec<_>>()),
+            summary: of(&runs
+                .iter()
+                .map(|r| ms(r.stages.times[i]))
+                .collect::<Vec<_>>()),
         })
         .collect();
     let other: Vec<f64> = runs
@@ -236,6 +230,7 @@ fn summarize(mode: &ModeSetup, runs: &[Run]) -> ModeResult {
         found: last.map(|r| r.found.clone()).unwrap_or_default(),
         instances: last.map_or(0, |r| r.instances),
         examined_px: last.map_or(0, |r| r.examined_px),
+        detector_runs: last.map_or(0, |r| r.stages.detector_runs),
         samples_ms,
     }
 }

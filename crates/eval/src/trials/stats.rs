@@ -58,6 +58,22 @@ impl Summary {
     }
 }
 
+impl Summary {
+    /// [`Summary::of`], or zeros (with `n` the number of values) when that has no
+    /// answer: for samples that cannot hold non-finite values, an empty one.
+    pub fn or_zero(values_ms: &[f64]) -> Summary {
+        Summary::of(values_ms).unwrap_or(Summary {
+            n: values_ms.len(),
+            mean_ms: 0.0,
+            std_ms: 0.0,
+            median_ms: 0.0,
+            p90_ms: 0.0,
+            min_ms: 0.0,
+            max_ms: 0.0,
+        })
+    }
+}
+
 /// Milliseconds of a duration.
 pub fn ms(d: std::time::Duration) -> f64 {
     d.as_secs_f64() * 1e3

@@ -1,12 +1,400 @@
-//! `semcell bench trials` (not built yet).
+//! `semcell bench trials`: timing trials of the online stage (the design's Figures
+//! 5.7-5.9), two-stage vs raw vs ontology regions, for 1..=K requested objects.
 
+use std::io::IsTerminal;
+use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
+
+use anyhow::Context;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use semcell_core::{LabelImage, RgbdFrame};
+use semcell_eval::trials::{self, setup, Machine, Mode, ModeSetup, TrialConfig, TrialSetup};
+use semcell_perception::segment::{SegmentConfig, Segmenter};
+use semcell_perception::Detector;
+use semcell_recon::config::{OfflineConfig, OnlineConfig};
+use semcell_recon::records::Survey;
+use semcell_recon::synth::{SynthCell, SynthConfig};
+use semcell_recon::{OraclePerceiver, Perceiver};
+use serde_json::json;
+
+use crate::commands::models::{perception_error, ModelArgs};
+use crate::commands::offline::recon_error;
+use crate::exit::{bad_input, ResultExt};
+use crate::frame_args::FrameArgs;
+
+const HELP: &str = "\
+Runs the online stage (the ontology's targets, perception, placement and 3D answers;
+with --scene also the semantic cloud and octree) N times per trial for 1, 2, ..., K
+requested objects, in three perception configurations:
+  two-stage  the detector on the whole frame, the segmenter on the requested boxes
+  raw        the segmenter on the whole frame (finds only classes it knows)
+  regions    detector and segmenter only on the crops of the ontology's regions
+The modes take turns iteration by iteration (after --warmup untimed runs each).
+Per trial and mode: mean, standard deviation (n - 1), median and p90 of the wall time
+per run, the mean of each stage as the pipeline times it (detector preprocess,
+inference, decode, NMS; segmentation crop/resize, inference, remap, depth), and what
+was found. Written to --out: trials.json (every sample, the effective config, the
+input, the machine) and the figures trial_K_histogram and trials_boxplot (PNG + SVG).
+
+The survey is made on the same frame (or read from --cell); the objects are --object
+(related to --on, or as the cell's ontology says), else the cell ontology's objects,
+else the classes the detector finds on the frame (best first, static classes left
+out), or for --synthetic the tools the view shows on their related static object.
+
+Examples:
+  # TUM fr1/desk frame 2 (keyboard, mouse, book on the desk) with yolov12n + DeepLabV3
+  semcell bench trials
+  semcell bench trials --dataset ../shared/data/rgbd/tum_fr1_desk --frame 2 --backend ort
+  # Fewer iterations, chosen objects, one thread per inference
+  semcell bench trials --iterations 20 --object keyboard --object mouse --objects 2 --threads 1
+  # A synthetic cell with oracle perception (no models), or with the models
+  semcell bench trials --synthetic 3 --oracle --objects 3
+  semcell bench trials --synthetic 3 --objects 2 --mode two-stage --mode regions
+  # A surveyed cell and its ontology; also build the cloud and octree every run
+  semcell bench trials --cell desk-cell --dataset ../shared/data/rgbd/tum_fr1_desk --scene";
+
+/// The frame used without --dataset/--color/--synthetic (TUM fr1/desk frame 2).
+const DEFAULT_TUM: &str = "data/rgbd/tum_fr1_desk";
+const DEFAULT_FRAME: usize = 2;
 
 /// Arguments of `semcell bench trials`.
 #[derive(Debug, clap::Args)]
-pub struct Args {}
+#[command(after_help = HELP, verbatim_doc_comment)]
+pub struct Args {
+    #[command(flatten)]
+    frames: FrameArgs,
+    /// A synthetic cell with this seed (rendered in memory, one 640x480 view).
+    #[arg(long, value_name = "SEED", conflicts_with_all = ["dataset", "color", "cell"])]
+    synthetic: Option<u64>,
+    /// Oracle perception (the synthetic cell's truth labels): --synthetic, or a
+    /// --dataset written by `semcell synth`.
+    #[arg(long)]
+    oracle: bool,
+    /// A cell store whose survey and ontology to use (else the frame is surveyed).
+    #[arg(long, value_name = "DIR")]
+    cell: Option<PathBuf>,
+    /// Object to request (repeatable, in order; trial k requests the first k).
+    #[arg(long = "object", value_name = "NAME")]
+    object: Vec<String>,
+    /// Static class that --object and detected objects are related to.
+    #[arg(long, value_name = "CLASS", default_value = "surface")]
+    on: String,
+    /// Trials for 1..=K objects.
+    #[arg(long, value_name = "K", default_value_t = 3)]
+    objects: usize,
+    /// Timed runs per trial and mode.
+    #[arg(long, value_name = "N", default_value_t = 100)]
+    iterations: usize,
+    /// Untimed runs per trial and mode first.
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    warmup: usize,
+    /// Modes to compare (repeatable) [default: all that the perception allows].
+    #[arg(long, value_enum, value_name = "MODE")]
+    mode: Vec<ModeArg>,
+    /// Also build the semantic cloud and octree in every run.
+    #[arg(long)]
+    scene: bool,
+    /// Histogram bins.
+    #[arg(long, value_name = "N", default_value_t = 20)]
+    bins: usize,
+    /// Detector spec.
+    #[arg(long, value_name = "NAME", default_value = "yolov12n")]
+    detector: String,
+    /// Segmenter spec, or `none` [default: deeplabv3 when its model is on the path].
+    #[arg(long, value_name = "NAME")]
+    segmenter: Option<String>,
+    #[command(flatten)]
+    models: ModelArgs,
+    /// Output folder for trials.json and the figures.
+    #[arg(long, value_name = "DIR", default_value = "semcell-trials")]
+    out: PathBuf,
+    /// Print the report as JSON instead of the table.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum ModeArg {
+    TwoStage,
+    Raw,
+    Regions,
+}
+
+/// The frame and what the trials need besides the modes.
+struct Input {
+    frame: RgbdFrame,
+    describe: serde_json::Value,
+    synth: Option<SynthCell>,
+}
 
 /// Runs `semcell bench trials`.
-pub fn run(_args: Args) -> anyhow::Result<ExitCode> {
-    anyhow::bail!("`semcell bench trials` is not built yet")
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if args.iterations == 0 || args.objects == 0 || args.bins == 0 {
+        return Err(bad_input(anyhow::anyhow!(
+            "--iterations, --objects and --bins must be at least 1"
+        )));
+    }
+    let input = input(&args)?;
+    let mut online = OnlineConfig::default();
+    let mut offline = OfflineConfig::default();
+    if let Some(cell) = &input.synth {
+        // Exact synthetic depth is good beyond Open3D's 3 m default truncation.
+        online.geometry.max_depth_m = cell.config.max_depth_m;
+        offline.geometry.max_depth_m = cell.config.max_depth_m;
+    }
+    let (modes, staged, backend) = perception(&args, &input)?;
+    let static_perceiver: Arc<dyn Perceiver> = match (&staged, &modes.last()) {
+        (Some(s), _) => s.clone(),
+        (None, Some(m)) => m.perceiver.clone(),
+        (None, None) => anyhow::bail!("no perception set up"),
+    };
+    let (survey, static_labels, ontology) = survey(&args, &input, static_perceiver, &offline)?;
+    let known = ontology
+        .clone()
+        .or_else(|| input.synth.as_ref().map(|c| c.ontology.clone()));
+    let (relations, chosen_by) = if !args.object.is_empty() {
+        let r = setup::relations_for(&args.object, &args.on, known.as_ref()).bad_input()?;
+        (r, "--object")
+    } else if let Some(cell) = &input.synth {
+        (setup::synthetic_relations(cell, 0), "the synthetic truth")
+    } else if let Some(o) = &ontology {
+        (o.relations().to_vec(), "the cell's ontology")
+    } else {
+        let Some(s) = &staged else {
+            anyhow::bail!("no detector to choose the objects with; give --object");
+        };
+        let statics = &offline.static_classes;
+        let classes = setup::detected_classes(s.detector(), &input.frame, statics)
+            .map_err(perception_error)?;
+        let r = setup::relations_for(&classes, &args.on, None).bad_input()?;
+        (r, "the detector on the whole frame")
+    };
+    let view = semcell_recon::roi::view_of(&input.frame, &survey, &online.world_up);
+    let regions: Vec<serde_json::Value> = survey
+        .objects
+        .iter()
+        .filter(|o| relations.iter().any(|r| r.static_object == o.label))
+        .filter_map(|o| {
+            let b = semcell_recon::roi::region(o, &input.frame, &view, &online.roi)?;
+            Some(json!({"static": o.name(), "bbox": [b.x0, b.y0, b.x1, b.y1]}))
+        })
+        .collect();
+    let mut describe = input.describe.clone();
+    describe["objects"] = json!({"chosen_by": chosen_by, "relations": relations});
+    describe["regions"] = json!(regions);
+    describe["perception"] = json!(modes
+        .iter()
+        .map(|m| json!({"mode": m.mode, "perceiver": m.perceiver.describe()}))
+        .collect::<Vec<_>>());
+    for r in relations.iter().take(args.objects) {
+        if survey.with_label(&r.static_object).next().is_none() {
+            eprintln!(
+                "warning: the survey has no {:?}, so the regions mode searches nothing for {:?}",
+                r.static_object, r.dynamic
+            );
+        }
+    }
+    let config = TrialConfig {
+        iterations: args.iterations,
+        warmup: args.warmup,
+        objects: args.objects,
+        modes: if args.mode.is_empty() {
+            Mode::ALL.to_vec()
+        } else {
+            args.mode.iter().map(|m| mode_of(*m)).collect()
+        },
+        scene: args.scene,
+        bins: args.bins,
+    };
+    let trial_setup = TrialSetup {
+        frame: input.frame,
+        survey,
+        static_labels,
+        relations,
+        modes,
+        online,
+    };
+    let bar = progress_bar();
+    let results = trials::run_trials(&trial_setup, &config, &mut |done, total| {
+        bar.set_length(total);
+        bar.set_position(done);
+    });
+    bar.finish_and_clear();
+    let results = results.map_err(|e| match e {
+        trials::TrialError::Run { .. } => anyhow::Error::new(e),
+        other => bad_input(other),
+    })?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating output folder {:?}", args.out))?;
+    let figures = trials::trial_figures(&results, config.bins, &args.out)?;
+    let threads = backend.map(|b| b.effective_threads());
+    let report = trials::TrialReport {
+        semcell: env!("CARGO_PKG_VERSION").into(),
+        config,
+        online: trial_setup.online.clone(),
+        input: describe,
+        survey: trial_setup
+            .survey
+            .objects
+            .iter()
+            .map(|o| o.name())
+            .collect(),
+        machine: Machine::detect(backend.map(|b| b.kind.name().to_string()), threads),
+        trials: results,
+        figures,
+    };
+    let json_path = args.out.join("trials.json");
+    let text = serde_json::to_string_pretty(&report)?;
+    semcell_io::atomic_write(&json_path, |w| {
+        std::io::Write::write_all(w, text.as_bytes())
+    })
+    .with_context(|| format!("writing {json_path:?}"))?;
+    if args.json {
+        println!("{text}");
+    } else {
+        print!("{}", trials::trial_table(&report));
+        println!("\nwritten to {} (trials.json, figures)", args.out.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn mode_of(m: ModeArg) -> Mode {
+    match m {
+        ModeArg::TwoStage => Mode::TwoStage,
+        ModeArg::Raw => Mode::Raw,
+        ModeArg::Regions => Mode::Regions,
+    }
+}
+
+/// The frame: --synthetic, the frame arguments, or TUM fr1/desk frame 2.
+fn input(args: &Args) -> anyhow::Result<Input> {
+    if let Some(seed) = args.synthetic {
+        let config = SynthConfig {
+            frames: 1,
+            ..SynthConfig::with_seed(seed)
+        };
+        let cell = SynthCell::generate(&config).bad_input()?;
+        let frame = cell.frames[0].frame.clone();
+        let describe = json!({"synthetic": {"seed": seed, "config": config}, "frame": 0});
+        return Ok(Input {
+            frame,
+            describe,
+            synth: Some(cell),
+        });
+    }
+    let frames = if args.frames.dataset.is_none() && args.frames.color.is_none() {
+        let tum = semcell_io::shared::shared_path(DEFAULT_TUM).ok_or_else(|| {
+            bad_input(anyhow::anyhow!(
+                "no input: give --dataset DIR (or --color/--depth, or --synthetic SEED); \
+                 the default TUM frame needs the shared data ({DEFAULT_TUM})"
+            ))
+        })?;
+        FrameArgs {
+            dataset: Some(tum),
+            frame: Some(DEFAULT_FRAME),
+            ..args.frames.clone()
+        }
+    } else {
+        args.frames.clone()
+    };
+    let source = frames.open()?;
+    let frame = source.single()?;
+    let describe = json!({"input": source.describe(), "frame": source.dataset_index(0)});
+    Ok(Input {
+        frame,
+        describe,
+        synth: None,
+    })
+}
+
+type Perception = (
+    Vec<ModeSetup>,
+    Option<Arc<trials::perceivers::StagedModelPerceiver>>,
+    Option<semcell_perception::BackendOptions>,
+);
+
+/// The modes' perceivers: the oracle, or the models loaded once.
+fn perception(args: &Args, input: &Input) -> anyhow::Result<Perception> {
+    if args.oracle {
+        let oracle = match (&input.synth, &args.frames.dataset) {
+            (Some(cell), _) => OraclePerceiver::from_cell(cell),
+            (None, Some(dir)) => OraclePerceiver::from_dir(dir).map_err(recon_error)?,
+            (None, None) => {
+                return Err(bad_input(anyhow::anyhow!(
+                    "--oracle needs --synthetic SEED or a --dataset written by `semcell synth`"
+                )))
+            }
+        };
+        return Ok((setup::perceiver_modes(Arc::new(oracle)), None, None));
+    }
+    let options = args.models.backend_options();
+    let dirs = args.models.dirs();
+    let detector = Detector::load(&args.models.find(&args.detector)?, &options)
+        .map_err(perception_error)
+        .with_context(|| format!("loading the detector {}", args.detector))?;
+    let segmenter_name = match args.segmenter.as_deref() {
+        Some("none") => None,
+        Some(s) => Some(s.to_string()),
+        None => dirs
+            .find(semcell_recon::model_perceiver::DEFAULT_SEGMENTER)
+            .ok()
+            .filter(|m| m.model_present())
+            .map(|_| semcell_recon::model_perceiver::DEFAULT_SEGMENTER.to_string()),
+    };
+    let segmenter = match &segmenter_name {
+        Some(name) => Some(
+            Segmenter::load(&args.models.find(name)?, &options)
+                .map_err(|e| {
+                    if e.is_bad_input() {
+                        bad_input(e)
+                    } else {
+                        anyhow::Error::new(e)
+                    }
+                })
+                .with_context(|| format!("loading the segmenter {name}"))?,
+        ),
+        None => None,
+    };
+    let (staged, modes) = setup::model_modes(detector, segmenter, SegmentConfig::default());
+    Ok((modes, Some(staged), Some(options)))
+}
+
+/// The survey (from --cell, else made on the frame), its label image, and the cell's
+/// ontology when a cell is given.
+fn survey(
+    args: &Args,
+    input: &Input,
+    perceiver: Arc<dyn Perceiver>,
+    offline: &OfflineConfig,
+) -> anyhow::Result<(
+    Survey,
+    Option<LabelImage>,
+    Option<semcell_ontology::Ontology>,
+)> {
+    if let Some(dir) = &args.cell {
+        let store = semcell_recon::store::CellStore::open(dir).map_err(recon_error)?;
+        let survey = store.survey().map_err(recon_error)?;
+        let labels = store.static_labels().ok();
+        let ontology = store.ontology().map_err(recon_error)?;
+        return Ok((survey, labels, Some(ontology)));
+    }
+    let out = semcell_recon::offline::survey(&input.frame, perceiver.as_ref(), offline)
+        .map_err(recon_error)
+        .context("surveying the frame")?;
+    Ok((out.survey, Some(out.labels), None))
+}
+
+/// A bar on a terminal; hidden when piped.
+fn progress_bar() -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(1), ProgressDrawTarget::stderr());
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs {elapsed} (eta {eta})")
+    {
+        bar.set_style(style);
+    }
+    bar
 }
