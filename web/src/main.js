@@ -90,6 +90,7 @@ function renderState(a) {
   phase.dataset.phase = s.phase;
   const running = s.job && s.job.running;
   const fraction = s.job ? s.job.progress.fraction : 0;
+  $('progress-fill').parentElement.dataset.running = String(!!running);
   $('progress-fill').style.width = `${Math.round((running || s.phase === 'ready' ? fraction : 0) * 100)}%`;
   $('stage').textContent = running
     ? `${s.job.kind === 'survey' ? 'Survey' : 'Reconstruction'}${s.job.object ? ` of ${s.job.object}` : ''}: ${s.job.progress.stage} (${Math.round(fraction * 100)} %)`

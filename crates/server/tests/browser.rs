@@ -1,15 +1,21 @@
-//! The operator page end to end in headless Chromium: survey -> set ontology -> find,
-//! asserting on what the page shows, the 3D canvas not all background, a screenshot of
-//! each tab in `target/test-output/web/`. Runs `web/tests/e2e.mjs` (node, npm
-//! playwright-core, Debian chromium; `.ci/setup` installs them).
+//! The operator page end to end in headless Chromium, over the real engine: survey ->
+//! set ontology -> find, asserting on what the page shows, the 3D canvas not all
+//! background, a screenshot of each tab in `target/test-output/web/<case>/`. Runs
+//! `web/tests/e2e.mjs` (node, npm playwright-core, Debian chromium; `.ci/setup`
+//! installs them) on
+//! - the synthetic work cell with oracle perception (no model needed), asking for a
+//!   tool the truth places on its related static object;
+//! - a real TUM fr1/desk frame with the default detector: `keyboard -> surface -> typing`.
 
 mod common;
 
-use std::path::PathBuf;
-use std::sync::Arc;
-use std::time::Duration;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 use semcell_io::shared::{require_tool, workspace_root};
+
+/// One Chromium at a time: two at once on a 2-core machine only slow both down.
+static BROWSER: Mutex<()> = Mutex::new(());
 
 /// Node, Chromium and `npm ci` in `web/`; `None` (skip) or panic under CI when missing.
 fn browser_tools(test: &str) -> Option<PathBuf> {
@@ -29,29 +35,26 @@ fn browser_tools(test: &str) -> Option<PathBuf> {
     Some(web)
 }
 
-#[test]
-fn page_survey_ontology_find_in_chromium() {
-    let Some(web) = browser_tools("page_survey_ontology_find_in_chromium") else {
-        return;
-    };
-    let tmp = tempfile::tempdir().unwrap();
-    let config = common::cell_and_data(tmp.path());
-    // The service behind the page. To run the same test on the real engine, replace this
-    // line with the engine's adapter (synthetic cell or a TUM frame as `--cell`).
-    let service = Arc::new(common::TestService::new(
-        &config.cell_dir,
-        Duration::from_millis(150),
-    ));
-    let server = common::start(service, config);
-
-    let out = workspace_root().join("target/test-output/web");
-    let _ = std::fs::remove_dir_all(&out);
+/// Runs the page test against `addr` for the relation `(dynamic, static, task)`,
+/// expecting the page to say `perception`; screenshots go to `out`.
+fn run_e2e(
+    web: &Path,
+    addr: std::net::SocketAddr,
+    out: &Path,
+    triple: [&str; 3],
+    perception: &str,
+) {
+    let _one = BROWSER.lock().unwrap_or_else(|e| e.into_inner());
+    let _ = std::fs::remove_dir_all(out);
     let status = std::process::Command::new("node")
-        .current_dir(&web)
+        .current_dir(web)
         .arg("tests/e2e.mjs")
-        .arg(format!("http://{}", server.addr))
-        .arg(&out)
-        .args(["screwdriver", "table", "screwing"])
+        .arg(format!("http://{addr}"))
+        .arg(out)
+        .args(triple)
+        .arg(perception)
+        // A real survey or reconstruction on a busy 2-core machine: minutes at worst.
+        .env("E2E_JOB_TIMEOUT_MS", "300000")
         .status()
         .expect("run node");
     assert!(
@@ -65,7 +68,8 @@ fn page_survey_ontology_find_in_chromium() {
         "3-ontology",
         "4-find",
         "5-detections-online",
-        "6-3d",
+        "6-masks-online",
+        "7-3d",
     ] {
         let png = out.join(format!("{name}.png"));
         let len = std::fs::metadata(&png).map(|m| m.len()).unwrap_or(0);
@@ -73,6 +77,46 @@ fn page_survey_ontology_find_in_chromium() {
         assert!(len > 20_000, "{} is {len} bytes", png.display());
     }
     eprintln!("screenshots in {}", out.display());
+}
+
+fn out_dir(case: &str) -> PathBuf {
+    workspace_root().join("target/test-output/web").join(case)
+}
+
+#[test]
+fn page_on_the_synthetic_cell_with_oracle_perception() {
+    let Some(web) = browser_tools("page_on_the_synthetic_cell_with_oracle_perception") else {
+        return;
+    };
+    let ((dynamic, statik, task), _) = common::engine::findable_tool(&common::engine::synth_cell());
+    let tmp = tempfile::tempdir().unwrap();
+    let server = common::engine::synthetic_server(tmp.path());
+    run_e2e(
+        &web,
+        server.addr,
+        &out_dir("synthetic"),
+        [&dynamic, &statik, &task],
+        "oracle",
+    );
+}
+
+#[test]
+fn page_on_a_real_tum_frame_with_the_default_detector() {
+    let test = "page_on_a_real_tum_frame_with_the_default_detector";
+    let Some(web) = browser_tools(test) else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let Some(server) = common::engine::tum_server(tmp.path(), test) else {
+        return;
+    };
+    run_e2e(
+        &web,
+        server.addr,
+        &out_dir("tum"),
+        ["keyboard", "surface", "typing"],
+        "yolov12n",
+    );
 }
 
 #[test]

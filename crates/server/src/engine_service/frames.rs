@@ -64,8 +64,8 @@ impl Frames {
         }
     }
 
-    /// The page's frame picker: the current frame first, then the other dataset frames,
-    /// then earlier uploads (newest first).
+    /// The page's frame picker: the current frame (frame 0 of the first dataset) first,
+    /// then the other dataset frames, then earlier uploads (newest first).
     pub fn options(&self) -> Vec<FrameOption> {
         let mut out = Vec::new();
         for dir in &self.datasets {
@@ -75,7 +75,6 @@ impl Frames {
                 |n| n.to_string_lossy().into_owned(),
             );
             for index in spread(ds.len(), ds.len() <= 8) {
-                let name = ds.files(index).map(|f| f.name.clone()).unwrap_or_default();
                 let frame = if out.is_empty() {
                     FrameRef::Current
                 } else {
@@ -84,15 +83,33 @@ impl Frames {
                         index,
                     }
                 };
-                let current = if out.is_empty() { " (current)" } else { "" };
                 out.push(FrameOption {
-                    title: format!("{title}, frame {index} ({name}){current}"),
+                    title: format!("{title} · frame {index}"),
                     frame,
                 });
             }
         }
         out.extend(self.uploads());
         out
+    }
+
+    /// The datasets on offer and their sizes, for people: `"tum_fr1_desk (573 frames)
+    /// and uploads"`.
+    pub fn describe(&self) -> String {
+        let sets: Vec<String> = self
+            .datasets
+            .iter()
+            .filter_map(|d| {
+                let n = self.dataset(d).ok()?.len();
+                let name = d.file_name()?.to_string_lossy().into_owned();
+                Some(format!("{name} ({n} frames)"))
+            })
+            .collect();
+        if sets.is_empty() {
+            "uploads only (no dataset under the --data roots)".into()
+        } else {
+            format!("{} and uploads", sets.join(", "))
+        }
     }
 
     /// The dataset frame [`FrameSource::Current`] stands for.

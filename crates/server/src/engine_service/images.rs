@@ -21,7 +21,7 @@ use semcell_map::cloud::{cloud_from_rgbd, CloudConfig};
 use semcell_map::integrate::{insert_point_cloud, InsertConfig};
 use semcell_map::octree::Payload;
 use semcell_map::semantic::SemanticOctree;
-use semcell_perception::draw::{draw_box, draw_detections, draw_label_image, OverlayStyle};
+use semcell_perception::draw::{draw_detections, draw_label_image, OverlayStyle};
 use semcell_recon::answer::Answer;
 use semcell_recon::config::OnlineConfig;
 use semcell_recon::records::Survey;
@@ -47,7 +47,7 @@ pub(crate) fn survey_boxes(frame: &RgbdFrame, survey: &Survey) -> Result<Vec<u8>
     ))
 }
 
-/// The frame with the regions searched (white, 1 px), then every static and dynamic
+/// The frame with the regions searched (dashed white), then every static and dynamic
 /// detection's box and tag.
 pub(crate) fn online_boxes(
     frame: &RgbdFrame,
@@ -57,13 +57,34 @@ pub(crate) fn online_boxes(
 ) -> Result<Vec<u8>, ServiceError> {
     let mut img = frame.color.clone();
     for r in answers.iter().flat_map(|a| &a.searched) {
-        draw_box(&mut img, &r.bbox, REGION_COLOR, 1);
+        dashed_box(&mut img, &r.bbox, REGION_COLOR);
     }
     let dets: Vec<Detection> = detections
         .iter()
         .map(|d| detection(classes, &d.label, d.score, d.bbox))
         .collect();
     png_rgb(&draw_detections(&img, &dets, &OverlayStyle::default()))
+}
+
+/// Length of the dashes (and gaps) of a searched region's outline, pixels.
+pub const DASH_PX: u32 = 6;
+
+/// The outline of `bbox` (inside its pixel window), 1 px, dashed: a region searched is
+/// told apart from a detection's solid box.
+fn dashed_box(img: &mut RgbImage, bbox: &semcell_core::BBox, color: [u8; 3]) {
+    let Some((x0, y0, w, h)) = bbox.pixel_window(img.width(), img.height()) else {
+        return;
+    };
+    let (x1, y1) = (x0 + w - 1, y0 + h - 1);
+    let on = |i: u32| (i / DASH_PX).is_multiple_of(2);
+    for x in (x0..=x1).filter(|&x| on(x - x0)) {
+        img.set(x, y0, color);
+        img.set(x, y1, color);
+    }
+    for y in (y0..=y1).filter(|&y| on(y - y0)) {
+        img.set(x0, y, color);
+        img.set(x1, y, color);
+    }
 }
 
 /// A detection whose drawing colour is its class's label-image colour.

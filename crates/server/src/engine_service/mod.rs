@@ -112,7 +112,10 @@ impl EngineService {
         let info = CellInfo {
             cell: store.dir().display().to_string(),
             perception: chosen.perceiver.describe(),
-            data: chosen.data,
+            data: match chosen.data {
+                Some(what) => format!("{what}: {}", frames.describe()),
+                None => frames.describe(),
+            },
             note: chosen.note,
         };
         tracing::info!(

@@ -45,8 +45,8 @@ pub(crate) struct Chosen {
     pub perceiver: Arc<dyn Perceiver>,
     /// The synthetic cell's dataset folder, when serving one.
     pub synthetic_dir: Option<PathBuf>,
-    /// Where the frames come from, for people.
-    pub data: String,
+    /// What the frames are, for people (the dataset list follows).
+    pub data: Option<String>,
     /// Why this perception, when it was not asked for.
     pub note: Option<String>,
     /// Classes the perceiver knows that are neither static nor dynamic objects (the
@@ -71,7 +71,7 @@ pub(crate) fn choose(
             return Ok(Chosen {
                 perceiver: Arc::new(model),
                 synthetic_dir: None,
-                data: "the --data folders and uploads".into(),
+                data: None,
                 note: None,
                 background: Vec::new(),
             });
@@ -93,7 +93,7 @@ pub(crate) fn choose(
     stages.online.geometry.max_depth_m = max_depth_m;
     Ok(Chosen {
         perceiver: Arc::new(oracle),
-        data: format!("the synthetic work cell (seed {seed}, {})", dir.display()),
+        data: Some(format!("the synthetic work cell (seed {seed})")),
         background: structure_classes(&dir)?,
         synthetic_dir: Some(dir),
         note,

@@ -1,7 +1,8 @@
-//! Shared test support: the synthetic cell, the test service, a server on a loopback
-//! port and a minimal HTTP client.
+//! Shared test support: the test service and its tiny cell, servers over the real engine
+//! ([`engine`]), a server on a loopback port and a minimal HTTP client.
 #![allow(dead_code)]
 
+pub mod engine;
 pub mod frames;
 pub mod http;
 pub mod perceive;
