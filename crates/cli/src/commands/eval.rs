@@ -12,6 +12,8 @@ use semcell_eval::EvalError;
 
 use crate::exit::bad_input;
 
+mod sweep;
+
 const DETECTIONS_HELP: &str = "\
 Evaluates a COCO results file (a JSON array of {image_id, category_id, bbox, score}, or
 with `segmentation` as compressed RLE) against a COCO instances file, exactly as
@@ -52,6 +54,32 @@ Examples:
   semcell eval masks --gt cell/truth --pred out/ --suffix .class.png   # a synthetic cell
   semcell eval masks --gt coco.json --pred segment/results.json --score 0.3 --out eval/";
 
+const SWEEP_HELP: &str = "\
+The design's Table 5.2: the two-stage segmenter at input sizes 64, 128, 256 and 512 on
+annotated COCO images, scored with PA, mPA, mIoU and fwIoU, with the mean time per
+object. The ground truth is reduced to the categories the segmenter knows (for VOC's
+DeepLabV3: person, chair, couch, dining table, tv, bottle, potted plant, ...) and the
+images showing one (other objects are background); each box (the ground truth's, or
+with --boxes detector the detector's with score >= --score) is cropped with a 10 %
+margin, seen by the segmenter at NxN, and its mask mapped back to the image.
+
+DeepLabV3's ONNX graph is fixed at 257x257 (declared input, a 33x33 average pool and
+fixed upsampling factors), so neither tract nor ONNX Runtime runs it at another size;
+other sizes are emulated: the crop is resized to NxN, then stretched to 257x257. The
+segmenter then sees an NxN input's detail, but 512 cannot add detail beyond 257 and the
+inference time is the same at every N. The table marks each row native or emulated.
+
+Written to --out: sweep.json (the table, per-class numbers, the effective config),
+gt.json (the reduced ground truth), results_N.json (each size's masks as COCO
+results) and the figures sweep_metrics and sweep_time (PNG + SVG).
+`semcell eval masks --gt OUT/gt.json --pred OUT/results_N.json` gives row N's numbers.
+
+Examples:
+  semcell eval sweep                      # ../shared/data/coco, ground-truth boxes
+  semcell eval sweep --boxes detector --detector yolov12n --backend ort
+  semcell eval sweep --size 128 --size 257 --out sweep-257/
+  semcell eval sweep --gt instances.json --images val2017/ --json";
+
 /// Arguments of `semcell eval`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -67,6 +95,9 @@ enum Which {
     /// PA, mPA, mIoU, fwIoU over label images or COCO masks.
     #[command(after_help = MASKS_HELP)]
     Masks(MaskArgs),
+    /// Segmenter input-size sweep: PA, mPA, mIoU, fwIoU and time per size.
+    #[command(after_help = SWEEP_HELP)]
+    Sweep(sweep::SweepArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -127,6 +158,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     match args.which {
         Which::Detections(a) => detections(a),
         Which::Masks(a) => masks(a),
+        Which::Sweep(a) => sweep::run(a),
     }
 }
 
