@@ -145,3 +145,15 @@ fn dechunk(mut b: &[u8]) -> Vec<u8> {
     }
     out
 }
+
+/// Runs a job to its end (`POST path?wait=true` with `body`); returns the final state.
+pub fn job(addr: SocketAddr, path: &str, body: &serde_json::Value) -> serde_json::Value {
+    let r = json(addr, "POST", &format!("{path}?wait=true"), body);
+    assert_eq!(r.status, 200, "{path}: {:?}", r.json());
+    r.json()
+}
+
+/// Asserts that a job's final state is `ready` (it succeeded).
+pub fn assert_ready(state: &serde_json::Value) {
+    assert_eq!(state["phase"], "ready", "{state}");
+}

@@ -96,3 +96,21 @@ pub fn test_server(tmp: &Path, step_ms: u64) -> Running {
     let service = TestService::new(&config.cell_dir, Duration::from_millis(step_ms));
     start(Arc::new(service), config)
 }
+
+/// Every file under `dir` with its bytes, sorted.
+pub fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                out.push((p.display().to_string(), std::fs::read(&p).unwrap()));
+            }
+        }
+    }
+    out.sort();
+    out
+}

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use image::{ImageBuffer, Luma, RgbImage};
 use semcell_core::glam::DVec3;
 use semcell_core::{Aabb, BBox, ClassTable, Intrinsics, PointCloud};
-use semcell_server::dto::{OctreeLeaf, Scene3d};
+use semcell_server::dto::{Answer, OctreeLeaf, Relation, Scene3d};
 
 use super::scene::{self, Depth16, CLASSES, DEPTH_SCALE};
 
@@ -170,5 +170,38 @@ pub fn scene3d(
         cloud,
         resolution_m: RESOLUTION_M,
         leaves,
+    }
+}
+
+/// The test service's answer for `rel`: found (with `found`'s geometry) or not, and
+/// which regions were searched.
+pub fn answer(rel: &Relation, found: Option<&Found>, regions: &[semcell_core::BBox]) -> Answer {
+    let searched = if regions.is_empty() {
+        vec![]
+    } else {
+        vec![rel.static_object.clone()]
+    };
+    let summary = match found.and_then(|f| f.centroid_m) {
+        Some(c) => format!(
+            "{} on {} at ({:.2}, {:.2}, {:.2}) m, for {}",
+            rel.dynamic_object, rel.static_object, c[0], c[1], c[2], rel.task
+        ),
+        None if regions.is_empty() => format!(
+            "{} not searched: no {} in the survey",
+            rel.dynamic_object, rel.static_object
+        ),
+        None => format!("{} not found on {}", rel.dynamic_object, rel.static_object),
+    };
+    Answer {
+        object: rel.dynamic_object.clone(),
+        found: found.is_some(),
+        score: found.map(|_| 0.9),
+        bbox: found.map(|f| f.bbox),
+        centroid_m: found.and_then(|f| f.centroid_m),
+        aabb_m: found.and_then(|f| f.aabb_m),
+        on: found.map(|_| rel.static_object.clone()),
+        task: Some(rel.task.clone()),
+        searched,
+        summary,
     }
 }

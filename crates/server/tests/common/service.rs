@@ -1,13 +1,17 @@
 //! `TestService`: a realistic [`CellService`] for the server's tests. It reads frames
 //! (current, uploaded, files, datasets), "detects" by colour on synthetic frames,
 //! reports progress in steps that take real time, keeps its ontology in
-//! `<cell>/ontology.json` (written atomically), searches only the regions the ontology
-//! gives, and fails like an engine does (unreadable frames, missing relations).
+//! `<cell>/ontology.json` (the product's `semcell_ontology::Ontology`, saved atomically),
+//! searches only the regions the ontology gives, and fails like an engine does
+//! (unreadable frames, missing relations). Its jobs are slow on purpose (`step_delay`),
+//! so the API tests can watch progress and provoke 409s; the real engine is tested in
+//! `engine_api.rs` and the browser test.
 
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::Duration;
 
+use semcell_ontology::Ontology;
 use semcell_server::dto::*;
 use semcell_server::{CellService, FrameSource, Progress, ServiceError};
 
@@ -23,17 +27,15 @@ pub struct TestService {
     cell: PathBuf,
     step_delay: Duration,
     survey: Mutex<Option<SurveyResult>>,
-    ontology: Mutex<Vec<Relation>>,
+    /// The real ontology type, so the set/replace/remove semantics are the product's.
+    ontology: Mutex<Ontology>,
 }
 
 impl TestService {
     /// A service over `cell` whose jobs take 5 steps of `step_delay` each.
     pub fn new(cell: &Path, step_delay: Duration) -> Self {
-        let ontology = std::fs::read(cell.join("ontology.json"))
-            .ok()
-            .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
-            .and_then(|v| serde_json::from_value(v["ontologies"].clone()).ok())
-            .unwrap_or_default();
+        let ontology =
+            Ontology::load_or_empty(semcell_ontology::cell_file(cell)).unwrap_or_default();
         Self {
             cell: cell.to_path_buf(),
             step_delay,
@@ -47,15 +49,32 @@ impl TestService {
         std::thread::sleep(self.step_delay);
     }
 
-    fn save(&self, relations: &[Relation]) -> Result<(), ServiceError> {
-        let path = self.cell.join("ontology.json");
-        let tmp = self.cell.join(".ontology.json.tmp");
-        let text = serde_json::to_string_pretty(&serde_json::json!({ "ontologies": relations }))
-            .map_err(|e| ServiceError::Failed(e.to_string()))?;
-        std::fs::write(&tmp, text)
-            .and_then(|_| std::fs::rename(&tmp, &path))
-            .map_err(|e| ServiceError::Failed(format!("{}: {e}", path.display())))
+    /// Applies `change` to a copy of the ontology, saves it atomically, and keeps it.
+    fn change(
+        &self,
+        change: impl FnOnce(&mut Ontology) -> Result<(), ServiceError>,
+    ) -> Result<Vec<Relation>, ServiceError> {
+        let mut o = self.ontology.lock().unwrap();
+        let mut next = o.clone();
+        change(&mut next)?;
+        let path = semcell_ontology::cell_file(&self.cell);
+        next.save(&path)
+            .map_err(|e| ServiceError::Failed(format!("{}: {e}", path.display())))?;
+        *o = next;
+        Ok(relations(&o))
     }
+}
+
+/// The relations as the API's DTOs.
+fn relations(o: &Ontology) -> Vec<Relation> {
+    o.relations()
+        .iter()
+        .map(|r| Relation {
+            dynamic_object: r.dynamic.clone(),
+            static_object: r.static_object.clone(),
+            task: r.task.clone(),
+        })
+        .collect()
 }
 
 impl CellService for TestService {
@@ -95,39 +114,33 @@ impl CellService for TestService {
     }
 
     fn ontology(&self) -> Result<Vec<Relation>, ServiceError> {
-        Ok(self.ontology.lock().unwrap().clone())
+        Ok(relations(&self.ontology.lock().unwrap()))
     }
 
     fn set_relation(&self, relation: &Relation) -> Result<Vec<Relation>, ServiceError> {
-        let mut o = self.ontology.lock().unwrap();
-        let mut next = o.clone();
-        match next
-            .iter_mut()
-            .find(|r| r.dynamic_object == relation.dynamic_object)
-        {
-            Some(r) => *r = relation.clone(),
-            None => next.push(relation.clone()),
-        }
-        self.save(&next)?;
-        *o = next.clone();
-        Ok(next)
+        let r = semcell_ontology::Relation::new(
+            &relation.dynamic_object,
+            &relation.static_object,
+            &relation.task,
+        )
+        .map_err(|e| ServiceError::BadInput {
+            path: None,
+            message: e.to_string(),
+        })?;
+        self.change(|o| {
+            o.set(r);
+            Ok(())
+        })
     }
 
     fn remove_relation(&self, dynamic_object: &str) -> Result<Vec<Relation>, ServiceError> {
-        let mut o = self.ontology.lock().unwrap();
-        if !o.iter().any(|r| r.dynamic_object == dynamic_object) {
-            return Err(ServiceError::NotFound {
-                what: format!("relation for {dynamic_object:?}"),
-            });
-        }
-        let next: Vec<Relation> = o
-            .iter()
-            .filter(|r| r.dynamic_object != dynamic_object)
-            .cloned()
-            .collect();
-        self.save(&next)?;
-        *o = next.clone();
-        Ok(next)
+        self.change(|o| {
+            o.remove(dynamic_object)
+                .map(|_| ())
+                .ok_or_else(|| ServiceError::NotFound {
+                    what: format!("relation for {dynamic_object:?}"),
+                })
+        })
     }
 
     fn survey(
@@ -248,7 +261,7 @@ impl CellService for TestService {
                     merged.put_pixel(x, y, image::Luma([id]));
                 }
             }
-            answers.push(answer(rel, found.as_ref(), &regions));
+            answers.push(perceive::answer(rel, found.as_ref(), &regions));
             if let Some(fd) = &found {
                 detections.push(Detected {
                     label: rel.dynamic_object.clone(),
@@ -281,40 +294,5 @@ impl CellService for TestService {
             images,
             scene: perceive::scene3d(&f.color, &f.depth, &merged, &f.k),
         })
-    }
-}
-
-fn answer(
-    rel: &Relation,
-    found: Option<&perceive::Found>,
-    regions: &[semcell_core::BBox],
-) -> Answer {
-    let searched = if regions.is_empty() {
-        vec![]
-    } else {
-        vec![rel.static_object.clone()]
-    };
-    let summary = match found.and_then(|f| f.centroid_m) {
-        Some(c) => format!(
-            "{} on {} at ({:.2}, {:.2}, {:.2}) m, for {}",
-            rel.dynamic_object, rel.static_object, c[0], c[1], c[2], rel.task
-        ),
-        None if regions.is_empty() => format!(
-            "{} not searched: no {} in the survey",
-            rel.dynamic_object, rel.static_object
-        ),
-        None => format!("{} not found on {}", rel.dynamic_object, rel.static_object),
-    };
-    Answer {
-        object: rel.dynamic_object.clone(),
-        found: found.is_some(),
-        score: found.map(|_| 0.9),
-        bbox: found.map(|f| f.bbox),
-        centroid_m: found.and_then(|f| f.centroid_m),
-        aabb_m: found.and_then(|f| f.aabb_m),
-        on: found.map(|_| rel.static_object.clone()),
-        task: Some(rel.task.clone()),
-        searched,
-        summary,
     }
 }
