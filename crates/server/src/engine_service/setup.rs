@@ -159,3 +159,37 @@ fn structure_classes(dir: &std::path::Path) -> Result<Vec<String>, ServiceError>
         .filter_map(|c| c["name"].as_str().map(String::from))
         .collect())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn without_the_default_detector_auto_serves_the_synthetic_cell_and_says_why() {
+        let tmp = tempfile::tempdir().unwrap();
+        let models = tmp.path().join("models");
+        std::fs::create_dir_all(&models).unwrap();
+        let store = CellStore::open_or_create(tmp.path().join("cell")).unwrap();
+        let mut stages = StageConfig::default();
+        let chosen = choose(
+            PerceptionChoice::Auto,
+            &ModelDirs::new(vec![models]),
+            &Default::default(),
+            &store,
+            &mut stages,
+        )
+        .unwrap();
+        let dir = store.dir().join("synthetic-seed-1");
+        assert_eq!(chosen.synthetic_dir.as_deref(), Some(dir.as_path()));
+        let note = chosen.note.unwrap();
+        assert!(note.contains("yolov12n is not installed"), "{note}");
+        assert!(chosen.perceiver.describe().starts_with("oracle"));
+        assert_eq!(chosen.background, ["floor", "wall"]);
+        assert_eq!(
+            stages.online.geometry.max_depth_m, 10.0,
+            "exact synthetic depth"
+        );
+        let ontology = Ontology::load(store.ontology_path()).unwrap();
+        assert!(!ontology.is_empty(), "seeded from the synthetic cell");
+    }
+}
