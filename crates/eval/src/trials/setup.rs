@@ -94,9 +94,14 @@ pub fn detected_classes(
     Ok(classes)
 }
 
-/// The relations of the tools that view `frame` of a synthetic cell shows lying on
-/// the static class its ontology relates them to, one per class, the most visible
-/// class first (most pixels; ties by class name).
+/// Fewer visible pixels than this and a synthetic tool is not requested (a detector
+/// would not see it either).
+pub const MIN_VISIBLE_PX: usize = 50;
+
+/// The relations of the tools that view `frame` of a synthetic cell shows (at least
+/// [`MIN_VISIBLE_PX`] pixels, not cut by the border) lying on the static class its
+/// ontology relates them to, one per class, the most visible class first (most
+/// pixels; ties by class name).
 pub fn synthetic_relations(cell: &SynthCell, frame: usize) -> Vec<Relation> {
     let Some(view) = cell.frames.get(frame) else {
         return Vec::new();
@@ -106,7 +111,7 @@ pub fn synthetic_relations(cell: &SynthCell, frame: usize) -> Vec<Relation> {
         let Some(o) = cell.object(v.id) else {
             continue;
         };
-        if o.on_related_static != Some(true) || v.touches_border {
+        if o.on_related_static != Some(true) || v.touches_border || v.pixels < MIN_VISIBLE_PX {
             continue;
         }
         match seen.iter_mut().find(|(_, c)| *c == o.class) {
