@@ -34,7 +34,9 @@ function createView(container) {
   const marker = new THREE.Mesh(new THREE.SphereGeometry(1, 16, 12), new THREE.MeshBasicMaterial({ color: 0xffffff }));
   marker.visible = false;
   group.add(marker);
-  const v = { renderer, scene, camera, controls, group, marker, container, points: null, voxels: null, loaded: null, layers: { points: true, voxels: true } };
+  // `dirty`: something changed since the last frame. Frames are drawn only then (or while
+  // the orbit controls move), so an idle view costs nothing on a tablet or in a test.
+  const v = { renderer, scene, camera, controls, group, marker, container, points: null, voxels: null, loaded: null, layers: { points: true, voxels: true }, dirty: true };
   const resize = () => {
     const w = container.clientWidth || 1;
     const h = container.clientHeight || 1;
@@ -43,6 +45,7 @@ function createView(container) {
     renderer.domElement.style.height = '100%';
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
+    v.dirty = true;
   };
   new ResizeObserver(resize).observe(container);
   resize();
@@ -51,9 +54,13 @@ function createView(container) {
   renderer.domElement.addEventListener('pointerup', (e) => {
     if (down && Math.hypot(e.clientX - down[0], e.clientY - down[1]) < 5) pick(v, e);
   });
+  controls.addEventListener('change', () => (v.dirty = true));
   const loop = () => {
     controls.update();
-    renderer.render(scene, camera);
+    if (v.dirty) {
+      v.dirty = false;
+      renderer.render(scene, camera);
+    }
     requestAnimationFrame(loop);
   };
   loop();
@@ -69,6 +76,7 @@ function pick(v, e) {
   ray.setFromCamera(ndc, v.camera);
   const hit = ray.intersectObject(v.points)[0];
   const out = document.getElementById('v3d-pick');
+  v.dirty = true;
   if (!hit) {
     out.textContent = 'No point there. Click on a point to see its label and coordinates.';
     v.marker.visible = false;
@@ -90,6 +98,7 @@ function pick(v, e) {
 }
 
 function setLayers(v) {
+  v.dirty = true;
   if (v.points) v.points.visible = v.layers.points;
   if (v.voxels) v.voxels.visible = v.layers.voxels;
   const el = document.getElementById('v3d-layers');
@@ -220,8 +229,9 @@ export function canvasStats() {
   const ctx = c.getContext('2d');
   ctx.drawImage(src, 0, 0);
   const data = ctx.getImageData(0, 0, c.width, c.height).data;
-  const bg = new THREE.Color(BACKGROUND);
-  const [br, bgc, bb] = [bg.r * 255, bg.g * 255, bg.b * 255];
+  // The clear colour as the canvas stores it (sRGB bytes). Not THREE.Color's r, g, b:
+  // those are linear, and every background pixel would count as foreground.
+  const [br, bgc, bb] = [(BACKGROUND >> 16) & 255, (BACKGROUND >> 8) & 255, BACKGROUND & 255];
   let foreground = 0;
   for (let i = 0; i < data.length; i += 4) {
     if (Math.abs(data[i] - br) + Math.abs(data[i + 1] - bgc) + Math.abs(data[i + 2] - bb) > 24) foreground++;
