@@ -266,7 +266,7 @@ components:
             kind: { enum: [survey, reconstruct] }
             object: { type: [string, "null"] }
             running: { type: boolean }
-            elapsed_secs: { type: number }
+            elapsed_secs: { type: number, description: Seconds it has run (once ended how long it ran). }
             progress:
               type: object
               properties:

@@ -25,7 +25,7 @@ pub struct Results {
     pub online: Option<Arc<OnlineResult>>,
 }
 
-/// The job that runs now.
+/// The job that runs now, or the last one.
 #[derive(Debug, Clone)]
 pub struct RunningJob {
     /// Survey or reconstruction.
@@ -34,8 +34,18 @@ pub struct RunningJob {
     pub object: Option<String>,
     /// When it started.
     pub started: std::time::Instant,
+    /// When it ended (well or not); `None` while it runs.
+    pub ended: Option<std::time::Instant>,
     /// Its progress.
     pub progress: Progress,
+}
+
+impl RunningJob {
+    /// Seconds it has run, or ran.
+    pub fn elapsed_secs(&self) -> f64 {
+        let end = self.ended.unwrap_or_else(std::time::Instant::now);
+        end.duration_since(self.started).as_secs_f64()
+    }
 }
 
 /// Everything a request handler sees. One per server.

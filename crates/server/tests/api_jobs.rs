@@ -37,6 +37,13 @@ fn survey_ontology_find_answers_where_on_what_for_which_task() {
     assert_eq!(r.status, 200, "{:?}", r.json());
     assert_eq!(r.json()["phase"], "ready");
     assert_eq!(r.json()["job"]["progress"]["fraction"], 1.0);
+    // A finished job's duration stays what it was (regression: it kept growing).
+    std::thread::sleep(std::time::Duration::from_millis(30));
+    let later = get(addr, "/api/state").json();
+    assert_eq!(
+        later["job"]["elapsed_secs"],
+        r.json()["job"]["elapsed_secs"]
+    );
 
     let survey = get(addr, "/api/results/survey").json();
     let objects = survey["objects"].as_array().unwrap();

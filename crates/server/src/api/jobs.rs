@@ -51,7 +51,7 @@ pub struct JobView {
     pub object: Option<String>,
     /// True while it runs.
     pub running: bool,
-    /// Seconds since it started.
+    /// Seconds it has run (once it ended: how long it ran).
     pub elapsed_secs: f64,
     /// Its progress.
     pub progress: ProgressSnapshot,
@@ -72,7 +72,7 @@ pub fn state_view(app: &App) -> StateView {
         kind: j.kind,
         object: j.object.clone(),
         running: m.busy(),
-        elapsed_secs: j.started.elapsed().as_secs_f64(),
+        elapsed_secs: j.elapsed_secs(),
         progress: j.progress.snapshot(),
     });
     StateView {
@@ -144,6 +144,7 @@ async fn start(
             kind,
             object: body.object.clone(),
             started: std::time::Instant::now(),
+            ended: None,
             progress: progress.clone(),
         });
         m.jobs_started()
@@ -177,6 +178,9 @@ async fn run(app: Arc<App>, kind: JobKind, body: crate::api::body::JobBody, prog
     })
     .await;
     let secs = t0.elapsed().as_secs_f64();
+    if let Some(j) = app.job().as_mut() {
+        j.ended = Some(std::time::Instant::now());
+    }
     let failure = match outcome {
         Ok(Ok(Done::Survey(r))) => {
             tracing::info!(
