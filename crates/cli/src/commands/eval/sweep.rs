@@ -68,6 +68,9 @@ pub fn run(a: SweepArgs) -> anyhow::Result<ExitCode> {
             ))
         })?,
     };
+    if !gt.is_file() {
+        return Err(bad_input(anyhow::anyhow!("--gt {gt:?}: no such file")));
+    }
     let images = match &a.images {
         Some(d) => d.clone(),
         None => {
