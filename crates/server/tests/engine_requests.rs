@@ -229,3 +229,30 @@ fn hostile_requests_to_the_engine_are_refused_and_nothing_is_written() {
         "a refused request wrote something"
     );
 }
+
+#[test]
+fn a_corrupt_store_is_refused_at_open_naming_the_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (service, _) = common::engine::synthetic_service(tmp.path());
+    let progress = semcell_server::Progress::default();
+    semcell_server::CellService::survey(&service, &semcell_server::FrameSource::Current, &progress)
+        .unwrap();
+    drop(service);
+    let file = tmp.path().join("cell/survey/static.json");
+    std::fs::write(&file, b"{\"version\": 1, \"frame\": ").unwrap();
+    let err = semcell_server::EngineService::open(&semcell_server::EngineServiceConfig {
+        cell_dir: tmp.path().join("cell"),
+        perception: semcell_server::PerceptionChoice::Synthetic(common::engine::SEED),
+        ..Default::default()
+    })
+    .err()
+    .expect("a corrupt survey is refused");
+    assert!(
+        matches!(err, semcell_server::ServiceError::BadInput { .. }),
+        "{err:?}"
+    );
+    assert!(
+        err.to_string().contains("static.json") && err.to_string().contains("corrupt"),
+        "{err}"
+    );
+}

@@ -104,6 +104,9 @@ impl EngineService {
             stages,
         )
         .map_err(recon_error)?;
+        // A stored survey that is corrupt or of another version is refused now, naming
+        // the file, rather than when the page first asks for it.
+        engine.stored_survey().map_err(recon_error)?;
         let frames = frames::Frames::new(
             store.dir(),
             chosen.synthetic_dir.as_deref(),
