@@ -12,7 +12,7 @@ use semcell_core::{LabelImage, RgbdFrame};
 use semcell_eval::trials::{self, setup, Machine, Mode, ModeSetup, TrialConfig, TrialSetup};
 use semcell_perception::segment::{SegmentConfig, Segmenter};
 use semcell_perception::Detector;
-use semcell_recon::config::{OfflineConfig, OnlineConfig};
+use semcell_recon::config::{OfflineConfig, StageConfig};
 use semcell_recon::records::Survey;
 use semcell_recon::synth::{SynthCell, SynthConfig};
 use semcell_recon::{OraclePerceiver, Perceiver};
@@ -52,7 +52,10 @@ Examples:
   semcell bench trials --synthetic 3 --oracle --objects 3
   semcell bench trials --synthetic 3 --objects 2 --mode two-stage --mode regions
   # A surveyed cell and its ontology; also build the cloud and octree every run
-  semcell bench trials --cell desk-cell --dataset ../shared/data/rgbd/tum_fr1_desk --scene";
+  semcell bench trials --cell desk-cell --dataset ../shared/data/rgbd/tum_fr1_desk --scene
+  # Tighter regions (no clearance above the static objects)
+  echo '{\"online\": {\"roi\": {\"clearance_m\": 0.0}}}' > roi.json
+  semcell bench trials --config roi.json --iterations 20";
 
 /// The frame used without --dataset/--color/--synthetic (TUM fr1/desk frame 2).
 const DEFAULT_TUM: &str = "data/rgbd/tum_fr1_desk";
@@ -98,6 +101,10 @@ pub struct Args {
     /// Histogram bins.
     #[arg(long, value_name = "N", default_value_t = 20)]
     bins: usize,
+    /// Stage config (JSON: {"offline": {...}, "online": {...}}, e.g. the regions'
+    /// margins and clearance; every field optional).
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
     /// Detector spec.
     #[arg(long, value_name = "NAME", default_value = "yolov12n")]
     detector: String,
@@ -136,9 +143,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         )));
     }
     let input = input(&args)?;
-    let mut online = OnlineConfig::default();
-    let mut offline = OfflineConfig::default();
-    if let Some(cell) = &input.synth {
+    let stages = match &args.config {
+        Some(p) => StageConfig::from_file(p).map_err(recon_error)?,
+        None => StageConfig::default(),
+    };
+    let (mut offline, mut online) = (stages.offline, stages.online);
+    if let Some(cell) = input.synth.as_ref().filter(|_| args.config.is_none()) {
         // Exact synthetic depth is good beyond Open3D's 3 m default truncation.
         online.geometry.max_depth_m = cell.config.max_depth_m;
         offline.geometry.max_depth_m = cell.config.max_depth_m;
