@@ -20,7 +20,9 @@ Serves one work cell: the operator page at http://ADDR/ (survey, ontology, find,
 default detector (yolov12n, plus DeepLabV3 when on the models path) when installed, else
 the synthetic work cell with oracle perception (the rule of `semcell demo`); the log and
 the page's header say which. A synthetic cell is written into CELL/synthetic-seed-N/ and
-its ontology becomes the cell's when the cell has none.
+its ontology becomes the cell's when the cell has none. The frame picker offers up to 4
+frames of each dataset under --data (the first is the current frame) and earlier
+uploads, which are kept in CELL/uploads/.
 
 Examples:
   # A real cell: TUM fr1/desk frames with yolov12n (run `semcell models fetch` once)
