@@ -9,8 +9,10 @@
 //! 2. The boxes segmented are the ground truth's own (the default: the masks alone are
 //!    judged) or a detector's ([`BoxSource`]).
 //! 3. At each size every box is cropped (with the segment config's margin), seen by the
-//!    segmenter at `N x N` (natively, or emulated when the model's graph is fixed:
-//!    [`emulate`]), and its mask mapped back (Eq. 4.1-4.4). Masks are painted with
+//!    segmenter at `N x N`, and its mask mapped back (Eq. 4.1-4.4). The segmenter runs
+//!    natively at its own size and wherever a copy made for `N` is given
+//!    ([`SweepModels::at_size`]; `bench/deeplab_at_size.py` makes DeepLabV3's), and is
+//!    emulated elsewhere ([`emulate`]). Masks are painted with
 //!    their category id in ascending score order and compared with the ground truth's
 //!    label images over all pixels; each size's masks are also written as a COCO
 //!    results file (`results_N.json`), on which `semcell eval masks --gt gt.json
@@ -81,6 +83,8 @@ pub struct SweepRow {
     pub size: u32,
     /// Whether the model ran at `N` itself (else emulated: see [`emulate`]).
     pub native: bool,
+    /// The model file that ran.
+    pub model: String,
     /// PA, mPA, mIoU, fwIoU and per-class numbers.
     pub metrics: MaskMetrics,
     /// Objects segmented.
@@ -159,14 +163,35 @@ impl From<semcell_io::IoError> for SweepError {
     }
 }
 
+/// The models of a sweep.
+pub struct SweepModels<'a> {
+    /// The segmenter: native at its own input size, emulated at the others.
+    pub segmenter: &'a Segmenter,
+    /// The same network made for other input sizes (e.g. by
+    /// `bench/deeplab_at_size.py`): used natively where its input is `N x N`.
+    pub at_size: Vec<&'a Segmenter>,
+    /// The detector, for detector boxes.
+    pub detector: Option<&'a Detector>,
+}
+
+impl<'a> SweepModels<'a> {
+    /// The model for size `n`: one made for `n`, else the segmenter.
+    pub fn for_size(&self, n: u32) -> &'a Segmenter {
+        self.at_size
+            .iter()
+            .copied()
+            .find(|s| s.input_size() == (n, n))
+            .unwrap_or(self.segmenter)
+    }
+}
+
 /// Runs the sweep on the COCO ground truth `gt_path` with images in `images_dir`,
 /// writing `gt.json` and `results_N.json` into `out_dir` (which must exist);
-/// `progress(done, total)` after every object. `detector` is needed for detector boxes.
+/// `progress(done, total)` after every object.
 pub fn run_sweep(
     gt_path: &Path,
     images_dir: &Path,
-    segmenter: &Segmenter,
-    detector: Option<&Detector>,
+    models: &SweepModels,
     config: &SweepConfig,
     out_dir: &Path,
     progress: &mut dyn FnMut(u64, u64),
@@ -183,7 +208,19 @@ pub fn run_sweep(
             "each must be 8..=2048",
         ));
     }
-    let detector = match (config.boxes, detector) {
+    let segmenter = models.segmenter;
+    if let Some(other) = models
+        .at_size
+        .iter()
+        .find(|m| m.labels() != segmenter.labels())
+    {
+        return Err(bad(
+            "at_size",
+            other.model().path.display().to_string(),
+            "its labels differ from the segmenter's",
+        ));
+    }
+    let detector = match (config.boxes, models.detector) {
         (BoxSource::Detector, None) => {
             return Err(bad("boxes", "detector".into(), "no detector was given"))
         }
@@ -230,6 +267,7 @@ pub fn run_sweep(
     let mut done = 0u64;
     let mut rows = Vec::new();
     for &n in &config.sizes {
+        let model = models.for_size(n);
         let mut results = Vec::with_capacity(boxes.len());
         let mut masks = Vec::with_capacity(boxes.len());
         let mut times = Vec::with_capacity(boxes.len());
@@ -241,7 +279,7 @@ pub fn run_sweep(
             let mask = emulate::mask_at_size(
                 img,
                 &bbox,
-                segmenter,
+                model,
                 b.segmenter_class,
                 n,
                 &config.segment,
@@ -287,7 +325,8 @@ pub fn run_sweep(
         };
         rows.push(SweepRow {
             size: n,
-            native: emulate::is_native(segmenter, n),
+            native: emulate::is_native(model, n),
+            model: model.model().path.display().to_string(),
             metrics: cm.metrics(&names),
             objects: boxes.len(),
             crop_resize: per(|t| t.crop_resize),

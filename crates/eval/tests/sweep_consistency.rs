@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use semcell_core::BBox;
 use semcell_eval::masks::{evaluate_coco_masks, MaskConfig};
-use semcell_eval::sweep::{run_sweep, SweepConfig};
+use semcell_eval::sweep::{run_sweep, SweepConfig, SweepModels};
 use semcell_io::coco::Dataset;
 use semcell_io::shared::require;
 use semcell_perception::segment::{segmenter_mask, SegmentConfig, SegmentTimings, Segmenter};
@@ -65,7 +65,12 @@ fn sweep_metrics_equal_eval_masks_and_the_native_size_is_the_pipeline() {
         ..SweepConfig::default()
     };
     let mut progress = 0;
-    let report = run_sweep(&gt_path, &images, &seg, None, &config, &out, &mut |d, _| {
+    let models = SweepModels {
+        segmenter: &seg,
+        at_size: Vec::new(),
+        detector: None,
+    };
+    let report = run_sweep(&gt_path, &images, &models, &config, &out, &mut |d, _| {
         progress = d
     })
     .unwrap();
@@ -115,4 +120,64 @@ fn sweep_metrics_equal_eval_masks_and_the_native_size_is_the_pipeline() {
         differ += usize::from(small != ours);
     }
     assert!(differ > 0, "the 64x64 emulation changed no mask");
+}
+
+#[test]
+fn deeplab_rewritten_for_64_runs_natively_in_the_sweep() {
+    let test = "deeplab_rewritten_for_64_runs_natively_in_the_sweep";
+    let (Some(coco), Some(_)) = (
+        require("data/coco/instances_val2017_indoor_a.json", test),
+        require("models/deeplabv3-mnv2-voc", test),
+    ) else {
+        return;
+    };
+    let probe = ["-c", "import onnx, onnxruntime"];
+    if semcell_io::shared::require_tool("python3", &probe, "onnx (PyPI)", test).is_none() {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let sizes = tmp.path().join("sizes");
+    let script = semcell_io::shared::workspace_root().join("bench/deeplab_at_size.py");
+    let o = std::process::Command::new("python3")
+        .arg(&script)
+        .args(["--out", sizes.to_str().unwrap(), "64"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let dirs = semcell_perception::ModelDirs::discover(&[sizes]);
+    let seg = Segmenter::load(&dirs.find("deeplabv3").unwrap(), &Default::default()).unwrap();
+    let seg64 = Segmenter::load(&dirs.find("deeplabv3-64").unwrap(), &Default::default()).unwrap();
+    assert_eq!(seg64.input_size(), (64, 64));
+    let gt_path = small_gt(&coco, 2, tmp.path());
+    let images = coco.parent().unwrap().join("val2017");
+    let config = SweepConfig {
+        sizes: vec![64],
+        ..SweepConfig::default()
+    };
+    let run = |at_size: Vec<&Segmenter>, name: &str| {
+        let out = tmp.path().join(name);
+        std::fs::create_dir_all(&out).unwrap();
+        let models = SweepModels {
+            segmenter: &seg,
+            at_size,
+            detector: None,
+        };
+        run_sweep(&gt_path, &images, &models, &config, &out, &mut |_, _| {}).unwrap()
+    };
+    let native = run(vec![&seg64], "native");
+    let emulated = run(Vec::new(), "emulated");
+    let (n, e) = (&native.rows[0], &emulated.rows[0]);
+    assert!(n.native && !e.native);
+    assert!(n.model.ends_with("deeplab_v3_64.onnx"), "{}", n.model);
+    let again = evaluate_coco_masks(&native.gt, &n.results, &MaskConfig::default()).unwrap();
+    assert_eq!(again.metrics, n.metrics);
+    // A 64x64 network is not the 257 one fed a 64x64 image: the masks differ.
+    let a = semcell_io::coco::read_results(&n.results).unwrap();
+    let b = semcell_io::coco::read_results(&e.results).unwrap();
+    assert_eq!(a.len(), b.len());
+    assert!(a
+        .iter()
+        .zip(&b)
+        .any(|(x, y)| x.segmentation != y.segmentation));
+    assert!(n.metrics.pa > 0.5, "{:?}", n.metrics);
 }

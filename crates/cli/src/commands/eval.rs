@@ -64,10 +64,13 @@ with --boxes detector the detector's with score >= --score) is cropped with a 10
 margin, seen by the segmenter at NxN, and its mask mapped back to the image.
 
 DeepLabV3's ONNX graph is fixed at 257x257 (declared input, a 33x33 average pool and
-fixed upsampling factors), so neither tract nor ONNX Runtime runs it at another size;
-other sizes are emulated: the crop is resized to NxN, then stretched to 257x257. The
-segmenter then sees an NxN input's detail, but 512 cannot add detail beyond 257 and the
-inference time is the same at every N. The table marks each row native or emulated.
+fixed upsampling factors), so neither tract nor ONNX Runtime runs it at another size by
+overriding the input shape. A spec named `<segmenter>-<N>` on the models path is the
+network made for input N and runs natively: bench/deeplab_at_size.py writes DeepLabV3's
+(those numbers recomputed for N, weights untouched). Without one, size N is emulated:
+the crop is resized to NxN, then stretched to 257x257; the segmenter sees an NxN input's
+detail, but 512 cannot add detail beyond 257 and the inference time is the same at
+every N. The table marks each row native or emulated.
 
 Written to --out: sweep.json (the table, per-class numbers, the effective config),
 gt.json (the reduced ground truth), results_N.json (each size's masks as COCO
@@ -78,6 +81,9 @@ Examples:
   semcell eval sweep                      # ../shared/data/coco, ground-truth boxes
   semcell eval sweep --boxes detector --detector yolov12n --backend ort
   semcell eval sweep --size 128 --size 257 --out sweep-257/
+  # Native sizes: DeepLabV3 rewritten for each (needs `pip install onnx`)
+  python3 bench/deeplab_at_size.py --out deeplab-sizes 64 128 256 512
+  semcell eval sweep --models deeplab-sizes --out sweep-native/
   semcell eval sweep --gt instances.json --images val2017/ --json";
 
 /// Arguments of `semcell eval`.

@@ -7,7 +7,9 @@
 //! at another size by overriding the input shape (ONNX Runtime refuses the shape;
 //! with the declared shape relaxed, the concatenation after the pooling branch fails).
 //!
-//! Another size `N` is therefore **emulated**: the crop is resized to `N x N` with the
+//! A copy of the graph with those numbers recomputed for `N` does run natively
+//! (`bench/deeplab_at_size.py` writes one per size, with a spec `deeplabv3-N`); without
+//! one, size `N` is **emulated**: the crop is resized to `N x N` with the
 //! preprocessing's bilinear resize (OpenCV's `INTER_LINEAR`), then stretched to the
 //! model's input as usual. The segmenter sees the detail of an `N x N` input; sizes
 //! above the model's cannot add detail beyond it, and the inference time is the
@@ -24,13 +26,14 @@ use semcell_perception::segment::{
 };
 
 /// The emulation, in one paragraph for reports.
-pub const EMULATION: &str = "Sizes other than the model's own input are emulated: the \
-model's ONNX graph is fixed at its input size (DeepLabV3: 257x257, with a 33x33 average \
-pool and fixed upsampling factors), so neither tract nor ONNX Runtime can run it at \
-another size by overriding the input shape. Each crop is resized to NxN (bilinear, \
-OpenCV's INTER_LINEAR), then stretched to the model's input: the segmenter sees the \
-detail of an NxN input. Sizes above the model's cannot add detail beyond it, and the \
-inference time is the model's at every N.";
+pub const EMULATION: &str = "Emulated sizes: the model's ONNX graph is fixed at its \
+input size (DeepLabV3: 257x257, with a 33x33 average pool and fixed upsampling factors), \
+so neither tract nor ONNX Runtime can run it at another size by overriding the input \
+shape. Each crop is resized to NxN (bilinear, OpenCV's INTER_LINEAR), then stretched to \
+the model's input: the segmenter sees the detail of an NxN input, sizes above the \
+model's cannot add detail beyond it, and the inference time is the model's at every N. \
+For native runs at N, make copies of the graph for each size with \
+bench/deeplab_at_size.py and pass their folder with --models.";
 
 /// How input size `n` is realised for `segmenter`: natively when it is the model's own
 /// (square) input size, else emulated (see the module docs).

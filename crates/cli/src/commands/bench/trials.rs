@@ -65,8 +65,9 @@ const DEFAULT_FRAME: usize = 2;
 #[derive(Debug, clap::Args)]
 #[command(after_help = HELP, verbatim_doc_comment)]
 pub struct Args {
+    // Boxed: `bench`'s subcommand enum stays small (clippy::large_enum_variant).
     #[command(flatten)]
-    frames: FrameArgs,
+    frames: Box<FrameArgs>,
     /// A synthetic cell with this seed (rendered in memory, one 640x480 view).
     #[arg(long, value_name = "SEED", conflicts_with_all = ["dataset", "color", "cell"])]
     synthetic: Option<u64>,
@@ -303,10 +304,10 @@ fn input(args: &Args) -> anyhow::Result<Input> {
         FrameArgs {
             dataset: Some(tum),
             frame: Some(DEFAULT_FRAME),
-            ..args.frames.clone()
+            ..(*args.frames).clone()
         }
     } else {
-        args.frames.clone()
+        (*args.frames).clone()
     };
     let source = frames.open()?;
     let frame = source.single()?;

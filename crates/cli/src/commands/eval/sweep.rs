@@ -6,7 +6,7 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use semcell_eval::sweep::{self, BoxSource, SweepConfig, SweepError};
+use semcell_eval::sweep::{self, BoxSource, SweepConfig, SweepError, SweepModels};
 use semcell_perception::segment::Segmenter;
 use semcell_perception::Detector;
 
@@ -100,15 +100,16 @@ pub fn run(a: SweepArgs) -> anyhow::Result<ExitCode> {
         ..SweepConfig::default()
     };
     let options = a.models.backend_options();
-    let segmenter = Segmenter::load(&a.models.find(&a.segmenter)?, &options)
-        .map_err(|e| {
-            if e.is_bad_input() {
-                bad_input(e)
-            } else {
-                anyhow::Error::new(e)
-            }
-        })
-        .with_context(|| format!("loading the segmenter {}", a.segmenter))?;
+    let segmenter = load_segmenter(&a, &a.segmenter)?;
+    // `<segmenter>-<N>` on the models path: the network made for input N.
+    let dirs = a.models.dirs();
+    let mut at_size = Vec::new();
+    for &n in &config.sizes {
+        let name = format!("{}-{n}", a.segmenter);
+        if dirs.find(&name).is_ok_and(|m| m.model_present()) {
+            at_size.push(load_segmenter(&a, &name)?);
+        }
+    }
     let detector = match config.boxes {
         BoxSource::Detector => Some(
             Detector::load(&a.models.find(&a.detector)?, &options)
@@ -120,11 +121,15 @@ pub fn run(a: SweepArgs) -> anyhow::Result<ExitCode> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("creating output folder {:?}", a.out))?;
     let bar = progress_bar();
+    let models = SweepModels {
+        segmenter: &segmenter,
+        at_size: at_size.iter().collect(),
+        detector: detector.as_ref(),
+    };
     let report = sweep::run_sweep(
         &gt,
         &images,
-        &segmenter,
-        detector.as_ref(),
+        &models,
         &config,
         &a.out,
         &mut |done, total| {
@@ -157,6 +162,19 @@ pub fn run(a: SweepArgs) -> anyhow::Result<ExitCode> {
         );
     }
     Ok(ExitCode::SUCCESS)
+}
+
+fn load_segmenter(a: &SweepArgs, name: &str) -> anyhow::Result<Segmenter> {
+    let options = a.models.backend_options();
+    Segmenter::load(&a.models.find(name)?, &options)
+        .map_err(|e| {
+            if e.is_bad_input() {
+                bad_input(e)
+            } else {
+                anyhow::Error::new(e)
+            }
+        })
+        .with_context(|| format!("loading the segmenter {name}"))
 }
 
 /// Input problems exit 2; failures to run a model or to write into `out` exit 1.
