@@ -337,3 +337,95 @@ fn real_tum_frame_keyboard_mouse_monitor() {
     semcell_io::write_color_png(&path, &overlay).unwrap();
     eprintln!("overlay: {}", path.display());
 }
+
+/// Regression (the recon engineer's report): on TUM fr1/desk frame 0, yolov12n run on a
+/// region crop boxed the keyboard twice as wide as on the full frame, and
+/// `segment_box` returned a 2-pixel mask for that box (the full-frame box gave 15,111).
+/// The box centre fell on the desk beside the keyboard, so the desk was taken for the
+/// object's own face and kept, while a plane through the keyboard was removed as
+/// support with everything behind it. Now the support is the plane that reaches beyond
+/// the box with something in front of it, and the object need not cover the box
+/// centre. Boxes: the reported one, one three times the keyboard's width and one
+/// reaching up to the monitor's foot; each must give the keyboard of the tight box.
+#[test]
+fn wide_box_centred_on_the_desk_still_gives_the_keyboard() {
+    let test = "wide_box_centred_on_the_desk_still_gives_the_keyboard";
+    let Some(dir) = semcell_io::shared::require("data/rgbd/tum_fr1_desk", test) else {
+        return;
+    };
+    let color = semcell_io::read_color(dir.join("rgb/1305031453.359684.png")).unwrap();
+    let depth = semcell_io::read_depth(dir.join("depth/1305031453.374112.png")).unwrap();
+    let k = kinect();
+    let view = DepthView {
+        depth: &depth,
+        depth_scale: 5000.0,
+        intrinsics: &k,
+    };
+    let config = DepthSegConfig::default();
+    // yolov12n's box on the full frame.
+    let tight = BBox::new(0.2, 299.6, 136.7, 477.0);
+    let keyboard = segment_box(&view, &tight, &config).unwrap().mask;
+    let wide = [
+        (
+            "reported",
+            BBox::new(0.491_457_28, 298.243_32, 271.539_92, 479.767_64),
+        ),
+        ("3x wide", BBox::new(0.0, 298.0, 420.0, 480.0)),
+        ("tall", BBox::new(0.0, 200.0, 300.0, 480.0)),
+    ];
+    let mut objects = Vec::new();
+    for (i, (name, b)) in wide.iter().enumerate() {
+        let mask = segment_box(&view, b, &config).expect(name).mask;
+        let (inter, union) = (0..H).flat_map(|y| (0..W).map(move |x| (x, y))).fold(
+            (0usize, 0usize),
+            |(i, u), (x, y)| {
+                let (a, b) = (mask.get(x, y), keyboard.get(x, y));
+                (i + (a && b) as usize, u + (a || b) as usize)
+            },
+        );
+        let iou = inter as f64 / union as f64;
+        let outside = (0..H)
+            .flat_map(|y| (0..W).map(move |x| (x, y)))
+            .filter(|&(x, y)| mask.get(x, y) && !tight.contains_pixel(x, y))
+            .count();
+        eprintln!(
+            "{name}: {} px (tight box {}), IoU {iou:.3}, {outside} px outside the tight box",
+            mask.count(),
+            keyboard.count()
+        );
+        // Tolerances: the wide boxes fit the desk on more context, so its plane and
+        // with it the keyboard's low front edge move by a few hundred pixels (measured
+        // IoU 0.947-0.971); a paper sheet touching the keyboard's right edge joins it
+        // (measured 251-307 px outside the tight box). The bug gave 2 pixels, IoU 0.
+        assert!(
+            iou >= 0.9,
+            "{name}: IoU {iou:.3} with the tight box's keyboard"
+        );
+        assert!(
+            outside <= 800,
+            "{name}: {outside} px outside the keyboard's box"
+        );
+        objects.push(semcell_core::SegmentedObject::new(
+            semcell_core::Detection {
+                class_index: i,
+                label: name.to_string(),
+                score: 1.0,
+                bbox: *b,
+            },
+            mask,
+        ));
+    }
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"));
+    for (i, o) in objects.iter().enumerate() {
+        let overlay = semcell_perception::draw::draw_objects(
+            &color,
+            std::slice::from_ref(o),
+            &Default::default(),
+        );
+        semcell_io::write_color_png(
+            dir.join(format!("segment_depth_wide_box_{i}.png")),
+            &overlay,
+        )
+        .unwrap();
+    }
+}

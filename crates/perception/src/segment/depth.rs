@@ -2,19 +2,25 @@
 //! support and the background by depth alone. For classes the segmenter does not know
 //! (cup, laptop, keyboard, mouse, scissors...) and for users with a detector only.
 //!
-//! Inside the box grown by [`DepthSegConfig::context_frac`]:
+//! Inside the box grown by [`DepthSegConfig::context_frac`] (the context):
 //! 1. back-project the valid depth pixels (subsampled) and fit planes one after another
 //!    by RANSAC ([`crate::plane`]), each from the points the previous ones left;
-//! 2. a plane is the object's own face (a monitor's screen, a table top) when it covers
-//!    at least [`DepthSegConfig::own_face_frac`] of the valid pixels of the box's central
-//!    third; it is kept. The others, up to [`DepthSegConfig::max_planes`], are support or
-//!    background (desk, floor, wall): their inliers, and every point behind them, are
-//!    removed;
+//! 2. a plane is support or background (desk, floor, wall) when it reaches beyond the
+//!    box into the ring around it ([`DepthSegConfig::support_ring_frac`]) and
+//!    something in the box stands in front of it ([`DepthSegConfig::min_front_frac`]);
+//!    up to [`DepthSegConfig::max_planes`] such planes are refitted on the context and
+//!    removed with every point behind them. Other planes (the object's own faces, a
+//!    plane RANSAC draws through the object and a strip of desk, the top of something
+//!    else at the object's height) are kept;
 //! 3. the remaining pixels of the box are split into connected regions, 4-connected
 //!    where neighbouring depths differ by at most `max_step_frac * z` (so background
-//!    beyond a depth gap is a separate region); the region covering most of the central
-//!    third is the object (else the region nearest the box centre);
+//!    beyond a depth gap is a separate region); the object is the region with the
+//!    greatest area weighted towards the box centre (Eq. D.1 in `grid.rs`);
 //! 4. holes of missing depth enclosed by the object are filled.
+//!
+//! No step assumes the object covers the box centre: a box twice as wide as a
+//! keyboard, its centre on the desk beside it, still gives the keyboard
+//! (regression test `wide_box_centred_on_the_desk_still_gives_the_keyboard`).
 //!
 //! # Coordinate system
 //! Camera frame (x right, y down, z forward); pixel `(i, j)` back-projects from its
@@ -28,11 +34,13 @@ use semcell_core::{BBox, DepthImage, Intrinsics, Mask, RgbdFrame};
 use serde::{Deserialize, Serialize};
 
 use super::CropWindow;
-use crate::plane::{fit_plane, Plane, RansacConfig};
+use crate::plane::{Plane, RansacConfig};
 
 mod grid;
+mod support;
 
 use grid::{fill_missing_depth_holes, pick_region, WindowDepth};
+use support::support_planes;
 
 /// Parameters of depth-based box segmentation. The defaults suit Kinect-class depth of
 /// tabletop objects at 0.5-3 m.
@@ -51,9 +59,12 @@ pub struct DepthSegConfig {
     pub max_planes: usize,
     /// A plane is considered only when it holds at least this fraction of the points.
     pub min_plane_frac: f32,
-    /// A plane covering this fraction of the central third's valid pixels is the
-    /// object's own face and is kept.
-    pub own_face_frac: f32,
+    /// A support or background plane reaches beyond the box: at least this fraction of
+    /// the valid pixels of the ring around the box (the context minus the box) lie on it.
+    pub support_ring_frac: f32,
+    /// A support or background plane has something in front of it: at least this
+    /// fraction of the box's pixels still standing lie in front of it.
+    pub min_front_frac: f32,
     /// Neighbouring pixels are connected when their depths differ by at most this
     /// fraction of the depth (0.02: 2 cm at 1 m).
     pub max_step_frac: f32,
@@ -71,7 +82,8 @@ impl Default for DepthSegConfig {
             max_plane_points: 3000,
             max_planes: 2,
             min_plane_frac: 0.15,
-            own_face_frac: 0.5,
+            support_ring_frac: 0.1,
+            min_front_frac: 0.1,
             max_step_frac: 0.02,
             fill_holes: true,
         }
@@ -132,16 +144,15 @@ pub fn segment_box(view: &DepthView, bbox: &BBox, config: &DepthSegConfig) -> Op
     let window = CropWindow::from_box(bbox, 0.0, w, h)?;
     let context = CropWindow::from_box(bbox, config.context_frac, w, h)?;
     let grid = WindowDepth::new(view, &window);
-    let centre = central_third(&window);
     let tau = config.ransac.distance_m;
-    let removed = support_planes(view, &context, &grid, &centre, config);
+    let removed = support_planes(view, &context, &window, config);
     let candidate: Vec<bool> = (0..grid.len())
         .map(|i| {
             grid.points[i].is_some_and(|p| removed.iter().all(|pl| pl.signed_distance(p) > tau))
         })
         .collect();
     let regions = grid.regions(&candidate, config.max_step_frac);
-    let object = pick_region(&regions, &grid, &centre, bbox)?;
+    let object = pick_region(&regions, &grid, bbox)?;
     let mut local: Vec<bool> = regions.iter().map(|&r| r == Some(object)).collect();
     if config.fill_holes {
         fill_missing_depth_holes(&mut local, &grid);
@@ -157,72 +168,4 @@ pub fn segment_box(view: &DepthView, bbox: &BBox, config: &DepthSegConfig) -> Op
         mask,
         removed_planes: removed,
     })
-}
-
-/// Up to `max_planes` support or background planes among a regular subsample of the
-/// context's valid pixels, each holding at least `min_plane_frac` of them, oriented
-/// towards the camera. Planes that are the object's own face (see the module docs) are
-/// taken out of the pool but not returned; at most `max_planes + 2` planes are fitted.
-fn support_planes(
-    view: &DepthView,
-    context: &CropWindow,
-    grid: &WindowDepth,
-    centre: &CropWindow,
-    config: &DepthSegConfig,
-) -> Vec<Plane> {
-    let area = context.width as usize * context.height as usize;
-    let stride = (area as f64 / config.max_plane_points.max(1) as f64)
-        .sqrt()
-        .ceil() as usize;
-    let mut pool = Vec::new();
-    for y in (context.y0..context.y0 + context.height).step_by(stride.max(1)) {
-        for x in (context.x0..context.x0 + context.width).step_by(stride.max(1)) {
-            if let Some(z) = view.z(x, y) {
-                pool.push(view.point(x, y, z));
-            }
-        }
-    }
-    let min_inliers = ((pool.len() as f32 * config.min_plane_frac).ceil() as usize).max(3);
-    let tau = config.ransac.distance_m;
-    let mut ransac = config.ransac.clone();
-    let mut removed = Vec::new();
-    for _ in 0..config.max_planes + 2 {
-        if removed.len() >= config.max_planes || pool.len() < min_inliers {
-            break;
-        }
-        let Some(fit) = fit_plane(&pool, &ransac) else {
-            break;
-        };
-        if fit.inliers.len() < min_inliers {
-            break;
-        }
-        let plane = fit.plane.oriented_towards(DVec3::ZERO);
-        if grid.fraction_on(&plane, centre, tau) < config.own_face_frac as f64 {
-            removed.push(plane);
-        }
-        // Drop the inliers (ascending indices) from the pool.
-        let mut inliers = fit.inliers.iter().peekable();
-        let mut i = 0;
-        pool.retain(|_| {
-            let keep = inliers.peek() != Some(&&i);
-            if !keep {
-                inliers.next();
-            }
-            i += 1;
-            keep
-        });
-        ransac.seed = ransac.seed.wrapping_add(1);
-    }
-    removed
-}
-
-/// The middle third of the window in each direction (at least one pixel).
-fn central_third(window: &CropWindow) -> CropWindow {
-    let (w3, h3) = ((window.width / 3).max(1), (window.height / 3).max(1));
-    CropWindow {
-        x0: window.x0 + (window.width - w3) / 2,
-        y0: window.y0 + (window.height - h3) / 2,
-        width: w3,
-        height: h3,
-    }
 }

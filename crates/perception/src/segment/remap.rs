@@ -95,6 +95,16 @@ impl CropWindow {
             height,
         }
     }
+
+    /// Number of pixels, `width * height`.
+    pub fn area(&self) -> usize {
+        self.width as usize * self.height as usize
+    }
+
+    /// True when full-image pixel `(x, y)` lies in the window.
+    pub fn contains(&self, x: u32, y: u32) -> bool {
+        x >= self.x0 && x - self.x0 < self.width && y >= self.y0 && y - self.y0 < self.height
+    }
 }
 
 /// The geometry between a crop and the segmenter's `W_r x H_r` input.

@@ -7,7 +7,6 @@ use semcell_core::glam::DVec3;
 use semcell_core::BBox;
 
 use super::{CropWindow, DepthView};
-use crate::plane::Plane;
 
 /// Depths and camera-frame points of the pixels of a window, row-major.
 pub(super) struct WindowDepth {
@@ -47,29 +46,6 @@ impl WindowDepth {
         )
     }
 
-    /// Local index of full-image pixel `(x, y)` (inside the window).
-    pub(super) fn index(&self, x: u32, y: u32) -> usize {
-        (y - self.window.y0) as usize * self.window.width as usize + (x - self.window.x0) as usize
-    }
-
-    /// Fraction of the valid pixels of `region` within `tau` of `plane` (0 if none).
-    pub(super) fn fraction_on(&self, plane: &Plane, region: &CropWindow, tau: f64) -> f64 {
-        let (mut on, mut valid) = (0usize, 0usize);
-        for y in region.y0..region.y0 + region.height {
-            for x in region.x0..region.x0 + region.width {
-                if let Some(p) = self.points[self.index(x, y)] {
-                    valid += 1;
-                    on += (plane.signed_distance(p).abs() <= tau) as usize;
-                }
-            }
-        }
-        if valid == 0 {
-            0.0
-        } else {
-            on as f64 / valid as f64
-        }
-    }
-
     /// Connected regions of the candidate pixels (4-connected, depth steps of at most
     /// `max_step_frac * z`): region index per pixel, `None` for non-candidates.
     pub(super) fn regions(&self, candidate: &[bool], max_step_frac: f32) -> Vec<Option<usize>> {
@@ -107,41 +83,41 @@ impl WindowDepth {
     }
 }
 
-/// The region covering most of the central third; else the region of the candidate
-/// pixel nearest the box centre. `None` when there is no region at all.
+/// The region with the greatest centre-weighted area: each of its pixels counts
+/// `w(x) * w(y)`, where `w` falls linearly from 1 at the box centre to 0 at the box's
+/// edges (Eq. D.1 below). The detector centres its box on the object, so the object
+/// outweighs the bits of neighbours and clutter near the edges, yet a large object off
+/// the centre (a box twice as wide as a keyboard) still beats a small fragment at the
+/// centre. Ties go to the lower region index (the first in scan order). `None` when
+/// there is no region at all.
 pub(super) fn pick_region(
     regions: &[Option<usize>],
     grid: &WindowDepth,
-    centre: &CropWindow,
     bbox: &BBox,
 ) -> Option<usize> {
     let count = regions.iter().flatten().max()? + 1;
-    let mut in_centre = vec![0usize; count];
-    for y in centre.y0..centre.y0 + centre.height {
-        for x in centre.x0..centre.x0 + centre.width {
-            if let Some(r) = regions[grid.index(x, y)] {
-                in_centre[r] += 1;
-            }
+    let [cx, cy] = bbox.center();
+    let (hw, hh) = (bbox.width() / 2.0, bbox.height() / 2.0);
+    // Eq. D.1: w(x) = max(0, 1 - |x + 0.5 - cx| / (W / 2)), at the pixel centre.
+    let tent = |d: f32, half: f32| {
+        if half > 0.0 {
+            (1.0 - d.abs() / half).max(0.0)
+        } else {
+            1.0
+        }
+    };
+    let mut weight = vec![0f64; count];
+    for (i, r) in regions.iter().enumerate() {
+        if let Some(r) = *r {
+            let (x, y) = grid.pixel(i);
+            weight[r] += (tent(x as f32 + 0.5 - cx, hw) * tent(y as f32 + 0.5 - cy, hh)) as f64;
         }
     }
-    // Most central pixels; ties to the lower region index (the first in scan order).
-    let (best, &n) = in_centre
+    weight
         .iter()
         .enumerate()
-        .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(&a.0)))?;
-    if n > 0 {
-        return Some(best);
-    }
-    let [cx, cy] = bbox.center();
-    let dist = |i: usize| {
-        let (x, y) = grid.pixel(i);
-        let (dx, dy) = (x as f32 + 0.5 - cx, y as f32 + 0.5 - cy);
-        dx * dx + dy * dy
-    };
-    (0..regions.len())
-        .filter(|&i| regions[i].is_some())
-        .min_by(|&a, &b| dist(a).total_cmp(&dist(b)))
-        .and_then(|i| regions[i])
+        .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(&a.0)))
+        .map(|(r, _)| r)
 }
 
 /// Adds to `mask` the pixels without depth that the mask encloses: those not reachable
