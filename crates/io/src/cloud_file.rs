@@ -38,6 +38,10 @@ use semcell_core::PointCloud;
 
 use crate::{pcd, ply, IoError, Result};
 
+mod points;
+
+pub(crate) use points::{write_points, ColorEncoding};
+
 /// A point-cloud file format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CloudFormat {
@@ -114,4 +118,15 @@ pub(crate) fn comment_lines(options: &CloudWriteOptions) -> impl Iterator<Item =
         .comments
         .iter()
         .map(|c| c.replace(['\n', '\r'], " "))
+}
+
+/// The header line starting at `*pos` (trimmed, lossily decoded) and `*pos` moved past
+/// its newline; `None` when no newline follows (the header is cut short).
+pub(crate) fn header_line(bytes: &[u8], pos: &mut usize) -> Option<String> {
+    let len = bytes[*pos..].iter().position(|&b| b == b'\n')?;
+    let line = String::from_utf8_lossy(&bytes[*pos..*pos + len])
+        .trim()
+        .to_string();
+    *pos += len + 1;
+    Some(line)
 }

@@ -6,6 +6,7 @@ use std::path::Path;
 use semcell_core::{glam::DVec3, PointCloud};
 
 use super::lzf;
+use crate::cloud_file::header_line;
 use crate::scalar::Scalar;
 use crate::{IoError, Result};
 
@@ -179,13 +180,9 @@ fn header(path: &Path, bytes: &[u8]) -> Result<Header> {
     let (mut width, mut height, mut points) = (None, 1usize, None);
     let mut pos = 0;
     for line_no in 1.. {
-        let Some(len) = bytes[pos..].iter().position(|&b| b == b'\n') else {
+        let Some(line) = header_line(bytes, &mut pos) else {
             return Err(IoError::invalid(path, "PCD header has no DATA line"));
         };
-        let line = String::from_utf8_lossy(&bytes[pos..pos + len])
-            .trim()
-            .to_string();
-        pos += len + 1;
         let bad = |m: &str| IoError::parse(path, line_no, format!("PCD header: {m}"));
         let mut f = line.split_whitespace();
         let key = f.next().unwrap_or("");

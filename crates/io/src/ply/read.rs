@@ -5,6 +5,7 @@ use std::path::Path;
 
 use semcell_core::{glam::DVec3, PointCloud};
 
+use crate::cloud_file::header_line;
 use crate::scalar::Scalar;
 use crate::{IoError, Result};
 
@@ -159,13 +160,9 @@ fn header(path: &Path, bytes: &[u8]) -> Result<(Format, Vec<Element>, usize)> {
     let mut elements: Vec<Element> = Vec::new();
     let bad = |n: usize, m: String| IoError::parse(path, n, format!("PLY header: {m}"));
     for line_no in 1.. {
-        let Some(len) = bytes[pos..].iter().position(|&b| b == b'\n') else {
+        let Some(line) = header_line(bytes, &mut pos) else {
             return Err(IoError::invalid(path, "PLY header has no end_header line"));
         };
-        let line = String::from_utf8_lossy(&bytes[pos..pos + len])
-            .trim()
-            .to_string();
-        pos += len + 1;
         let f: Vec<&str> = line.split_whitespace().collect();
         match f.first().copied() {
             Some("end_header") => break,
