@@ -2,12 +2,14 @@
 //! tool such as Open3D) skip when they are absent.
 //!
 //! The shared folder is `$SEMCELL_SHARED`, else `../shared` next to the workspace root.
-//! Tests call [`require`] (or [`require_tool`]): on a developer machine a missing folder
-//! or tool prints a message and the test returns early; with
+//! Tests call [`require`] (or [`require_tool`], [`require_python`]): on a developer
+//! machine a missing folder or tool prints a message and the test returns early; with
 //! `SEMCELL_REQUIRE_REFERENCES=1` (set by `.ci/run`) it fails the test instead, so CI
-//! can never pass by skipping.
+//! can never pass by skipping. [`run_ok`] runs a tool or the binary and fails the test,
+//! showing its stderr, when it fails.
 
 use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 /// The shared folder holding `data/` and `models/`, if it exists.
 pub fn shared_dir() -> Option<PathBuf> {
@@ -51,7 +53,7 @@ pub fn require(rel: impl AsRef<Path>, test: &str) -> Option<PathBuf> {
 /// `Some(())` when `probe` (e.g. `python3 -c "import open3d"`) exits 0; otherwise skips
 /// (or panics when references are required) naming `what`.
 pub fn require_tool(program: &str, args: &[&str], what: &str, test: &str) -> Option<()> {
-    let ok = std::process::Command::new(program)
+    let ok = Command::new(program)
         .args(args)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
@@ -63,6 +65,30 @@ pub fn require_tool(program: &str, args: &[&str], what: &str, test: &str) -> Opt
         skip(test, &format!("{what} not available (run .ci/setup)"));
         None
     }
+}
+
+/// `Some(())` when `python3` imports `modules` (`"open3d"`, `"onnxruntime, cv2"`);
+/// otherwise skips (or panics when references are required) naming them.
+pub fn require_python(modules: &str, test: &str) -> Option<()> {
+    let probe = format!("import {modules}");
+    let what = format!("python3 with {modules}");
+    require_tool("python3", &["-c", &probe], &what, test)
+}
+
+/// Runs `command` to the end and returns what it printed; panics, showing its stderr,
+/// when it cannot start or exits with a failure (tests run the `semcell` binary and the
+/// reference scripts with it).
+pub fn run_ok(command: &mut Command) -> Output {
+    let out = command
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {command:?}: {e}"));
+    assert!(
+        out.status.success(),
+        "{command:?} failed ({}): {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
 }
 
 /// Skips the calling test with a message saying `why`, or panics when
