@@ -2,16 +2,15 @@
 //! issue (sizes that disagree, 8-bit depth, unreadable files, malformed lines, missing
 //! poses) is a one-line error naming the file, exit code 2, and no output file.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
+use common::{assert_bad_input, semcell_cmd};
 use semcell_core::Image;
-use semcell_io::shared::require;
+use semcell_io::shared::{require, run_ok};
 use semcell_io::{read_cloud, write_color_png, write_depth_png, write_labels_png};
-
-fn semcell() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_semcell"))
-}
 
 const W: u32 = 8;
 const H: u32 = 6;
@@ -34,19 +33,7 @@ fn write_frame(dir: &Path, stem: &str) -> (PathBuf, PathBuf) {
 }
 
 fn run(args: &[&str], extra: &[&Path]) -> Output {
-    semcell().args(args).args(extra).output().unwrap()
-}
-
-/// Asserts exit code 2 and a single `error:` line containing every `needle`.
-fn assert_bad_input(out: &Output, needles: &[&str]) {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
-    let lines: Vec<&str> = stderr.trim().lines().collect();
-    assert_eq!(lines.len(), 1, "one line expected: {stderr}");
-    assert!(lines[0].starts_with("error: "), "{stderr}");
-    for n in needles {
-        assert!(lines[0].contains(n), "{n:?} not in {stderr}");
-    }
+    semcell_cmd().args(args).args(extra).output().unwrap()
 }
 
 #[test]
@@ -56,21 +43,16 @@ fn files_to_ply_and_pcd_read_back() {
     let labels = tmp.path().join("labels.png");
     write_labels_png(&labels, &Image::from_fn(W, H, |u, _| u as u16)).unwrap();
     let ply = tmp.path().join("f.ply");
-    let out = semcell()
-        .args(["cloud", "--intrinsics", "500,500,3.5,2.5", "--color"])
-        .arg(&color)
-        .arg("--depth")
-        .arg(&depth)
-        .arg("--labels")
-        .arg(&labels)
-        .arg("-o")
-        .arg(&ply)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = run_ok(
+        semcell_cmd()
+            .args(["cloud", "--intrinsics", "500,500,3.5,2.5", "--color"])
+            .arg(&color)
+            .arg("--depth")
+            .arg(&depth)
+            .arg("--labels")
+            .arg(&labels)
+            .arg("-o")
+            .arg(&ply),
     );
     assert!(String::from_utf8_lossy(&out.stdout).contains("wrote 42 points"));
     let c = read_cloud(&ply).unwrap();
@@ -89,29 +71,24 @@ fn files_to_ply_and_pcd_read_back() {
 
     // Voxels of 1 m hold everything: one point at the centroid, ASCII PCD, truncation.
     let pcd = tmp.path().join("f.pcd");
-    let out = semcell()
-        .args([
-            "cloud",
-            "--intrinsics",
-            "500,500,3.5,2.5",
-            "--max-depth",
-            "1.25",
-            "--voxel-size",
-            "1",
-            "--ascii",
-            "--color",
-        ])
-        .arg(&color)
-        .arg("--depth")
-        .arg(&depth)
-        .arg("-o")
-        .arg(&pcd)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    run_ok(
+        semcell_cmd()
+            .args([
+                "cloud",
+                "--intrinsics",
+                "500,500,3.5,2.5",
+                "--max-depth",
+                "1.25",
+                "--voxel-size",
+                "1",
+                "--ascii",
+                "--color",
+            ])
+            .arg(&color)
+            .arg("--depth")
+            .arg(&depth)
+            .arg("-o")
+            .arg(&pcd),
     );
     let c = read_cloud(&pcd).unwrap();
     assert_eq!(c.len(), 1);
@@ -137,14 +114,10 @@ fn dataset_frame_in_world_frame() {
     )
     .unwrap();
     let out_path = tmp.path().join("w.ply");
-    let out = run(
-        &["cloud", "--frame", "2", "--world", "--dataset"],
-        &[tmp.path(), Path::new("-o"), &out_path],
-    );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    run_ok(
+        semcell_cmd()
+            .args(["cloud", "--frame", "2", "--world", "--dataset"])
+            .args([tmp.path(), Path::new("-o"), &out_path]),
     );
     let c = read_cloud(&out_path).unwrap();
     // Frame 2 is translated by 2 m along x.
@@ -169,17 +142,21 @@ fn bad_images_are_one_line_errors_with_exit_code_2() {
     let d = tmp.path();
     let (color, depth) = write_frame(d, "f");
     let out_path = d.join("out.ply");
-    let cloud = |c: &Path, dp: &Path, k: &str| -> Output {
-        semcell()
-            .args(["cloud", "--intrinsics", k, "--color"])
+    // `semcell cloud ARGS --color C --depth D -o OUT`.
+    let cloud_to = |args: &[&str], c: &Path, dp: &Path, out: &Path| -> Output {
+        semcell_cmd()
+            .arg("cloud")
+            .args(args)
+            .arg("--color")
             .arg(c)
             .arg("--depth")
             .arg(dp)
             .arg("-o")
-            .arg(&out_path)
+            .arg(out)
             .output()
             .unwrap()
     };
+    let cloud = |c: &Path, dp: &Path, k: &str| cloud_to(&["--intrinsics", k], c, dp, &out_path);
     let k = "500,500,3.5,2.5";
 
     // 8-bit depth: a colour PNG given as depth, and an 8-bit PGM.
@@ -229,47 +206,15 @@ fn bad_images_are_one_line_errors_with_exit_code_2() {
     // Label image of the wrong size; no intrinsics; bad output name; bad voxel size.
     let labels = d.join("l.png");
     write_labels_png(&labels, &Image::filled(3, 3, 1u16)).unwrap();
-    let out = semcell()
-        .args(["cloud", "--intrinsics", k, "--color"])
-        .arg(&color)
-        .arg("--depth")
-        .arg(&depth)
-        .arg("--labels")
-        .arg(&labels)
-        .arg("-o")
-        .arg(&out_path)
-        .output()
-        .unwrap();
+    let labels_arg = ["--intrinsics", k, "--labels", labels.to_str().unwrap()];
+    let out = cloud_to(&labels_arg, &color, &depth, &out_path);
     assert_bad_input(&out, &["label image is 3x3, frame is 8x6"]);
-    let out = semcell()
-        .args(["cloud", "--color"])
-        .arg(&color)
-        .arg("--depth")
-        .arg(&depth)
-        .arg("-o")
-        .arg(&out_path)
-        .output()
-        .unwrap();
+    let out = cloud_to(&[], &color, &depth, &out_path);
     assert_bad_input(&out, &["need --intrinsics"]);
-    let out = semcell()
-        .args(["cloud", "--intrinsics", k, "--color"])
-        .arg(&color)
-        .arg("--depth")
-        .arg(&depth)
-        .arg("-o")
-        .arg(d.join("x.obj"))
-        .output()
-        .unwrap();
+    let out = cloud_to(&["--intrinsics", k], &color, &depth, &d.join("x.obj"));
     assert_bad_input(&out, &["x.obj", ".ply or .pcd"]);
-    let out = semcell()
-        .args(["cloud", "--voxel-size", "0", "--intrinsics", k, "--color"])
-        .arg(&color)
-        .arg("--depth")
-        .arg(&depth)
-        .arg("-o")
-        .arg(&out_path)
-        .output()
-        .unwrap();
+    let voxel_arg = ["--voxel-size", "0", "--intrinsics", k];
+    let out = cloud_to(&voxel_arg, &color, &depth, &out_path);
     assert_bad_input(&out, &["--voxel-size"]);
 
     assert!(!out_path.exists(), "no output after failures");
@@ -347,30 +292,21 @@ fn tum_frame_has_open3d_point_count() {
     let tmp = tempfile::tempdir().unwrap();
     let out_path = tmp.path().join("desk.ply");
     // The case of reference/open3d_clouds.py: fr1 intrinsics, truncation 1.5 m.
-    let out = run(
-        &[
-            "cloud",
-            "--intrinsics",
-            "517.3,516.5,318.6,255.3",
-            "--max-depth",
-            "1.5",
-            "--dataset",
-        ],
-        &[&tum, Path::new("-o"), &out_path],
+    run_ok(
+        semcell_cmd()
+            .args([
+                "cloud",
+                "--intrinsics",
+                "517.3,516.5,318.6,255.3",
+                "--max-depth",
+                "1.5",
+                "--dataset",
+            ])
+            .args([tum.as_path(), Path::new("-o"), &out_path]),
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let golden = common::read_json(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../map/tests/golden/open3d/tum_fr1_desk.json"),
     );
-    let golden: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(
-            Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../map/tests/golden/open3d/tum_fr1_desk.json"),
-        )
-        .unwrap(),
-    )
-    .unwrap();
     let c = read_cloud(&out_path).unwrap();
     assert_eq!(c.len() as u64, golden["points"]["count"].as_u64().unwrap());
     let header = std::fs::read(&out_path).unwrap();

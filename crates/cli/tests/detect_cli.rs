@@ -2,22 +2,13 @@
 //! laptop, keyboard and monitor of COCO image 1503; the files written; bad input exits
 //! with code 2 and a one-line error naming the problem.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-use semcell_io::shared::{require, require_tool, workspace_root};
+use std::path::PathBuf;
+use std::process::Output;
 
-fn semcell(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_semcell"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("running semcell")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{assert_bad_args, read_json, semcell, stderr};
+use semcell_io::shared::{require, require_python, workspace_root};
 
 /// The fetched default model, or a skip (a failure in CI, where .ci/setup fetches it).
 fn yolov12n(test: &str) -> Option<PathBuf> {
@@ -90,9 +81,7 @@ fn default_model_finds_laptop_keyboard_and_monitor() {
             "{b:?}"
         );
     }
-    let run: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(tmp.path().join("out/run.json")).unwrap())
-            .unwrap();
+    let run = read_json(&tmp.path().join("out/run.json"));
     assert_eq!(run["model"], "yolov12n");
     assert_eq!(run["backend"], "tract");
     assert_eq!(run["thresholds"]["score"], 0.25);
@@ -110,14 +99,7 @@ fn ort_backend_gives_the_same_labels() {
     let Some(img) = require("data/images/000000001503.jpg", test) else {
         return;
     };
-    if require_tool(
-        "python3",
-        &["-c", "import onnxruntime"],
-        "python3 with onnxruntime",
-        test,
-    )
-    .is_none()
-    {
+    if require_python("onnxruntime", test).is_none() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
@@ -152,13 +134,7 @@ fn ort_backend_gives_the_same_labels() {
 fn bad_input_exits_2_with_one_line_errors() {
     let tmp = tempfile::tempdir().unwrap();
     let d = tmp.path();
-    let check = |args: &[&str], needle: &str| {
-        let o = semcell(args, d);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
-        let err = stderr(&o);
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {err}");
-    };
+    let check = |args: &[&str], needle: &str| assert_bad_args(args, d, &[needle]);
     check(&["detect", "missing.jpg"], "missing.jpg");
     check(&["detect"], "no input");
     std::fs::write(d.join("img.png"), b"not a png").unwrap();

@@ -1,16 +1,22 @@
 //! `semcell eval` end to end: the numbers it prints and writes, the files under --out,
 //! and exit code 2 with a one-line error for bad input.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+use common::{assert_bad_input, read_json, s, semcell_cmd};
+use semcell_io::shared::{require, require_python, run_ok, workspace_root};
 use serde_json::Value;
 
 fn semcell(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_semcell"))
-        .args(args)
-        .output()
-        .unwrap()
+    semcell_cmd().args(args).output().unwrap()
+}
+
+/// `semcell ARGS`, which must succeed.
+fn semcell_ok(args: &[&str]) -> Output {
+    run_ok(semcell_cmd().args(args))
 }
 
 fn eval_golden(rel: &str) -> PathBuf {
@@ -19,17 +25,9 @@ fn eval_golden(rel: &str) -> PathBuf {
         .join(rel)
 }
 
-fn read_json(path: &Path) -> Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
 #[test]
 fn detections_print_write_and_plot_pycocotools_numbers() {
-    let Some(gt) = semcell_io::shared::require(
+    let Some(gt) = require(
         "data/coco/instances_val2017_indoor_a.json",
         "detections_print_write_and_plot_pycocotools_numbers",
     ) else {
@@ -37,7 +35,7 @@ fn detections_print_write_and_plot_pycocotools_numbers() {
     };
     let dir = tempfile::tempdir().unwrap();
     let pred = eval_golden("coco/bbox_medium.results.json");
-    let out = semcell(&[
+    let out = semcell_ok(&[
         "eval",
         "detections",
         "--gt",
@@ -47,11 +45,6 @@ fn detections_print_write_and_plot_pycocotools_numbers() {
         "--out",
         s(dir.path()),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let want = read_json(&eval_golden("coco/bbox_medium.pycocotools.json"));
     let ap = want["stats"][0].as_f64().unwrap();
     let stdout = String::from_utf8(out.stdout).unwrap();
@@ -91,7 +84,7 @@ fn image_size(png: &Path) -> (u32, u32) {
 
 #[test]
 fn bad_detection_inputs_exit_2_with_one_line_naming_the_file() {
-    let Some(gt) = semcell_io::shared::require(
+    let Some(gt) = require(
         "data/coco/instances_val2017_indoor_a.json",
         "bad_detection_inputs_exit_2_with_one_line_naming_the_file",
     ) else {
@@ -116,10 +109,7 @@ fn bad_detection_inputs_exit_2_with_one_line_naming_the_file() {
         let path = dir.path().join(name);
         std::fs::write(&path, text).unwrap();
         let out = semcell(&["eval", "detections", "--gt", s(&gt), "--pred", s(&path)]);
-        let err = String::from_utf8(out.stderr).unwrap();
-        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{name}: {err}");
-        assert!(err.contains(name) && err.contains(expect), "{name}: {err}");
+        assert_bad_input(&out, &[name, expect]);
     }
     let pred = eval_golden("coco/bbox_good.results.json");
     let out = semcell(&[
@@ -132,9 +122,7 @@ fn bad_detection_inputs_exit_2_with_one_line_naming_the_file() {
         "--iou",
         "1.5",
     ]);
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("1.5"), "{err}");
+    assert_bad_input(&out, &["1.5"]);
     let missing = dir.path().join("nope.json");
     let out = semcell(&[
         "eval",
@@ -144,13 +132,13 @@ fn bad_detection_inputs_exit_2_with_one_line_naming_the_file() {
         "--pred",
         s(&missing),
     ]);
-    assert_eq!(out.status.code(), Some(2));
+    assert_bad_input(&out, &[]);
 }
 
 #[test]
 fn masks_on_label_folders_equal_numpy_and_mixed_inputs_exit_2() {
     let dir = tempfile::tempdir().unwrap();
-    let out = semcell(&[
+    let out = semcell_ok(&[
         "eval",
         "masks",
         "--gt",
@@ -160,11 +148,6 @@ fn masks_on_label_folders_equal_numpy_and_mixed_inputs_exit_2() {
         "--out",
         s(dir.path()),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let want = read_json(&eval_golden("masks/folders.numpy.json"));
     let report = read_json(&dir.path().join("masks.json"));
     for k in ["pa", "mpa", "miou", "fwiou"] {
@@ -186,7 +169,7 @@ fn masks_on_label_folders_equal_numpy_and_mixed_inputs_exit_2() {
         "--pred",
         s(&eval_golden("masks/folders.numpy.json")),
     ]);
-    assert_eq!(out.status.code(), Some(2));
+    assert_bad_input(&out, &[]);
 }
 
 #[test]
@@ -206,7 +189,7 @@ fn synthetic_cell_truth_scores_perfectly_against_itself() {
     use semcell_io::coco::{read_dataset, write_results, DetectionResult};
     let dir = tempfile::tempdir().unwrap();
     let cell = dir.path().join("cell");
-    let out = semcell(&[
+    semcell_ok(&[
         "synth",
         "--out",
         s(&cell),
@@ -219,11 +202,6 @@ fn synthetic_cell_truth_scores_perfectly_against_itself() {
         "--height",
         "120",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let truth = cell.join("truth");
     let gt = truth.join("coco.json");
     let ds = read_dataset(&gt).unwrap();
@@ -241,15 +219,8 @@ fn synthetic_cell_truth_scores_perfectly_against_itself() {
         .collect();
     let res = dir.path().join("results.json");
     write_results(&res, &results).unwrap();
-    let json = |args: &[&str]| -> Value {
-        let out = semcell(args);
-        assert!(
-            out.status.success(),
-            "{args:?}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice(&out.stdout).unwrap()
-    };
+    let json =
+        |args: &[&str]| -> Value { serde_json::from_slice(&semcell_ok(args).stdout).unwrap() };
     // Precision is tp / (tp + fp + eps) as in pycocotools, so "perfect" is 1 - O(1e-16).
     let perfect = |v: &Value| (v.as_f64().unwrap() - 1.0).abs() < 1e-12;
     for iou_type in ["bbox", "segm"] {
@@ -297,19 +268,16 @@ fn synthetic_cell_truth_scores_perfectly_against_itself() {
 fn real_detector_end_to_end_equals_live_pycocotools() {
     let test = "real_detector_end_to_end_equals_live_pycocotools";
     let (Some(gt), Some(images), Some(_)) = (
-        semcell_io::shared::require("data/coco/instances_val2017_indoor_a.json", test),
-        semcell_io::shared::require("data/coco/val2017", test),
-        semcell_io::shared::require("models/yolox-nano/yolox_nano.onnx", test),
+        require("data/coco/instances_val2017_indoor_a.json", test),
+        require("data/coco/val2017", test),
+        require("models/yolox-nano/yolox_nano.onnx", test),
     ) else {
         return;
     };
-    let probe = ["-c", "import pycocotools"];
-    if semcell_io::shared::require_tool("python3", &probe, "python3 with pycocotools", test)
-        .is_none()
-    {
+    if require_python("pycocotools", test).is_none() {
         return;
     }
-    let root = semcell_io::shared::workspace_root();
+    let root = workspace_root();
     let dir = tempfile::tempdir().unwrap();
     let mut jpgs: Vec<PathBuf> = std::fs::read_dir(&images)
         .unwrap()
@@ -319,23 +287,18 @@ fn real_detector_end_to_end_equals_live_pycocotools() {
     jpgs.sort();
     assert_eq!(jpgs.len(), 30);
     // semcell's own detector writes the results; semcell and pycocotools evaluate them.
-    let out = Command::new(env!("CARGO_BIN_EXE_semcell"))
-        .current_dir(&root)
-        .arg("detect")
-        .args(&jpgs)
-        .args([
-            "--model",
-            "yolox-nano",
-            "--no-overlay",
-            "--out",
-            s(dir.path()),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    run_ok(
+        semcell_cmd()
+            .current_dir(&root)
+            .arg("detect")
+            .args(&jpgs)
+            .args([
+                "--model",
+                "yolox-nano",
+                "--no-overlay",
+                "--out",
+                s(dir.path()),
+            ]),
     );
     let results = dir.path().join("detections.json");
     let want = dir.path().join("pycocotools.json");
@@ -345,7 +308,7 @@ fn real_detector_end_to_end_equals_live_pycocotools() {
         .status()
         .unwrap();
     assert!(status.success());
-    let out = semcell(&[
+    let out = semcell_ok(&[
         "eval",
         "detections",
         "--gt",
@@ -354,11 +317,6 @@ fn real_detector_end_to_end_equals_live_pycocotools() {
         s(&results),
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let ours: Value = serde_json::from_slice(&out.stdout).unwrap();
     let want = read_json(&want);
     let ours: Vec<f64> = [

@@ -4,18 +4,14 @@
 //! points in the bounding box): its answers must equal ours at every point, and the
 //! .ot log-odds must be bit-identical. Bad input exits with code 2.
 
+mod common;
 #[path = "../../map/tests/octree_common/mod.rs"]
 mod octree_common;
 
-use std::process::Command;
-
+use common::{assert_bad_input, semcell_cmd};
 use octree_common::{have_pyoctomap, octomap_answers, sample_points};
-use semcell_io::shared::require;
+use semcell_io::shared::{require, run_ok};
 use semcell_map::octomap::{read_bt, read_semantic_ot};
-
-fn semcell() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_semcell"))
-}
 
 #[test]
 fn map_apc_shelf_sequence_is_read_by_octomap_with_the_same_answers() {
@@ -28,19 +24,14 @@ fn map_apc_shelf_sequence_is_read_by_octomap_with_the_same_answers() {
     }
     let tmp = tempfile::tempdir().unwrap();
     let (bt, ot) = (tmp.path().join("shelf.bt"), tmp.path().join("shelf.ot"));
-    let out = semcell()
-        .args(["map", "--dataset"])
-        .arg(&data)
-        .args(["--resolution", "0.01", "--json", "-o"])
-        .arg(&bt)
-        .arg("-o")
-        .arg(&ot)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = run_ok(
+        semcell_cmd()
+            .args(["map", "--dataset"])
+            .arg(&data)
+            .args(["--resolution", "0.01", "--json", "-o"])
+            .arg(&bt)
+            .arg("-o")
+            .arg(&ot),
     );
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(summary["frames"], 50);
@@ -144,11 +135,8 @@ fn map_bad_input_exits_2_with_one_line() {
         ),
     ];
     for (args, needle) in cases {
-        let out = semcell().arg("map").args(&args).output().unwrap();
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains(needle), "{args:?}: {err}");
-        assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+        let out = semcell_cmd().arg("map").args(&args).output().unwrap();
+        assert_bad_input(&out, &[needle]);
     }
 }
 
@@ -182,21 +170,16 @@ fn map_with_labels_writes_label_ot_sidecar_and_labelled_ply() {
     let tmp = tempfile::tempdir().unwrap();
     labelled_dataset(tmp.path());
     let (ot, ply) = (tmp.path().join("wall.ot"), tmp.path().join("wall.ply"));
-    let out = semcell()
-        .args(["map", "--resolution", "0.02", "--dataset"])
-        .arg(tmp.path())
-        .arg("--labels")
-        .arg(tmp.path().join("labels"))
-        .args(["--classes", "left,right", "-o"])
-        .arg(&ot)
-        .arg("-o")
-        .arg(&ply)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = run_ok(
+        semcell_cmd()
+            .args(["map", "--resolution", "0.02", "--dataset"])
+            .arg(tmp.path())
+            .arg("--labels")
+            .arg(tmp.path().join("labels"))
+            .args(["--classes", "left,right", "-o"])
+            .arg(&ot)
+            .arg("-o")
+            .arg(&ply),
     );
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.starts_with("map: 2 frames, 6144 points"), "{stdout}");

@@ -1,16 +1,12 @@
 //! `semcell offline` + `semcell online` end to end on a synthetic cell with oracle
 //! perception, and their errors (exit code 2, one line naming the problem).
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
-fn semcell(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_semcell"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .expect("run semcell")
-}
+use std::path::Path;
+use std::process::Output;
+
+use common::{assert_bad_input, semcell};
 
 fn text(o: &Output) -> String {
     format!(
@@ -20,45 +16,36 @@ fn text(o: &Output) -> String {
     )
 }
 
+/// `semcell synth` of a one-frame cell of `width x height` into `d/synth`.
+fn synth(d: &Path, seed: &str, width: &str, height: &str) {
+    let o = semcell(
+        &[
+            "synth", "--out", "synth", "--seed", seed, "--frames", "1", "--width", width,
+            "--height", height,
+        ],
+        d,
+    );
+    assert!(o.status.success(), "{}", text(&o));
+}
+
+/// `semcell STAGE --cell cell --dataset synth --oracle EXTRA` in `d`.
+fn stage(d: &Path, stage: &str, extra: &[&str]) -> Output {
+    let mut args = vec![stage, "--cell", "cell", "--dataset", "synth", "--oracle"];
+    args.extend_from_slice(extra);
+    semcell(&args, d)
+}
+
 #[test]
 fn offline_then_online_on_a_synthetic_cell() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    let o = semcell(
-        &[
-            "synth", "--out", "synth", "--seed", "2", "--frames", "1", "--width", "320",
-            "--height", "240",
-        ],
-        d,
-    );
-    assert!(o.status.success(), "{}", text(&o));
-    let o = semcell(
-        &[
-            "offline",
-            "--cell",
-            "cell",
-            "--dataset",
-            "synth",
-            "--oracle",
-        ],
-        d,
-    );
+    synth(d, "2", "320", "240");
+    let o = stage(d, "offline", &[]);
     assert!(o.status.success(), "{}", text(&o));
     assert!(text(&o).contains("dining table #1"), "{}", text(&o));
     assert!(d.join("cell/survey/static.json").is_file());
     std::fs::copy(d.join("synth/ontology.json"), d.join("cell/ontology.json")).unwrap();
-    let o = semcell(
-        &[
-            "online",
-            "--cell",
-            "cell",
-            "--dataset",
-            "synth",
-            "--oracle",
-            "--json",
-        ],
-        d,
-    );
+    let o = stage(d, "online", &["--json"]);
     assert!(o.status.success(), "{}", text(&o));
     let scene: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let answers = scene["answers"].as_array().unwrap();
@@ -71,90 +58,23 @@ fn offline_then_online_on_a_synthetic_cell() {
 fn bad_requests_exit_2_with_a_message() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    let o = semcell(
-        &[
-            "synth", "--out", "synth", "--seed", "3", "--frames", "1", "--width", "160",
-            "--height", "120",
-        ],
-        d,
-    );
-    assert!(o.status.success(), "{}", text(&o));
+    synth(d, "3", "160", "120");
     // No survey yet.
-    let o = semcell(
-        &[
-            "online",
-            "--cell",
-            "cell",
-            "--dataset",
-            "synth",
-            "--oracle",
-            "--find",
-            "cup",
-        ],
-        d,
-    );
-    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
-    assert!(text(&o).contains("no offline survey"), "{}", text(&o));
+    let o = stage(d, "online", &["--find", "cup"]);
+    assert_bad_input(&o, &["no offline survey"]);
     // An object the ontology does not know.
-    assert!(semcell(
-        &[
-            "offline",
-            "--cell",
-            "cell",
-            "--dataset",
-            "synth",
-            "--oracle"
-        ],
-        d
-    )
-    .status
-    .success());
-    let o = semcell(
-        &[
-            "online",
-            "--cell",
-            "cell",
-            "--dataset",
-            "synth",
-            "--oracle",
-            "--find",
-            "spanner",
-        ],
-        d,
-    );
-    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
-    assert!(
-        text(&o).contains("no relation for \"spanner\""),
-        "{}",
-        text(&o)
-    );
+    assert!(stage(d, "offline", &[]).status.success());
+    let o = stage(d, "online", &["--find", "spanner"]);
+    assert_bad_input(&o, &["no relation for \"spanner\""]);
     // A corrupt survey names its file.
     std::fs::write(d.join("cell/survey/static.json"), "{").unwrap();
-    let o = semcell(
-        &["online", "--cell", "cell", "--dataset", "synth", "--oracle"],
-        d,
-    );
-    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
-    assert!(text(&o).contains("static.json"), "{}", text(&o));
+    assert_bad_input(&stage(d, "online", &[]), &["static.json"]);
     // No frames at all.
     let o = semcell(&["offline", "--cell", "cell"], d);
-    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert_bad_input(&o, &[]);
     // A missing config file.
-    let o = semcell(
-        &[
-            "offline",
-            "--cell",
-            "cell",
-            "--dataset",
-            "synth",
-            "--oracle",
-            "--config",
-            "nope.json",
-        ],
-        d,
-    );
-    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
-    assert!(text(&o).contains("nope.json"), "{}", text(&o));
+    let o = stage(d, "offline", &["--config", "nope.json"]);
+    assert_bad_input(&o, &["nope.json"]);
 }
 
 #[test]

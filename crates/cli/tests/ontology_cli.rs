@@ -1,28 +1,14 @@
 //! `semcell ontology`: set/replace/remove semantics through the binary, exit codes, and
 //! malformed files (one-line error, exit code 2, file untouched).
 
+mod common;
+
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn semcell(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_semcell"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("running semcell")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{assert_bad_input, read_json, semcell, stderr, stdout};
 
 fn relations(path: &Path) -> Vec<(String, String, String)> {
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let v = read_json(path);
     v["ontologies"]
         .as_array()
         .unwrap()
@@ -98,8 +84,7 @@ fn set_appends_replaces_in_place_and_removes() {
     assert!(rm.status.success(), "{}", stderr(&rm));
     assert_eq!(relations(&file), [rel("cup", "dining table", "drinking")]);
     let again = semcell(&["ontology", "remove", "screwdriver", "--cell", "cell"], d);
-    assert_eq!(again.status.code(), Some(2));
-    assert!(stderr(&again).contains("no relation for dynamic object \"screwdriver\""));
+    assert_bad_input(&again, &["no relation for dynamic object \"screwdriver\""]);
 }
 
 #[test]
@@ -198,8 +183,7 @@ fn check_warns_about_unknown_labels_and_strict_fails() {
     assert_eq!(semcell(&strict, d).status.code(), Some(2));
 
     let missing = semcell(&["ontology", "list", "--file", "nope.json"], d);
-    assert_eq!(missing.status.code(), Some(2));
-    assert!(stderr(&missing).contains("nope.json"));
+    assert_bad_input(&missing, &["nope.json"]);
     let neither = semcell(&["ontology", "list"], d);
     assert_eq!(neither.status.code(), Some(2), "clap usage error");
 }

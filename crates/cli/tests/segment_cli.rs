@@ -2,11 +2,14 @@
 //! depth masks on a TUM frame), its output files, pycocotools reading the results, and
 //! bad input (exit code 2, one-line message, nothing written).
 
+mod common;
+
 use std::path::Path;
 use std::process::{Command, Output};
 
+use common::{read_json, semcell_cmd, stderr};
 use semcell_io::coco::RleJson;
-use semcell_io::shared::{require, require_tool};
+use semcell_io::shared::{require, require_python, run_ok};
 use semcell_perception::segment::LabelMap;
 use serde::Deserialize;
 
@@ -25,8 +28,9 @@ struct Entry {
     method: String,
 }
 
+/// `semcell segment ARGS --out OUT`.
 fn semcell(args: &[&str], out: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_semcell"))
+    semcell_cmd()
         .arg("segment")
         .args(args)
         .arg("--out")
@@ -58,7 +62,7 @@ fn living_room_two_stage_masks_and_outputs() {
         &[image.to_str().unwrap(), "--model", "yolox-nano"],
         tmp.path(),
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
     let entries = results(tmp.path(), "000000000139");
     assert!(entries.len() >= 4, "{entries:?}");
     let voc_file = require("models/deeplabv3-mnv2-voc/voc_labels.txt", test).unwrap();
@@ -108,10 +112,7 @@ fn living_room_two_stage_masks_and_outputs() {
     let overlay = semcell_io::read_color(tmp.path().join("000000000139.overlay.png")).unwrap();
     assert_eq!(overlay.size(), (640, 426));
     let labels = semcell_io::read_labels(tmp.path().join("000000000139.labels.png")).unwrap();
-    let run: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(tmp.path().join("000000000139.run.json")).unwrap(),
-    )
-    .unwrap();
+    let run = read_json(&tmp.path().join("000000000139.run.json"));
     assert_eq!(run["mode"], "two-stage");
     assert_eq!(run["config"]["margin_frac"], 0.1);
     let legend = run["labels"].as_object().unwrap();
@@ -128,15 +129,7 @@ fn pycocotools_reads_our_results() {
     let Some(image) = require("data/images/000000000139.jpg", test) else {
         return;
     };
-    if !models_present(test)
-        || require_tool(
-            "python3",
-            &["-c", "import pycocotools"],
-            "pycocotools",
-            test,
-        )
-        .is_none()
-    {
+    if !models_present(test) || require_python("pycocotools", test).is_none() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
@@ -152,15 +145,10 @@ fn pycocotools_reads_our_results() {
                   \x20   s = r['segmentation']\n\
                   \x20   s['counts'] = s['counts'].encode()\n\
                   \x20   print(int(mask.area(s)), int(mask.decode(s).sum()))\n";
-    let py = Command::new("python3")
-        .args(["-c", script])
-        .arg(tmp.path().join("000000000139.results.json"))
-        .output()
-        .unwrap();
-    assert!(
-        py.status.success(),
-        "{}",
-        String::from_utf8_lossy(&py.stderr)
+    let py = run_ok(
+        Command::new("python3")
+            .args(["-c", script])
+            .arg(tmp.path().join("000000000139.results.json")),
     );
     let lines: Vec<String> = String::from_utf8(py.stdout)
         .unwrap()
@@ -193,7 +181,7 @@ fn tum_frame_keyboard_and_mouse_from_depth() {
         "yolox-nano",
     ];
     let o = semcell(&args, tmp.path());
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
     let entries = results(tmp.path(), "1305031453.359684");
     let keyboard = entries
         .iter()
@@ -226,7 +214,7 @@ fn raw_mode_labels_the_whole_frame() {
     }
     let tmp = tempfile::tempdir().unwrap();
     let o = semcell(&[image.to_str().unwrap(), "--raw"], tmp.path());
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
     let entries = results(tmp.path(), "000000000139");
     let labels = semcell_io::read_labels(tmp.path().join("000000000139.labels.png")).unwrap();
     // One entry per VOC class present, its area the label image's count of that class.
@@ -245,11 +233,10 @@ fn raw_mode_labels_the_whole_frame() {
     assert_eq!(tv.category_id, 20);
 }
 
+/// [`common::assert_bad_input`], and nothing in `out`.
+#[track_caller]
 fn assert_bad_input(o: &Output, needle: &str, out: &Path) {
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains(needle), "{err:?} lacks {needle:?}");
-    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err:?}");
+    common::assert_bad_input(o, &[needle]);
     let written = std::fs::read_dir(out).map(|d| d.count()).unwrap_or(0);
     assert_eq!(written, 0, "nothing written on bad input");
 }
@@ -295,20 +282,19 @@ fn bench_perception_rows_and_python_peer() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_semcell"))
-        .args([
-            "bench",
-            "perception",
-            "--backend",
-            "tract",
-            "--objects",
-            "2",
-        ])
-        .args(["--warmup", "0", "--repeats", "2", "--json", "--export"])
-        .arg(tmp.path())
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run_ok(
+        semcell_cmd()
+            .args([
+                "bench",
+                "perception",
+                "--backend",
+                "tract",
+                "--objects",
+                "2",
+            ])
+            .args(["--warmup", "0", "--repeats", "2", "--json", "--export"])
+            .arg(tmp.path()),
+    );
     let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let rows = report["rows"].as_array().unwrap();
     // detect: 4 stages + total; two_stage_1, two_stage_2 and raw: 3 stages + total.
@@ -328,28 +314,19 @@ fn bench_perception_rows_and_python_peer() {
     };
     // Two segmenter runs take longer than one (each is tens of milliseconds).
     assert!(total("two_stage_2") > total("two_stage_1"));
-    let meta: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(tmp.path().join("meta.json")).unwrap())
-            .unwrap();
+    let meta = read_json(&tmp.path().join("meta.json"));
     assert_eq!(meta["boxes"].as_array().unwrap().len(), 2);
     assert!(tmp.path().join("frame.png").is_file());
 
-    let python = "python3 with onnxruntime and opencv";
-    let probe = ["-c", "import onnxruntime, cv2, numpy"];
-    if require_tool("python3", &probe, python, test).is_none() {
+    if require_python("onnxruntime, cv2, numpy", test).is_none() {
         return;
     }
     std::fs::write(tmp.path().join("ours.json"), &o.stdout).unwrap();
-    let peer = Command::new("python3")
-        .arg(semcell_io::shared::workspace_root().join("bench/python_pipeline.py"))
-        .arg(tmp.path())
-        .args(["--repeats", "2"])
-        .output()
-        .unwrap();
-    assert!(
-        peer.status.success(),
-        "{}",
-        String::from_utf8_lossy(&peer.stderr)
+    let peer = run_ok(
+        Command::new("python3")
+            .arg(semcell_io::shared::workspace_root().join("bench/python_pipeline.py"))
+            .arg(tmp.path())
+            .args(["--repeats", "2"]),
     );
     let text = String::from_utf8(peer.stdout).unwrap();
     assert!(text.contains("tract/Py"), "{text}");

@@ -1,20 +1,12 @@
 //! `semcell synth` through the binary: the folder it writes, reproducibility, and bad
 //! input (exit code 2, one-line error, nothing written).
 
+mod common;
+
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn semcell(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_semcell"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("running semcell")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{assert_bad_args, assert_bad_input, read_json, semcell, stderr};
 
 const SMALL: &[&str] = &["--frames", "2", "--width", "160", "--height", "120"];
 
@@ -56,16 +48,13 @@ fn writes_a_cell_and_reproduces_it() {
     ] {
         assert!(d.join("a").join(f).is_file(), "{f} missing");
     }
-    let manifest: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d.join("a/cell.json")).unwrap()).unwrap();
+    let manifest = read_json(&d.join("a/cell.json"));
     let config = &manifest["config"];
     assert_eq!(config["seed"], 3);
     assert_eq!(config["tools"], 4);
     assert_eq!(config["depth_noise_m"], 0.001);
     assert_eq!(config["width"], 160);
-    let objects: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d.join("a/truth/objects.json")).unwrap())
-            .unwrap();
+    let objects = read_json(&d.join("a/truth/objects.json"));
     let tools = objects
         .as_array()
         .unwrap()
@@ -93,12 +82,10 @@ fn writes_a_cell_and_reproduces_it() {
 
     // Replacing needs --force; with it the cell changes and no temporary folder stays.
     let refused = synth(d, "a", &["--seed", "4"]);
-    assert_eq!(refused.status.code(), Some(2));
-    assert!(stderr(&refused).contains("--force"));
+    assert_bad_input(&refused, &["--force"]);
     let forced = synth(d, "a", &["--seed", "4", "--force"]);
     assert!(forced.status.success(), "{}", stderr(&forced));
-    let m: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d.join("a/cell.json")).unwrap()).unwrap();
+    let m = read_json(&d.join("a/cell.json"));
     assert_eq!(m["config"]["seed"], 4);
     let hidden: Vec<_> = std::fs::read_dir(d)
         .unwrap()
@@ -133,11 +120,7 @@ fn bad_input_exits_2_with_one_line_and_writes_nothing() {
     for (extra, out, expected) in cases {
         let mut args = vec!["synth", "--out", out, "--frames", "1"];
         args.extend_from_slice(extra);
-        let o = semcell(&args, d);
-        let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
-        assert_eq!(err.lines().count(), 1, "{extra:?}: one line: {err}");
-        assert!(err.contains(expected), "{extra:?}: {err}");
+        assert_bad_args(&args, d, &[expected]);
     }
     assert!(!d.join("x").exists(), "nothing written on bad input");
     assert_eq!(
