@@ -34,7 +34,7 @@ mod ransac;
 mod rng;
 
 use eigen::symmetric_eigen;
-pub use ransac::{extract_planes, fit_plane, PlaneFit, RansacConfig};
+pub use ransac::{extract_planes, fit_plane, fit_plane_where, PlaneFit, RansacConfig};
 
 /// An oriented plane `normal . p + offset = 0` with a unit normal.
 ///

@@ -139,42 +139,57 @@ fn box_on_a_floor_in_front_of_a_wall() {
         intrinsics: &k,
     };
     let bbox = mask_box(&truth);
-    let seg = segment_box(&view, &bbox, &DepthSegConfig::default()).expect("a segment");
-    let iou = seg.mask.iou(&truth);
-    eprintln!("depth segmentation IoU with truth: {iou:.4}");
-    // Tolerance: the only pixels that can be lost are those of the box's faces within
-    // the 1 cm plane band above the floor (1 cm of a 25 cm face, 4 % of the front face,
-    // less of the whole silhouette); mm depth quantisation is 10x below the band. So
-    // IoU >= 0.95 leaves room for that band and nothing else.
-    assert!(
-        iou >= 0.95,
-        "IoU {iou:.4} (mask {}, truth {})",
-        seg.mask.count(),
-        truth.count()
-    );
-    // The floor was removed as support, oriented towards the camera (which sits on its
-    // positive side, 1 m above it: 1 cm for the RANSAC band).
-    let floor = seg.removed_planes.first().expect("support plane");
-    assert!(
-        (floor.signed_distance(DVec3::ZERO) - 1.0).abs() < 0.01,
-        "{floor:?}"
-    );
-    // No floor or wall pixel is kept: both planes are exact (1 mm quantisation, 10x
-    // below the band), so every one of their pixels is an inlier.
-    let false_positives = seg
-        .mask
-        .pixels()
-        .iter()
-        .zip(truth.pixels())
-        .filter(|(&m, &t)| m && !t)
-        .count();
-    assert_eq!(false_positives, 0);
-    assert_eq!(
-        seg.removed_planes.len(),
-        2,
-        "floor and wall: {:?} iou {iou}",
-        seg.removed_planes
-    );
+    // The default removes the support only (the wall lies beyond a 30 cm depth gap);
+    // with two planes the wall goes as well. Both give the box.
+    for max_planes in [1, 2] {
+        let config = DepthSegConfig {
+            max_planes,
+            ..Default::default()
+        };
+        let seg = segment_box(&view, &bbox, &config).expect("a segment");
+        let iou = seg.mask.iou(&truth);
+        eprintln!("{max_planes} plane(s): depth segmentation IoU with truth: {iou:.4}");
+        // Tolerance: the only pixels that can be lost are those of the box's faces
+        // within the 1 cm plane band above the floor (1 cm of a 25 cm face, 4 % of the
+        // front face, less of the whole silhouette); mm depth quantisation is 10x below
+        // the band. So IoU >= 0.95 leaves room for that band and nothing else.
+        assert!(
+            iou >= 0.95,
+            "IoU {iou:.4} (mask {}, truth {})",
+            seg.mask.count(),
+            truth.count()
+        );
+        // The floor was removed as support, oriented towards the camera (which sits
+        // on its positive side, 1 m above it: 1 cm for the RANSAC band).
+        let floor = seg.removed_planes.first().expect("support plane");
+        assert!(
+            (floor.signed_distance(DVec3::ZERO) - 1.0).abs() < 0.01,
+            "{floor:?}"
+        );
+        // No floor or wall pixel is kept: the floor is exact (1 mm quantisation, 10x
+        // below the band), so every one of its pixels is an inlier, and the wall is
+        // either removed too or a region of its own beyond the depth gap.
+        let false_positives = seg
+            .mask
+            .pixels()
+            .iter()
+            .zip(truth.pixels())
+            .filter(|(&m, &t)| m && !t)
+            .count();
+        assert_eq!(false_positives, 0);
+        assert_eq!(
+            seg.removed_planes.len(),
+            max_planes,
+            "{:?}",
+            seg.removed_planes
+        );
+        if let Some(wall) = seg.removed_planes.get(1) {
+            // The wall y = 1.9 faces the camera, which looks along world y tilted down
+            // by atan(0.9 / 1.5) = 31 degrees: its normal is mostly the camera's z axis
+            // (|n_z| = cos 31 = 0.86; 0.7 tells it from the floor's 0.51).
+            assert!(wall.normal.z.abs() > 0.7, "{wall:?}");
+        }
+    }
 }
 
 #[test]
@@ -192,6 +207,41 @@ fn box_without_wall_and_seen_from_the_side() {
     eprintln!("depth segmentation IoU with truth: {iou:.4}");
     // Same bound as above: only the 1 cm band above the floor may be lost.
     assert!(iou >= 0.95, "IoU {iou:.4}");
+}
+
+/// The regression below on exact ground truth: a box twice as wide as the object,
+/// extended over the bare floor on one side, so its centre third is floor only.
+#[test]
+fn wide_box_centred_on_the_floor_beside_the_object() {
+    let scene = box_on_floor_scene(true);
+    let (depth, truth) = render(&scene, DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.5, 0.1));
+    let k = kinect();
+    let view = DepthView {
+        depth: &depth,
+        depth_scale: 1000.0,
+        intrinsics: &k,
+    };
+    let tight = mask_box(&truth);
+    for (side, wide) in [
+        (
+            "right",
+            BBox::new(tight.x0, tight.y0, tight.x1 + tight.width(), tight.y1),
+        ),
+        (
+            "left",
+            BBox::new(tight.x0 - tight.width(), tight.y0, tight.x1, tight.y1),
+        ),
+    ] {
+        let seg = segment_box(&view, &wide, &DepthSegConfig::default()).expect(side);
+        let iou = seg.mask.iou(&truth);
+        eprintln!("box widened to the {side}: IoU with truth {iou:.4}");
+        // The same 1 cm band as for the tight box is all that may be lost.
+        assert!(
+            iou >= 0.95,
+            "{side}: IoU {iou:.4} (mask {})",
+            seg.mask.count()
+        );
+    }
 }
 
 #[test]

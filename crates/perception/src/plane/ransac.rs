@@ -49,6 +49,18 @@ pub struct PlaneFit {
 /// The plane with the most inliers among `points`, by RANSAC (seeded, deterministic).
 /// `None` for fewer than 3 points or when every sample is degenerate.
 pub fn fit_plane(points: &[DVec3], config: &RansacConfig) -> Option<PlaneFit> {
+    fit_plane_where(points, config, |_| true)
+}
+
+/// The plane with the most inliers among `points` of those that satisfy `accept`
+/// (constrained RANSAC: a hypothesis that fails `accept` is never the best, and the
+/// adaptive bound follows the best accepted one). The least-squares refit is kept only
+/// when it is accepted too. `None` when no sampled plane is accepted.
+pub fn fit_plane_where(
+    points: &[DVec3],
+    config: &RansacConfig,
+    mut accept: impl FnMut(&Plane) -> bool,
+) -> Option<PlaneFit> {
     let n = points.len();
     if n < 3 {
         return None;
@@ -68,7 +80,8 @@ pub fn fit_plane(points: &[DVec3], config: &RansacConfig) -> Option<PlaneFit> {
             None => true,
             Some((_, c, s)) => count > c || (count == c && sum_sq < s),
         };
-        if better {
+        // `accept` may be costly: asked only of planes that would become the best.
+        if better && accept(&plane) {
             best = Some((plane, count, sum_sq));
             needed = adaptive_iterations(count as f64 / n as f64, config.confidence);
         }
@@ -82,7 +95,7 @@ pub fn fit_plane(points: &[DVec3], config: &RansacConfig) -> Option<PlaneFit> {
             .collect();
         if let Some(refit) = Plane::fit_least_squares(&inliers) {
             // Keep the refit only if it does not lose support (it can, on noisy data).
-            if score(points, &refit, config.distance_m).0 >= inliers.len() {
+            if score(points, &refit, config.distance_m).0 >= inliers.len() && accept(&refit) {
                 plane = refit;
             }
         }
@@ -218,6 +231,36 @@ mod tests {
         // Exactly the plane points are inliers.
         assert_eq!(fit.inliers, (0..n_plane).collect::<Vec<_>>());
         assert!(fit.rmse_m < 1e-9);
+    }
+
+    #[test]
+    fn constrained_fit_skips_rejected_planes() {
+        // Two exact planes: z = 1 (1600 points) and z = 2 (800 points).
+        let mut pts = Vec::new();
+        for i in 0..40 {
+            for j in 0..40 {
+                let (x, y) = (i as f64 * 0.05, j as f64 * 0.05);
+                pts.push(DVec3::new(x, y, 1.0));
+                if j < 20 {
+                    pts.push(DVec3::new(x, y, 2.0));
+                }
+            }
+        }
+        let cfg = RansacConfig::default();
+        // Unconstrained: the larger plane; `fit_plane` is the always-true constraint.
+        let any = fit_plane_where(&pts, &cfg, |_| true).unwrap();
+        assert_eq!(any, fit_plane(&pts, &cfg).unwrap());
+        assert_eq!(any.inliers.len(), 1600);
+        // Rejecting planes through z = 1 leaves the smaller one (exact points: counts
+        // are exact, the planes 1 m apart against the 1 cm band).
+        let far = fit_plane_where(&pts, &cfg, |p| {
+            p.signed_distance(DVec3::new(0.0, 0.0, 1.0)).abs() > 0.5
+        })
+        .unwrap();
+        assert_eq!(far.inliers.len(), 800);
+        assert!(far.plane.signed_distance(DVec3::new(0.3, 0.3, 2.0)).abs() < 1e-9);
+        // Rejecting everything gives nothing.
+        assert_eq!(fit_plane_where(&pts, &cfg, |_| false), None);
     }
 
     #[test]

@@ -3,15 +3,15 @@
 //! (cup, laptop, keyboard, mouse, scissors...) and for users with a detector only.
 //!
 //! Inside the box grown by [`DepthSegConfig::context_frac`] (the context):
-//! 1. back-project the valid depth pixels (subsampled) and fit planes one after another
-//!    by RANSAC ([`crate::plane`]), each from the points the previous ones left;
-//! 2. a plane is support or background (desk, floor, wall) when it reaches beyond the
-//!    box into the ring around it ([`DepthSegConfig::support_ring_frac`]) and
-//!    something in the box stands in front of it ([`DepthSegConfig::min_front_frac`]);
-//!    up to [`DepthSegConfig::max_planes`] such planes are refitted on the context and
-//!    removed with every point behind them. Other planes (the object's own faces, a
-//!    plane RANSAC draws through the object and a strip of desk, the top of something
-//!    else at the object's height) are kept;
+//! 1. back-project the valid depth pixels (subsampled);
+//! 2. find the support (desk, floor; with [`DepthSegConfig::max_planes`] > 1 also
+//!    walls behind): by RANSAC, the largest plane of the context that reaches beyond
+//!    the box into the ring around it ([`DepthSegConfig::min_plane_frac`] of the
+//!    ring's points) and that something in the box stands in front of
+//!    ([`DepthSegConfig::min_front_frac`]); refitted on the context, it is removed
+//!    with every point behind it. Planes through the object (its own faces, the tilted
+//!    plane RANSAC draws through a keyboard and a strip of desk) and the tops of other
+//!    things at its height fail one test or the other and are kept;
 //! 3. the remaining pixels of the box are split into connected regions, 4-connected
 //!    where neighbouring depths differ by at most `max_step_frac * z` (so background
 //!    beyond a depth gap is a separate region); the object is the region with the
@@ -50,20 +50,24 @@ pub struct DepthSegConfig {
     /// Plane fitting; `ransac.distance_m` is also the band around a plane that is
     /// removed (1 cm: above Kinect noise at 1-2 m, below most objects' height).
     pub ransac: RansacConfig,
-    /// Planes are fitted in the box grown by this fraction of its size on every side,
-    /// so the support around the object outweighs the object's own faces.
+    /// Planes are fitted in the box grown by this fraction of its size on every side
+    /// (the context); the part outside the box is the ring, where the support shows
+    /// around the object.
     pub context_frac: f32,
     /// At most this many points (a regular pixel subsample) go into RANSAC.
     pub max_plane_points: usize,
-    /// At most this many planes are fitted (support and a background wall).
+    /// At most this many planes are removed: the support, then background walls. One
+    /// by default: background beyond a depth gap is cut off by the connectivity rule
+    /// anyway, and on a cluttered desk a second plane tends to cut through the object.
     pub max_planes: usize,
-    /// A plane is considered only when it holds at least this fraction of the points.
+    /// A support plane holds at least this fraction of the ring's sampled points.
     pub min_plane_frac: f32,
-    /// A support or background plane reaches beyond the box: at least this fraction of
-    /// the valid pixels of the ring around the box (the context minus the box) lie on it.
-    pub support_ring_frac: f32,
+    /// When the ring holds less than this fraction of the context's valid pixels (a
+    /// box filling the image), the reach test ([`Self::min_plane_frac`]) is skipped.
+    pub min_ring_frac: f32,
     /// A support or background plane has something in front of it: at least this
-    /// fraction of the box's pixels still standing lie in front of it.
+    /// fraction of the box's sampled pixels still standing (not on or behind an earlier
+    /// plane) lie more than `ransac.distance_m` in front of it.
     pub min_front_frac: f32,
     /// Neighbouring pixels are connected when their depths differ by at most this
     /// fraction of the depth (0.02: 2 cm at 1 m).
@@ -80,9 +84,9 @@ impl Default for DepthSegConfig {
             ransac: RansacConfig::default(),
             context_frac: 0.25,
             max_plane_points: 3000,
-            max_planes: 2,
+            max_planes: 1,
             min_plane_frac: 0.15,
-            support_ring_frac: 0.1,
+            min_ring_frac: 0.1,
             min_front_frac: 0.1,
             max_step_frac: 0.02,
             fill_holes: true,

@@ -5,25 +5,15 @@
 use semcell_core::glam::DVec3;
 
 use super::{CropWindow, DepthSegConfig, DepthView};
-use crate::plane::{fit_plane, Plane};
+use crate::plane::{fit_plane_where, Plane};
 
 /// Up to `max_planes` support or background planes for the box `window` inside its
-/// `context`, oriented towards the camera.
+/// `context`, oriented towards the camera (see [`accept`] for what makes a plane one).
 ///
-/// Planes are fitted one after another by RANSAC on a regular subsample of the
-/// context's valid pixels, each from the points the previous ones left and holding at
-/// least `min_plane_frac` of them. A plane is support or background when both
-/// 1. it reaches beyond the box: at least `support_ring_frac` of the valid samples of
-///    the ring (the context minus the box) lie on it, since the detection box bounds
-///    the object and its own faces stay inside; and
-/// 2. something stands in front of it: at least `min_front_frac` of the box samples
-///    still standing (not on or behind an earlier support plane) lie in front of it.
-///    A plane through the object (the tilted plane RANSAC finds across a keyboard and
-///    a strip of desk) or the top of another thing at the object's height has nothing
-///    in front of it.
-///
-/// Nothing here asks which plane covers the box centre: a box twice as wide as its
-/// object, centred on the desk beside it, still has the desk as support.
+/// Sequential RANSAC on a regular subsample of the context's valid pixels: each plane
+/// is the one with the most inliers of those [`accept`] admits, fitted on the points
+/// the previous ones left, refitted on the whole context ([`refit_on`]); the box
+/// samples on or behind it stop standing.
 pub(super) fn support_planes(
     view: &DepthView,
     context: &CropWindow,
@@ -31,8 +21,7 @@ pub(super) fn support_planes(
     config: &DepthSegConfig,
 ) -> Vec<Plane> {
     let stride = sample_stride(context.area(), config.max_plane_points);
-    let mut pool = Vec::new();
-    let mut in_ring = Vec::new();
+    let (mut pool, mut in_ring) = (Vec::new(), Vec::new());
     for y in (context.y0..context.y0 + context.height).step_by(stride) {
         for x in (context.x0..context.x0 + context.width).step_by(stride) {
             if let Some(z) = view.z(x, y) {
@@ -41,58 +30,93 @@ pub(super) fn support_planes(
             }
         }
     }
-    let ring_total = in_ring.iter().filter(|&&r| r).count();
+    let context_points = pool.clone();
     let mut standing: Vec<DVec3> = (0..pool.len())
         .filter(|&i| !in_ring[i])
         .map(|i| pool[i])
         .collect();
-    let context_points = pool.clone();
-    let min_inliers = ((pool.len() as f32 * config.min_plane_frac).ceil() as usize).max(3);
+    let ring_total = in_ring.iter().filter(|&&r| r).count();
+    let at_least = |n: usize| ((n as f32 * config.min_plane_frac).ceil() as usize).max(3);
+    // A box that leaves (almost) no ring: the reach test cannot be made, and a plane
+    // must hold `min_plane_frac` of the whole context instead.
+    let (min_ring_inliers, min_inliers) =
+        if ring_total as f32 >= config.min_ring_frac * pool.len() as f32 {
+            (at_least(ring_total), 3)
+        } else {
+            tracing::trace!(ring_total, "almost no ring around the box");
+            (0, at_least(pool.len()))
+        };
     let tau = config.ransac.distance_m;
     let mut ransac = config.ransac.clone();
     let mut removed = Vec::new();
-    for _ in 0..config.max_planes + 2 {
-        if removed.len() >= config.max_planes || pool.len() < min_inliers {
-            break;
-        }
-        let Some(fit) = fit_plane(&pool, &ransac) else {
+    while removed.len() < config.max_planes && pool.len() >= 3 && !standing.is_empty() {
+        let min_front = config.min_front_frac * standing.len() as f32;
+        let ring: Vec<DVec3> = (0..pool.len())
+            .filter(|&i| in_ring[i])
+            .map(|i| pool[i])
+            .collect();
+        let fit = fit_plane_where(&pool, &ransac, |plane| {
+            accept(plane, &ring, &standing, tau, min_ring_inliers, min_front)
+        });
+        let Some(fit) = fit.filter(|f| f.inliers.len() >= min_inliers) else {
             break;
         };
-        if fit.inliers.len() < min_inliers {
-            break;
-        }
-        let plane = fit.plane.oriented_towards(DVec3::ZERO);
-        let on_ring = fit.inliers.iter().filter(|&&i| in_ring[i]).count();
-        let front = standing
-            .iter()
-            .filter(|p| plane.signed_distance(**p) > tau)
-            .count();
-        let support = on_ring as f32 >= config.support_ring_frac * ring_total as f32
-            && front as f32 >= config.min_front_frac * standing.len() as f32;
+        let plane = refit_on(
+            &fit.plane.oriented_towards(DVec3::ZERO),
+            &context_points,
+            tau,
+        );
         tracing::trace!(
             inliers = fit.inliers.len(),
-            on_ring,
-            ring_total,
-            front,
+            pool = pool.len(),
             standing = standing.len(),
-            support,
-            "plane around a box"
+            "support plane"
         );
-        if support {
-            let plane = refit_on(&plane, &context_points, tau);
-            standing.retain(|p| plane.signed_distance(*p) > tau);
-            removed.push(plane);
-        }
-        // Drop the inliers from the pool.
+        standing.retain(|p| plane.signed_distance(*p) > tau);
         let mut is_inlier = vec![false; pool.len()];
         for &i in &fit.inliers {
             is_inlier[i] = true;
         }
         drop_marked(&mut pool, &is_inlier);
         drop_marked(&mut in_ring, &is_inlier);
+        removed.push(plane);
         ransac.seed = ransac.seed.wrapping_add(1);
     }
     removed
+}
+
+/// True when `plane` can be support or background of the boxed object:
+/// 1. it reaches beyond the box: at least `min_ring_inliers` of the `ring` samples
+///    (the context outside the box) lie within `tau` of it; the detection box bounds
+///    the object, so its own faces (a monitor's screen) stay inside;
+/// 2. something stands in front of it: at least `min_front` of the `standing` box
+///    samples lie more than `tau` in front of it. That rules out the planes RANSAC
+///    likes to draw through the object and a strip of desk beside it (a keyboard's
+///    keys and the desk are a degree or two apart) and the tops of other things at
+///    the object's height (a book beside a raised board): nothing stands in front of
+///    those.
+///
+/// Nothing here asks which plane covers the box centre: a box twice as wide as its
+/// object, centred on the desk beside it, still has the desk as support.
+fn accept(
+    plane: &Plane,
+    ring: &[DVec3],
+    standing: &[DVec3],
+    tau: f64,
+    min_ring_inliers: usize,
+    min_front: f32,
+) -> bool {
+    let plane = plane.oriented_towards(DVec3::ZERO);
+    let front = standing
+        .iter()
+        .filter(|p| plane.signed_distance(**p) > tau)
+        .count();
+    front as f32 >= min_front
+        && ring
+            .iter()
+            .filter(|p| plane.signed_distance(**p).abs() <= tau)
+            .count()
+            >= min_ring_inliers
 }
 
 /// Removes the items whose index is marked, keeping the order of the others.
