@@ -395,8 +395,9 @@ fn real_tum_frame_keyboard_mouse_monitor() {
 /// object's own face and kept, while a plane through the keyboard was removed as
 /// support with everything behind it. Now the support is the plane that reaches beyond
 /// the box with something in front of it, and the object need not cover the box
-/// centre. Boxes: the reported one, one three times the keyboard's width and one
-/// reaching up to the monitor's foot; each must give the keyboard of the tight box.
+/// centre. Boxes: the reported one, one three times the keyboard's width, one
+/// reaching up to the monitor's foot and another detector's; each must give the
+/// keyboard of the tight box.
 #[test]
 fn wide_box_centred_on_the_desk_still_gives_the_keyboard() {
     let test = "wide_box_centred_on_the_desk_still_gives_the_keyboard";
@@ -422,6 +423,14 @@ fn wide_box_centred_on_the_desk_still_gives_the_keyboard() {
         ),
         ("3x wide", BBox::new(0.0, 298.0, 420.0, 480.0)),
         ("tall", BBox::new(0.0, 200.0, 300.0, 480.0)),
+        // YOLOX-nano's box through `semcell segment`: a plane through the keys and
+        // the desk beyond them held more points than the desk and was taken as the
+        // support (mask 0.09 of the box) until supports had to have nothing just
+        // behind them.
+        (
+            "yolox-nano",
+            BBox::new(0.0, 308.318_4, 131.419_2, 478.526_07),
+        ),
     ];
     let mut objects = Vec::new();
     for (i, (name, b)) in wide.iter().enumerate() {

@@ -7,11 +7,12 @@
 //! 2. find the support (desk, floor; with [`DepthSegConfig::max_planes`] > 1 also
 //!    walls behind): by RANSAC, the largest plane of the context that reaches beyond
 //!    the box into the ring around it ([`DepthSegConfig::min_plane_frac`] of the
-//!    ring's points) and that something in the box stands in front of
-//!    ([`DepthSegConfig::min_front_frac`]); refitted on the context, it is removed
-//!    with every point behind it. Planes through the object (its own faces, the tilted
-//!    plane RANSAC draws through a keyboard and a strip of desk) and the tops of other
-//!    things at its height fail one test or the other and are kept;
+//!    ring's points), that something in the box stands in front of
+//!    ([`DepthSegConfig::min_front_frac`]) and that has (almost) nothing just behind
+//!    it ([`DepthSegConfig::max_behind_frac`]); refitted on the context, it is
+//!    removed with every point behind it. Planes through the object (its own faces,
+//!    the tilted plane RANSAC draws through a keyboard and a strip of desk) and the
+//!    tops of other things at its height fail one test or another and are kept;
 //! 3. the remaining pixels of the box are split into connected regions, 4-connected
 //!    where neighbouring depths differ by at most `max_step_frac * z` (so background
 //!    beyond a depth gap is a separate region); the object is the region with the
@@ -69,6 +70,11 @@ pub struct DepthSegConfig {
     /// fraction of the box's sampled pixels still standing (not on or behind an earlier
     /// plane) lie more than `ransac.distance_m` in front of it.
     pub min_front_frac: f32,
+    /// A support or background plane has (almost) nothing just under its surface: at
+    /// most this fraction of the context's samples lie between `2 * ransac.distance_m`
+    /// and `10 * ransac.distance_m` behind it (a plane cutting through the object
+    /// leaves the support on the object's side there).
+    pub max_behind_frac: f32,
     /// Neighbouring pixels are connected when their depths differ by at most this
     /// fraction of the depth (0.02: 2 cm at 1 m).
     pub max_step_frac: f32,
@@ -88,6 +94,7 @@ impl Default for DepthSegConfig {
             min_plane_frac: 0.15,
             min_ring_frac: 0.1,
             min_front_frac: 0.1,
+            max_behind_frac: 0.05,
             max_step_frac: 0.02,
             fill_holes: true,
         }

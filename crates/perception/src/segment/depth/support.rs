@@ -51,12 +51,22 @@ pub(super) fn support_planes(
     let mut removed = Vec::new();
     while removed.len() < config.max_planes && pool.len() >= 3 && !standing.is_empty() {
         let min_front = config.min_front_frac * standing.len() as f32;
+        let ring_len = in_ring.iter().filter(|&&r| r).count();
+        let max_behind = config.max_behind_frac * (ring_len + standing.len()) as f32;
         let ring: Vec<DVec3> = (0..pool.len())
             .filter(|&i| in_ring[i])
             .map(|i| pool[i])
             .collect();
         let fit = fit_plane_where(&pool, &ransac, |plane| {
-            accept(plane, &ring, &standing, tau, min_ring_inliers, min_front)
+            accept(
+                plane,
+                &ring,
+                &standing,
+                tau,
+                min_ring_inliers,
+                min_front,
+                max_behind,
+            )
         });
         let Some(fit) = fit.filter(|f| f.inliers.len() >= min_inliers) else {
             break;
@@ -90,11 +100,17 @@ pub(super) fn support_planes(
 ///    (the context outside the box) lie within `tau` of it; the detection box bounds
 ///    the object, so its own faces (a monitor's screen) stay inside;
 /// 2. something stands in front of it: at least `min_front` of the `standing` box
-///    samples lie more than `tau` in front of it. That rules out the planes RANSAC
-///    likes to draw through the object and a strip of desk beside it (a keyboard's
-///    keys and the desk are a degree or two apart) and the tops of other things at
-///    the object's height (a book beside a raised board): nothing stands in front of
-///    those.
+///    samples lie more than `tau` in front of it. That rules out the tops of other
+///    things at the object's height (a book beside a raised board): nothing stands in
+///    front of those;
+/// 3. (almost) nothing lies just behind it: at most `max_behind` of the ring and
+///    standing samples lie between `2 tau` and `10 tau` behind it. A support has
+///    nothing under its surface, while the planes RANSAC likes to draw through the
+///    object and a strip of desk beside it (a keyboard's keys and the desk are a degree
+///    or two apart, and such a plane holds more points than the desk alone) leave the
+///    desk on the object's side a few centimetres behind them (measured on TUM frame
+///    0: 14 % of the samples for the tilted plane, none for the desk). Background far
+///    behind (the floor beyond a desk's edge) is outside the band.
 ///
 /// Nothing here asks which plane covers the box centre: a box twice as wide as its
 /// object, centred on the desk beside it, still has the desk as support.
@@ -105,13 +121,22 @@ fn accept(
     tau: f64,
     min_ring_inliers: usize,
     min_front: f32,
+    max_behind: f32,
 ) -> bool {
     let plane = plane.oriented_towards(DVec3::ZERO);
     let front = standing
         .iter()
         .filter(|p| plane.signed_distance(**p) > tau)
         .count();
-    front as f32 >= min_front
+    if (front as f32) < min_front {
+        return false;
+    }
+    let just_behind = ring
+        .iter()
+        .chain(standing)
+        .filter(|p| (-10.0 * tau..-2.0 * tau).contains(&plane.signed_distance(**p)))
+        .count();
+    just_behind as f32 <= max_behind
         && ring
             .iter()
             .filter(|p| plane.signed_distance(**p).abs() <= tau)
