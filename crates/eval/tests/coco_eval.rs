@@ -233,10 +233,7 @@ fn equals_live_pycocotools_on_fresh_perturbations() {
     let Some(gt) = shared_gt(test) else {
         return;
     };
-    let probe = ["-c", "import pycocotools, numpy"];
-    if semcell_io::shared::require_tool("python3", &probe, "python3 with pycocotools", test)
-        .is_none()
-    {
+    if semcell_io::shared::require_python("pycocotools, numpy", test).is_none() {
         return;
     }
     let root = semcell_io::shared::workspace_root();

@@ -180,10 +180,7 @@ fn real_coco_annotations_match_pycocotools_ann_to_rle() {
 #[test]
 fn rle_matches_live_pycocotools_on_fresh_cases() {
     let test = "rle_matches_live_pycocotools_on_fresh_cases";
-    let probe = ["-c", "import pycocotools, numpy"];
-    if semcell_io::shared::require_tool("python3", &probe, "python3 with pycocotools", test)
-        .is_none()
-    {
+    if semcell_io::shared::require_python("pycocotools, numpy", test).is_none() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();

@@ -98,15 +98,7 @@ fn fresh_fixtures_equal_live_numpy() {
     else {
         return;
     };
-    let probe = ["-c", "import numpy, PIL, pycocotools"];
-    if semcell_io::shared::require_tool(
-        "python3",
-        &probe,
-        "python3 with numpy, pillow, pycocotools",
-        test,
-    )
-    .is_none()
-    {
+    if semcell_io::shared::require_python("numpy, PIL, pycocotools", test).is_none() {
         return;
     }
     let seed = std::time::SystemTime::now()

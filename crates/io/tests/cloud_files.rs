@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use semcell_core::{glam::DVec3, PointCloud};
-use semcell_io::shared::{require_tool, workspace_root};
+use semcell_io::shared::{require_python, run_ok, workspace_root};
 use semcell_io::{read_cloud, write_cloud, CloudWriteOptions};
 
 /// A seeded cloud with awkward values: negative coordinates, red = 0 (PCL's packed
@@ -159,30 +159,14 @@ fn bad_files_are_clear_errors() {
 /// What Open3D reads from each file (one Python process for all of them).
 fn open3d_read(paths: &[PathBuf]) -> Vec<serde_json::Value> {
     let script = workspace_root().join("reference/open3d_read_cloud.py");
-    let out = Command::new("python3")
-        .arg(script)
-        .args(paths)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = run_ok(Command::new("python3").arg(script).args(paths));
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
 #[test]
 fn open3d_reads_our_files() {
     let test = "open3d_reads_our_files";
-    if require_tool(
-        "python3",
-        &["-c", "import open3d"],
-        "Open3D (python3 -c 'import open3d')",
-        test,
-    )
-    .is_none()
-    {
+    if require_python("open3d", test).is_none() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -261,14 +245,7 @@ fn open3d_reads_our_files() {
 #[test]
 fn we_read_what_open3d_writes() {
     let test = "we_read_what_open3d_writes";
-    if require_tool(
-        "python3",
-        &["-c", "import open3d"],
-        "Open3D (python3 -c 'import open3d')",
-        test,
-    )
-    .is_none()
-    {
+    if require_python("open3d", test).is_none() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();

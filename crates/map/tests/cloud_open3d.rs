@@ -11,7 +11,7 @@
 use std::path::{Path, PathBuf};
 
 use semcell_core::{glam::DVec3, Intrinsics, PointCloud};
-use semcell_io::shared::{require, require_tool, workspace_root};
+use semcell_io::shared::{require, require_python, workspace_root};
 use semcell_io::{read_rgbd_frame, IntrinsicsSource};
 use semcell_map::cloud::{cloud_from_rgbd, CloudConfig};
 use semcell_map::voxel::VoxelGrid;
@@ -185,14 +185,7 @@ fn read_f64(path: &Path) -> Vec<[f64; 6]> {
 #[test]
 fn every_point_and_voxel_match_live_open3d() {
     let test = "every_point_and_voxel_match_live_open3d";
-    if require_tool(
-        "python3",
-        &["-c", "import open3d"],
-        "Open3D (python3 -c 'import open3d')",
-        test,
-    )
-    .is_none()
-    {
+    if require_python("open3d", test).is_none() {
         return;
     }
     if require("data/rgbd", test).is_none() {

@@ -9,7 +9,7 @@ use std::process::Command;
 
 use octree_common::{have_pyoctomap, octomap_answers, sample_points, world_cloud};
 use semcell_core::ClassTable;
-use semcell_io::shared::{require, require_tool};
+use semcell_io::shared::{require, require_tool, run_ok};
 use semcell_io::Dataset;
 use semcell_map::integrate::{insert_point_cloud, InsertConfig};
 use semcell_map::octomap::{
@@ -173,16 +173,7 @@ fn debian_convert_octree_reads_our_bt_exactly() {
     let tmp = tempfile::tempdir().unwrap();
     let (bt, converted) = (tmp.path().join("a.bt"), tmp.path().join("a_octomap.ot"));
     write_bt(&tree, &bt).unwrap();
-    let out = Command::new("convert_octree")
-        .arg(&bt)
-        .arg(&converted)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    run_ok(Command::new("convert_octree").arg(&bt).arg(&converted));
     // OctoMap read our .bt and wrote every node with its log-odds: the same tree.
     let theirs: Octree<Occupancy> = read_ot(&converted).unwrap();
     let ours = read_bt(&bt).unwrap();

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use semcell_io::shared::require_tool;
+use semcell_io::shared::require_python;
 use semcell_io::{Dataset, Layout};
 use semcell_recon::synth::{SynthCell, SynthConfig};
 
@@ -125,15 +125,7 @@ fn folder_reads_back_as_a_3dmatch_dataset() {
 
 #[test]
 fn pycocotools_decodes_our_masks_to_the_label_images() {
-    let probe = ["-c", "import pycocotools, numpy, PIL"];
-    if require_tool(
-        "python3",
-        &probe,
-        "python3 with pycocotools, numpy and pillow",
-        "pycocotools_decodes_our_masks",
-    )
-    .is_none()
-    {
+    if require_python("pycocotools, numpy, PIL", "pycocotools_decodes_our_masks").is_none() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();

@@ -9,7 +9,7 @@
 use std::io::Write;
 
 use semcell_core::glam::DVec3;
-use semcell_io::shared::require_tool;
+use semcell_io::shared::{require_python, run_ok};
 use semcell_recon::synth::{render, RenderSettings, Shape, SynthCell, SynthConfig};
 
 const SCRIPT: &str = r#"
@@ -43,9 +43,8 @@ print("ok")
 
 #[test]
 fn depth_and_objects_match_open3d_raycasting() {
-    let probe = ["-c", "import open3d, numpy"];
     let test = "depth_and_objects_match_open3d_raycasting";
-    if require_tool("python3", &probe, "python3 with open3d", test).is_none() {
+    if require_python("open3d, numpy", test).is_none() {
         return;
     }
     let config = SynthConfig {
@@ -84,16 +83,11 @@ fn depth_and_objects_match_open3d_raycasting() {
     let body = serde_json::json!({"boxes": boxes, "frames": frames});
     file.write_all(body.to_string().as_bytes()).unwrap();
     drop(file);
-    let out = std::process::Command::new("python3")
-        .args(["-c", SCRIPT])
-        .arg(&job)
-        .arg(tmp.path())
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    run_ok(
+        std::process::Command::new("python3")
+            .args(["-c", SCRIPT])
+            .arg(&job)
+            .arg(tmp.path()),
     );
 
     // The exact (unquantised) depth of each view, rendered again through the public

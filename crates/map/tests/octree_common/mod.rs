@@ -42,29 +42,18 @@ pub fn write_points(path: &Path, points: &[DVec3]) {
 /// Runs `python3 reference/<script> args...` from the workspace root; returns stdout.
 pub fn run_reference(script: &str, args: &[&str]) -> String {
     let root = semcell_io::shared::workspace_root();
-    let out = Command::new("python3")
-        .arg(root.join("reference").join(script))
-        .args(args)
-        .current_dir(&root)
-        .output()
-        .expect("run python3");
-    assert!(
-        out.status.success(),
-        "{script} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = semcell_io::shared::run_ok(
+        Command::new("python3")
+            .arg(root.join("reference").join(script))
+            .args(args)
+            .current_dir(&root),
     );
     String::from_utf8(out.stdout).expect("utf-8 output")
 }
 
 /// True when pyoctomap is importable (else skips, or panics in CI).
 pub fn have_pyoctomap(test: &str) -> bool {
-    semcell_io::shared::require_tool(
-        "python3",
-        &["-c", "import pyoctomap"],
-        "python3 with pyoctomap",
-        test,
-    )
-    .is_some()
+    semcell_io::shared::require_python("pyoctomap", test).is_some()
 }
 
 /// A small deterministic generator (SplitMix64), for seeded sampling in tests.
