@@ -2,13 +2,24 @@
 """Reference for semcell's segmentation: DeepLabV3 MobileNetV2 (VOC) with onnxruntime,
 numpy and OpenCV, written from the model's README, not from the Rust code.
 
-Two-stage: for each COCO ground-truth box of a class VOC knows (so the test isolates
-segmentation from detection), crop the box grown by a margin (clamped, whole pixels),
-cv2.resize to 257x257 (INTER_LINEAR), x / 127.5 - 1, run, cv2.resize the 21 logits back
-to the crop size (INTER_LINEAR), argmax == the class, keep pixels whose centre lies in the
-box, paste into the full image. Also the probability rule: the class's softmax per cell,
-cv2.resize to the crop, >= MIN_PROBABILITY. Raw: the whole image resized to 257x257, logits resized
-back to the image, argmax per pixel.
+Two-stage, on boxes from two kinds of source (each object records its "source"):
+- "gt": the COCO ground-truth boxes of classes VOC knows (so segmentation is tested apart
+  from detection), largest first;
+- "yolov12n", "yolox-nano" (DETECTORS): the boxes of the committed detector goldens
+  (crates/perception/tests/golden/detect/<model>.json, written by reference/onnx_detect.py
+  with onnxruntime, not by semcell), on the 30 COCO images and the 9 TUM fr1/desk frames
+  they cover: detections of classes VOC knows with score >= MIN_DETECTION_SCORE, highest
+  score first. A detection's class index names the COCO category of that rank by id in the
+  COCO annotation file (COCO's own 80-class order).
+Both: sides >= MIN_SIDE pixels, at most PER_IMAGE boxes per image and source, COCO names
+mapped to VOC by COCO_TO_VOC.
+
+Per box: crop the box grown by a margin (clamped, whole pixels), cv2.resize to 257x257
+(INTER_LINEAR), x / 127.5 - 1, run, cv2.resize the 21 logits back to the crop size
+(INTER_LINEAR), argmax == the class, keep pixels whose centre lies in the box, paste into
+the full image. Also the probability rule: the class's softmax per cell, cv2.resize to the
+crop, >= MIN_PROBABILITY. Raw: the whole image resized to 257x257, logits resized back to
+the image, argmax per pixel.
 
 It runs the original opset-9 file (onnxruntime accepts its Upsample); semcell runs the
 opset-11 copy with the same weights.
@@ -16,8 +27,12 @@ opset-11 copy with the same weights.
 JPEG decoders differ by a few levels (libjpeg-turbo in OpenCV, zune-jpeg in semcell),
 enough to move about 1 % of a mask's border pixels. The test is about segmentation, so
 with --decoded DIR the images are read from PNGs of semcell's own decoding (DIR/<path
-with "/" replaced by "__">.png); the golden records a checksum of each image's RGB
-bytes (see pixel_checksum) so the Rust test can check it starts from the same pixels.
+with "/" replaced by "__">.png; the TUM frames are PNGs already, read the same way); the
+golden records a checksum of the RGB bytes of every image it read (see pixel_checksum)
+so the Rust test can check it starts from the same pixels.
+
+--max-images N keeps the first N COCO images (by id) for every source and --max-frames M
+the first M TUM frames (by time) for the detector sources (the live test runs a subset).
 
 Usage (the Rust test writes the PNGs and runs this; see
 crates/perception/tests/segment_deeplab.rs, `regenerate_golden`):
@@ -34,6 +49,13 @@ import numpy as np
 import onnxruntime as ort
 from pycocotools import mask as mask_utils
 
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DETECT_GOLDENS = os.path.join(ROOT, "crates/perception/tests/golden/detect")
+# Detectors whose reference boxes are segmented: the default detector and YOLOX-nano.
+DETECTORS = ["yolov12n", "yolox-nano"]
+# YOLOX-nano's default score threshold (yolov12n's is 0.25): boxes both models report
+# with their default settings.
+MIN_DETECTION_SCORE = 0.3
 MODEL = "models/deeplabv3-mnv2-voc/deeplab_v3_1_default_1.onnx"
 COCO = "data/coco/instances_val2017_indoor_a.json"
 RAW_IMAGES = [
@@ -146,51 +168,94 @@ class Images:
         return rgb
 
 
+def voc_class(name, voc):
+    """The VOC index of a COCO class name, or None when VOC does not know it."""
+    voc_name = COCO_TO_VOC.get(name, name.replace(" ", ""))
+    return voc.index(voc_name) if voc_name in voc else None
+
+
+def large_enough(width, height):
+    return width >= MIN_SIDE and height >= MIN_SIDE
+
+
+def gt_boxes(coco, voc, images):
+    """(image, [(box, label, voc class, extra fields)]) of the COCO ground truth."""
+    names = {c["id"]: c["name"] for c in coco["categories"]}
+    by_image = {}
+    for a in coco["annotations"]:
+        name = names[a["category_id"]]
+        cls = voc_class(name, voc)
+        x, y, bw, bh = a["bbox"]
+        box = [round(x, 2), round(y, 2), round(x + bw, 2), round(y + bh, 2)]
+        if cls is not None and not a["iscrowd"] and large_enough(bw, bh):
+            by_image.setdefault(a["image_id"], []).append((a, box, name, cls))
+    for info in images:
+        anns = sorted(by_image.get(info["id"], []), key=lambda t: (-t[0]["area"], t[0]["id"]))
+        rel = "data/coco/val2017/" + info["file_name"]
+        yield rel, [(box, name, cls, {"annotation_id": a["id"]}) for a, box, name, cls in anns]
+
+
+def detector_boxes(model, coco, voc, coco_files, max_frames):
+    """(image, [(box, label, voc class, extra fields)]) of a detector golden: its COCO
+    images in coco_files and its first max_frames TUM frames."""
+    golden = json.load(open(os.path.join(DETECT_GOLDENS, model + ".json")))
+    # Class index i is the i-th COCO category by id (the 80-class order).
+    names = [c["name"] for c in sorted(coco["categories"], key=lambda c: c["id"])]
+    frames = sorted(i["file"] for i in golden["images"] if i["file"].startswith("data/rgbd/"))
+    keep = coco_files | set(frames[:max_frames])
+    for image in golden["images"]:
+        if image["file"] not in keep:
+            continue
+        found = []
+        for i, d in enumerate(image["detections"]):
+            name = names[d["class_index"]]
+            cls = voc_class(name, voc)
+            x0, y0, x1, y1 = d["bbox"]
+            if cls is not None and d["score"] >= MIN_DETECTION_SCORE and large_enough(x1 - x0, y1 - y0):
+                found.append((d["bbox"], name, cls, {"detection": i, "score": d["score"]}))
+        # Highest score first, ties in the golden's order (sorted() is stable).
+        yield image["file"], sorted(found, key=lambda t: -t[3]["score"])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--shared", default=os.path.join(os.path.dirname(__file__), "../../shared"))
+    ap.add_argument("--shared", default=os.path.join(ROOT, "../shared"))
     ap.add_argument("--out", required=True)
     ap.add_argument("--decoded", help="folder of PNGs of semcell's decoding of the images")
-    ap.add_argument("--max-images", type=int, default=30)
+    ap.add_argument("--max-images", type=int, default=30, help="COCO images per source")
+    ap.add_argument("--max-frames", type=int, default=9, help="TUM frames per detector")
     args = ap.parse_args()
     images_in = Images(args.shared, args.decoded)
 
     voc = open(os.path.join(args.shared, "models/deeplabv3-mnv2-voc/voc_labels.txt")).read().split()
     net = DeepLab(os.path.join(args.shared, MODEL))
     coco = json.load(open(os.path.join(args.shared, COCO)))
-    names = {c["id"]: c["name"] for c in coco["categories"]}
-    by_image = {}
-    for a in coco["annotations"]:
-        name = names[a["category_id"]]
-        voc_name = COCO_TO_VOC.get(name, name.replace(" ", ""))
-        x, y, bw, bh = a["bbox"]
-        if voc_name in voc and not a["iscrowd"] and bw >= MIN_SIDE and bh >= MIN_SIDE:
-            by_image.setdefault(a["image_id"], []).append((a, name, voc.index(voc_name)))
+    coco_images = sorted(coco["images"], key=lambda i: i["id"])[: args.max_images]
+    coco_files = {"data/coco/val2017/" + i["file_name"] for i in coco_images}
+    sources = [("gt", gt_boxes(coco, voc, coco_images))]
+    sources += [(m, detector_boxes(m, coco, voc, coco_files, args.max_frames)) for m in DETECTORS]
 
     objects = []
-    images = sorted(coco["images"], key=lambda i: i["id"])[: args.max_images]
-    for info in images:
-        anns = sorted(by_image.get(info["id"], []), key=lambda t: (-t[0]["area"], t[0]["id"]))
-        if not anns:
-            continue
-        rel = os.path.join("data/coco/val2017", info["file_name"])
-        rgb = images_in.read(rel)
-        for a, name, cls in anns[:PER_IMAGE]:
-            x, y, bw, bh = a["bbox"]
-            box = [round(x, 2), round(y, 2), round(x + bw, 2), round(y + bh, 2)]
-            mask, win = two_stage(net, rgb, box, cls)
-            mask_p, _ = two_stage(net, rgb, box, cls, MIN_PROBABILITY)
-            objects.append({
-                "image": rel,
-                "annotation_id": a["id"],
-                "label": name,
-                "voc_class": cls,
-                "bbox": box,
-                "window": list(win),
-                "area": int(mask.sum()),
-                "mask": rle_json(mask),
-                "mask_probability": rle_json(mask_p),
-            })
+    for source, per_image in sources:
+        for rel, boxes in per_image:
+            if not boxes:
+                continue
+            rgb = images_in.read(rel)
+            for box, name, cls, extra in boxes[:PER_IMAGE]:
+                mask, win = two_stage(net, rgb, box, cls)
+                mask_p, _ = two_stage(net, rgb, box, cls, MIN_PROBABILITY)
+                objects.append({
+                    "source": source,
+                    "image": rel,
+                    **extra,
+                    "label": name,
+                    "voc_class": cls,
+                    "bbox": box,
+                    "window": list(win),
+                    "area": int(mask.sum()),
+                    "mask": rle_json(mask),
+                    "mask_probability": rle_json(mask_p),
+                })
 
     raws = []
     for rel in RAW_IMAGES:
@@ -208,16 +273,26 @@ def main():
         "opencv": cv2.__version__,
         "decoded_by": "semcell" if args.decoded else "opencv",
         "image_checksums": images_in.hashes,
+        "detectors": DETECTORS,
+        "min_detection_score": MIN_DETECTION_SCORE,
+        "min_side": MIN_SIDE,
+        "per_image": PER_IMAGE,
         "margin_frac": MARGIN,
         "min_probability": MIN_PROBABILITY,
         "objects": objects,
         "raw": raws,
     }
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    with open(args.out, "w") as f:
+    # Written beside the target, then renamed: never a half-written golden.
+    tmp = args.out + ".tmp"
+    with open(tmp, "w") as f:
         json.dump(out, f, separators=(",", ":"))
         f.write("\n")
-    print(f"{len(objects)} objects, {len(raws)} raw images -> {args.out}")
+    os.replace(tmp, args.out)
+    counts = {}
+    for o in objects:
+        counts[o["source"]] = counts.get(o["source"], 0) + 1
+    print(f"objects per source {counts}, {len(raws)} raw images -> {args.out}")
 
 
 if __name__ == "__main__":
