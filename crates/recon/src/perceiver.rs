@@ -77,10 +77,14 @@ impl Window {
     }
 }
 
-/// The pixel windows of a set of regions, clipped to the image; empty regions dropped.
+/// The pixel windows of a set of regions, clipped to the image; empty regions dropped,
+/// and a window inside another one dropped too: its pixels are searched anyway, and
+/// every window costs a whole detector run (a crop is resized to the network input
+/// whatever its size). On TUM fr1/desk a desk's region often covers the frame, and the
+/// region of a second, smaller surface on it would double the cost for nothing.
 #[derive(Debug, Clone)]
 pub struct SearchWindows {
-    /// The windows, in region order.
+    /// The windows, in region order (of the regions whose window is kept).
     pub windows: Vec<Window>,
     /// Their union.
     pub examined: Mask,
@@ -107,6 +111,7 @@ impl SearchWindows {
                 })
                 .collect(),
         };
+        let windows = drop_contained(windows);
         let mut examined = Mask::filled(width, height, false);
         for w in &windows {
             for y in w.y0..w.y0 + w.height {
@@ -115,6 +120,27 @@ impl SearchWindows {
         }
         Self { windows, examined }
     }
+}
+
+/// `windows` without those inside another one (of two equal windows, the first stays).
+fn drop_contained(windows: Vec<Window>) -> Vec<Window> {
+    let inside = |a: &Window, b: &Window| {
+        a.x0 >= b.x0
+            && a.y0 >= b.y0
+            && a.x0 + a.width <= b.x0 + b.width
+            && a.y0 + a.height <= b.y0 + b.height
+    };
+    windows
+        .iter()
+        .enumerate()
+        .filter(|&(i, a)| {
+            !windows
+                .iter()
+                .enumerate()
+                .any(|(j, b)| j != i && inside(a, b) && (a != b || j < i))
+        })
+        .map(|(_, a)| *a)
+        .collect()
 }
 
 /// The crop of `frame` under `window`: colour, depth, the same pose, and intrinsics
@@ -320,5 +346,37 @@ mod tests {
         assert_eq!(p.examined_px(), 120);
         let one = SearchWindows::new(Some(&[BBox::new(2.5, 1.0, 4.0, 3.0)]), 12, 10);
         assert_eq!(one.examined.count(), 2 * 2);
+    }
+
+    #[test]
+    fn windows_inside_another_are_dropped_and_examined_is_unchanged() {
+        let w = |x0, y0, width, height| Window {
+            x0,
+            y0,
+            width,
+            height,
+        };
+        let regions = [
+            BBox::new(2.0, 2.0, 5.0, 5.0),   // inside the next one
+            BBox::new(0.0, 0.0, 8.0, 6.0),   // kept
+            BBox::new(6.0, 4.0, 12.0, 10.0), // overlaps it, not inside: kept
+            BBox::new(0.0, 0.0, 8.0, 6.0),   // equal to the second: dropped
+        ];
+        let s = SearchWindows::new(Some(&regions), 12, 10);
+        assert_eq!(s.windows, vec![w(0, 0, 8, 6), w(6, 4, 6, 6)]);
+        // The union of the kept windows is the union of all regions' windows.
+        let union = Mask::from_fn(12, 10, |x, y| {
+            regions.iter().any(|r| r.contains_pixel(x, y))
+        });
+        assert_eq!(s.examined, union);
+        assert_eq!(s.examined.count(), 8 * 6 + 6 * 6 - 2 * 2);
+        // Each kept window is cropped once.
+        let mut crops = 0;
+        perceive_windows(&frame(12, 10), Some(&regions), |_, _| {
+            crops += 1;
+            Ok(Vec::new())
+        })
+        .unwrap();
+        assert_eq!(crops, 2);
     }
 }

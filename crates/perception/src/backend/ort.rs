@@ -130,6 +130,11 @@ impl OrtBackend {
             .map_err(|e| not_onnx(e.to_string()))?
             .with_intra_threads(threads)
             .map_err(|e| not_onnx(e.to_string()))?
+            // Idle worker threads would otherwise spin after each run, taking the
+            // cores from the next model's run: the detector and the segmenter take
+            // turns in every frame.
+            .with_intra_op_spinning(false)
+            .map_err(|e| not_onnx(e.to_string()))?
             .commit_from_file(path)
             .map_err(|e| not_onnx(e.to_string()))?;
         let names: Vec<String> = session
