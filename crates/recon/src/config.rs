@@ -100,6 +100,10 @@ pub struct SurfaceConfig {
     /// A plane more than this far below the camera is the floor, not a work surface,
     /// metres (only applied when the frame has a pose).
     pub max_below_camera_m: f64,
+    /// A work surface is at least this large, square metres (its pixels' footprints
+    /// on its plane summed): a desk or a shelf board, not the top of a keyboard or a
+    /// book lying on the desk (about 0.07 m^2).
+    pub min_area_m2: f64,
     /// The largest connected piece of the inliers is kept (image-space, 8-connected
     /// on the sampling grid), so two desks at the same height stay apart.
     pub largest_component: bool,
@@ -117,6 +121,7 @@ impl Default for SurfaceConfig {
             max_tilt_deg: 15.0,
             max_tilt_unposed_deg: 55.0,
             max_below_camera_m: 1.3,
+            min_area_m2: 0.1,
             largest_component: true,
         }
     }

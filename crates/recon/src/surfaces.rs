@@ -14,7 +14,8 @@
 //!    a pose, a plane more than `max_below_camera_m` below the camera is the floor.
 //! 4. Its full-resolution inlier pixels (within `distance_m`), reduced to the largest
 //!    8-connected piece, are the surface's mask; the plane is refitted to them by least
-//!    squares.
+//!    squares. A surface smaller than `min_area_m2` on its plane ([`area_m2`]) is the
+//!    top of something lying on the desk, not a work surface, and is dropped.
 //!
 //! # Coordinate system
 //! Camera frame (x right, y down, z forward); planes oriented with the normal up.
@@ -118,6 +119,11 @@ pub fn find_surfaces(
                 }
             })
             .unwrap_or(plane);
+        let area = area_m2(frame, &surface, &refit, max_depth_m);
+        if area < config.min_area_m2 {
+            tracing::debug!(area, "plane too small for a work surface");
+            continue;
+        }
         let tilt_deg = refit.normal.dot(up).clamp(-1.0, 1.0).acos().to_degrees();
         out.push(Surface {
             mask: surface,
@@ -127,6 +133,34 @@ pub fn find_surfaces(
     }
     out.sort_by_key(|s| std::cmp::Reverse(s.mask.count()));
     out
+}
+
+/// The area of `mask` on `plane`, square metres: the sum of its pixels' footprints.
+/// A pixel at depth `z` whose ray is `r = ((u - cx) / fx, (v - cy) / fy, 1)` covers
+/// `z^2 / (fx |fy| |n . r|)` of a plane with unit normal `n` (its solid angle times the
+/// squared distance, over the cosine of the ray's incidence). Pixels without depth
+/// (or beyond `max_depth_m`) count nothing.
+pub fn area_m2(frame: &RgbdFrame, mask: &Mask, plane: &Plane, max_depth_m: f64) -> f64 {
+    let k = &frame.intrinsics;
+    let (w, h) = mask.size();
+    let mut area = 0.0;
+    for y in 0..h {
+        for x in 0..w {
+            if !mask.get(x, y) {
+                continue;
+            }
+            let Some(z) = frame.depth_m(x, y).map(f64::from) else {
+                continue;
+            };
+            if z >= max_depth_m {
+                continue;
+            }
+            let r = k.unproject(x as f64, y as f64, 1.0);
+            let cos = plane.normal.dot(r).abs().max(1e-6);
+            area += z * z / (k.fx * k.fy.abs() * cos);
+        }
+    }
+    area
 }
 
 /// The full-resolution pixels within `distance_m` of `plane`, reduced to the largest
@@ -210,6 +244,56 @@ pub fn largest_component(mask: &Mask) -> Mask {
 mod tests {
     use super::*;
     use semcell_core::{Image, Intrinsics};
+
+    #[test]
+    fn area_of_a_facing_and_of_a_grazing_plane() {
+        // Facing the camera at z = 1 m, f = 100 px: each pixel covers 1 cm x 1 cm.
+        let k = Intrinsics::new(100.0, 100.0, 49.5, 39.5, 100, 80);
+        let flat = RgbdFrame::new(
+            Image::filled(100, 80, [0u8; 3]),
+            Image::filled(100, 80, 1000u16),
+            1000.0,
+            k,
+            "wall",
+        )
+        .unwrap();
+        let wall = Plane {
+            normal: DVec3::new(0.0, 0.0, -1.0),
+            offset: 1.0,
+        };
+        let block = Mask::from_fn(100, 80, |x, y| {
+            (10..60).contains(&x) && (5..45).contains(&y)
+        });
+        let area = area_m2(&flat, &block, &wall, 3.0);
+        // 2000 pixels of 1e-4 m^2, up to rounding.
+        assert!((area - 0.2).abs() < 1e-9, "{area}");
+        // A floor 0.8 m below a level camera, seen at a grazing angle: the pixels that
+        // land in x in [-0.2, 0.2], z in [2, 3] m cover that 0.4 m^2 rectangle, up to the
+        // pixels cut by its edges (about 3 % of its border rows and columns here).
+        let k = Intrinsics::new(200.0, 200.0, 159.5, 119.5, 320, 240);
+        let z_at = |v: u32| 0.8 * 200.0 / (v as f64 - 119.5);
+        let depth = Image::from_fn(320, 240, |_, v| {
+            if v < 125 {
+                0
+            } else {
+                (z_at(v) * 1000.0).round() as u16
+            }
+        });
+        let floor_frame =
+            RgbdFrame::new(Image::filled(320, 240, [0u8; 3]), depth, 1000.0, k, "floor").unwrap();
+        let floor = Plane {
+            normal: DVec3::new(0.0, -1.0, 0.0),
+            offset: 0.8,
+        };
+        let rect = Mask::from_fn(320, 240, |u, v| {
+            v >= 125 && {
+                let p = k.unproject(u as f64, v as f64, z_at(v));
+                p.x.abs() <= 0.2 && (2.0..=3.0).contains(&p.z)
+            }
+        });
+        let area = area_m2(&floor_frame, &rect, &floor, 5.0);
+        assert!((area - 0.4).abs() < 0.03 * 0.4, "{area}");
+    }
 
     #[test]
     fn finds_a_table_top_below_a_level_camera() {
