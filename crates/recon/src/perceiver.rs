@@ -2,11 +2,12 @@
 //! in, segmented objects in full-image pixels out, with the pixels it examined.
 //!
 //! Implementations see only crops: [`perceive_windows`] cuts the frame into the
-//! regions' pixel windows ([`SearchWindows`]), hands each crop (colour, depth, shifted
-//! intrinsics) to the implementation, pastes the masks back at the crop's anchor
-//! (Eq. 4.3-4.4: `x_orig = x_crop + x_anchor`) and merges objects found in two
-//! overlapping windows. So no pixel outside the regions can be searched, and
-//! [`Perception::examined`] records exactly which were.
+//! regions' pixel windows ([`SearchWindows`]; windows that overlap enough are merged
+//! into one, its pixels outside the regions blanked), hands each crop (colour, depth,
+//! shifted intrinsics) to the implementation, pastes the masks back at the crop's
+//! anchor (Eq. 4.3-4.4: `x_orig = x_crop + x_anchor`), cuts them to the regions and
+//! merges objects found in two overlapping windows. So no pixel outside the regions
+//! can be searched, and [`Perception::examined`] records exactly which were.
 //!
 //! # Coordinate system
 //! Boxes and masks in full-image pixels, `[x0, x1) x [y0, y1)`.
@@ -77,16 +78,22 @@ impl Window {
     }
 }
 
-/// The pixel windows of a set of regions, clipped to the image; empty regions dropped,
-/// and a window inside another one dropped too: its pixels are searched anyway, and
-/// every window costs a whole detector run (a crop is resized to the network input
-/// whatever its size). On TUM fr1/desk a desk's region often covers the frame, and the
-/// region of a second, smaller surface on it would double the cost for nothing.
+/// The pixel windows of a set of regions, clipped to the image, empty regions dropped.
+///
+/// Every window costs a whole detector run (a crop is resized to the network input
+/// whatever its size), so overlapping windows are merged: two windows whose bounding
+/// window is no larger than the two together (`area(A ∪ B box) <= area(A) + area(B)`,
+/// which includes one inside the other) become that bounding window, until no pair
+/// qualifies. On TUM fr1/desk the desk's region and a second desk's overlap that much,
+/// and two detector runs became one. The pixels a merged window adds outside the
+/// regions are blanked in its crop ([`crop_frame`]: grey, no depth) and anything found
+/// there is cut away ([`perceive_windows`]), so `examined` stays the union of the
+/// regions.
 #[derive(Debug, Clone)]
 pub struct SearchWindows {
-    /// The windows, in region order (of the regions whose window is kept).
+    /// The windows after merging.
     pub windows: Vec<Window>,
-    /// Their union.
+    /// The union of the regions' windows: the pixels searched.
     pub examined: Mask,
 }
 
@@ -111,36 +118,46 @@ impl SearchWindows {
                 })
                 .collect(),
         };
-        let windows = drop_contained(windows);
         let mut examined = Mask::filled(width, height, false);
         for w in &windows {
             for y in w.y0..w.y0 + w.height {
                 examined.row_mut(y)[w.x0 as usize..(w.x0 + w.width) as usize].fill(true);
             }
         }
-        Self { windows, examined }
+        Self {
+            windows: merge_windows(windows),
+            examined,
+        }
     }
 }
 
-/// `windows` without those inside another one (of two equal windows, the first stays).
-fn drop_contained(windows: Vec<Window>) -> Vec<Window> {
-    let inside = |a: &Window, b: &Window| {
-        a.x0 >= b.x0
-            && a.y0 >= b.y0
-            && a.x0 + a.width <= b.x0 + b.width
-            && a.y0 + a.height <= b.y0 + b.height
-    };
-    windows
-        .iter()
-        .enumerate()
-        .filter(|&(i, a)| {
-            !windows
-                .iter()
-                .enumerate()
-                .any(|(j, b)| j != i && inside(a, b) && (a != b || j < i))
-        })
-        .map(|(_, a)| *a)
-        .collect()
+/// `windows` with every pair whose bounding window is no larger than the two together
+/// replaced by that window, until none is left; the first of a pair takes the place of
+/// both.
+fn merge_windows(mut windows: Vec<Window>) -> Vec<Window> {
+    let area = |w: &Window| w.width as u64 * w.height as u64;
+    'again: loop {
+        for i in 0..windows.len() {
+            for j in i + 1..windows.len() {
+                let (a, b) = (windows[i], windows[j]);
+                let (x0, y0) = (a.x0.min(b.x0), a.y0.min(b.y0));
+                let x1 = (a.x0 + a.width).max(b.x0 + b.width);
+                let y1 = (a.y0 + a.height).max(b.y0 + b.height);
+                let union = Window {
+                    x0,
+                    y0,
+                    width: x1 - x0,
+                    height: y1 - y0,
+                };
+                if area(&union) <= area(&a) + area(&b) {
+                    windows[i] = union;
+                    windows.remove(j);
+                    continue 'again;
+                }
+            }
+        }
+        return windows;
+    }
 }
 
 /// The crop of `frame` under `window`: colour, depth, the same pose, and intrinsics
@@ -203,9 +220,16 @@ pub fn perceive_windows(
     let search = SearchWindows::new(regions, w, h);
     let mut found: Vec<Found> = Vec::new();
     for (i, window) in search.windows.iter().enumerate() {
-        let crop = crop_frame(frame, window)?;
+        let mut crop = crop_frame(frame, window)?;
+        let whole = blank_outside(&mut crop, window, &search.examined) == 0;
         for o in find(&crop, window)? {
-            let full = paste(&o, window, w, h);
+            let mut full = paste(&o, window, w, h);
+            if !whole {
+                match clip_to(full, &search.examined) {
+                    Some(clipped) => full = clipped,
+                    None => continue,
+                }
+            }
             merge_into(&mut found, full, o.key, i);
         }
     }
@@ -215,6 +239,66 @@ pub fn perceive_windows(
         objects,
         examined: search.examined,
     })
+}
+
+/// The grey that blanked pixels get (the letterbox colour of YOLO-style detectors).
+const BLANK_RGB: [u8; 3] = [114, 114, 114];
+
+/// Blanks the pixels of `crop` (the crop of `window`) outside `examined`: grey colour,
+/// no depth. Returns how many were blanked.
+fn blank_outside(crop: &mut RgbdFrame, window: &Window, examined: &Mask) -> usize {
+    let mut blanked = 0;
+    for y in 0..window.height {
+        for x in 0..window.width {
+            if !examined.get(window.x0 + x, window.y0 + y) {
+                crop.color.set(x, y, BLANK_RGB);
+                crop.depth.set(x, y, 0);
+                blanked += 1;
+            }
+        }
+    }
+    blanked
+}
+
+/// `o` with its mask cut to `examined`, and its box to the cut mask's bounds when
+/// pixels were cut; `None` when nothing is left.
+fn clip_to(o: SegmentedObject, examined: &Mask) -> Option<SegmentedObject> {
+    let SegmentedObject {
+        mut detection,
+        mut mask,
+        ..
+    } = o;
+    let before = mask.count();
+    let (w, h) = mask.size();
+    let (mut lo, mut hi) = ([u32::MAX; 2], [0u32; 2]);
+    let mut kept = 0;
+    for y in 0..h {
+        for x in 0..w {
+            if !mask.get(x, y) {
+                continue;
+            }
+            if !examined.get(x, y) {
+                mask.set(x, y, false);
+                continue;
+            }
+            kept += 1;
+            (lo[0], lo[1]) = (lo[0].min(x), lo[1].min(y));
+            (hi[0], hi[1]) = (hi[0].max(x + 1), hi[1].max(y + 1));
+        }
+    }
+    if kept == 0 {
+        return None;
+    }
+    if kept < before {
+        let b = detection.bbox;
+        detection.bbox = BBox::new(
+            b.x0.max(lo[0] as f32),
+            b.y0.max(lo[1] as f32),
+            b.x1.min(hi[0] as f32),
+            b.y1.min(hi[1] as f32),
+        );
+    }
+    Some(SegmentedObject::new(detection, mask))
 }
 
 /// Eq. 4.3-4.4: a crop object in full-image pixels (box and mask shifted by the anchor).
@@ -316,10 +400,11 @@ mod tests {
         let p_crop = c.intrinsics.unproject(0.0, 0.0, 1.0);
         let p_full = f.intrinsics.unproject(3.0, 2.0, 1.0);
         assert!((p_crop - p_full).length() < 1e-12);
-        // Two windows see the same keyed object: one object, masks united.
+        // Two windows (too different to merge) see the same keyed object: one
+        // object, masks united.
         let regions = [
             BBox::new(0.0, 0.0, 6.0, 10.0),
-            BBox::new(4.0, 0.0, 12.0, 10.0),
+            BBox::new(4.0, 0.0, 12.0, 4.0),
         ];
         let p = perceive_windows(&f, Some(&regions), |crop, _| {
             let det = Detection {
@@ -343,13 +428,13 @@ mod tests {
         assert_eq!(o.mask.count(), 4);
         assert!(o.mask.get(0, 0) && o.mask.get(1, 0) && o.mask.get(4, 0) && o.mask.get(5, 0));
         assert_eq!(o.detection.bbox, BBox::new(0.0, 0.0, 6.0, 1.0));
-        assert_eq!(p.examined_px(), 120);
+        assert_eq!(p.examined_px(), 60 + 32 - 8);
         let one = SearchWindows::new(Some(&[BBox::new(2.5, 1.0, 4.0, 3.0)]), 12, 10);
         assert_eq!(one.examined.count(), 2 * 2);
     }
 
     #[test]
-    fn windows_inside_another_are_dropped_and_examined_is_unchanged() {
+    fn windows_inside_another_or_overlapping_enough_are_merged() {
         let w = |x0, y0, width, height| Window {
             x0,
             y0,
@@ -359,8 +444,8 @@ mod tests {
         let regions = [
             BBox::new(2.0, 2.0, 5.0, 5.0),   // inside the next one
             BBox::new(0.0, 0.0, 8.0, 6.0),   // kept
-            BBox::new(6.0, 4.0, 12.0, 10.0), // overlaps it, not inside: kept
-            BBox::new(0.0, 0.0, 8.0, 6.0),   // equal to the second: dropped
+            BBox::new(6.0, 4.0, 12.0, 10.0), // bounding window 120 > 48 + 36: kept apart
+            BBox::new(0.0, 0.0, 8.0, 6.0),   // equal to the second
         ];
         let s = SearchWindows::new(Some(&regions), 12, 10);
         assert_eq!(s.windows, vec![w(0, 0, 8, 6), w(6, 4, 6, 6)]);
@@ -370,13 +455,79 @@ mod tests {
         });
         assert_eq!(s.examined, union);
         assert_eq!(s.examined.count(), 8 * 6 + 6 * 6 - 2 * 2);
-        // Each kept window is cropped once.
+    }
+
+    #[test]
+    fn a_merged_window_blanks_and_cuts_what_lies_outside_the_regions() {
+        // Two 8x8 regions overlapping in 6x6: their 10x10 bounding window (100 px) is
+        // smaller than the two (128), so one crop; 100 - (64 + 64 - 36) = 8 pixels of
+        // it (two 2x2 corners) are outside both.
+        let regions = [
+            BBox::new(0.0, 0.0, 8.0, 8.0),
+            BBox::new(2.0, 2.0, 10.0, 10.0),
+        ];
+        let f = frame(12, 10);
+        let s = SearchWindows::new(Some(&regions), 12, 10);
+        assert_eq!(s.windows.len(), 1);
+        assert_eq!(s.examined.count(), 92);
         let mut crops = 0;
-        perceive_windows(&frame(12, 10), Some(&regions), |_, _| {
+        let p = perceive_windows(&f, Some(&regions), |crop, window| {
             crops += 1;
-            Ok(Vec::new())
+            assert_eq!((window.width, window.height), (10, 10));
+            // The corner (9, 0) is outside both regions: blanked; (5, 5) is not.
+            assert_eq!(crop.color.get(9, 0), BLANK_RGB);
+            assert_eq!(crop.depth.get(9, 0), 0);
+            assert_eq!(crop.color.get(5, 5), [5, 5, 0]);
+            assert_eq!(crop.depth.get(5, 5), 1000);
+            let det = |label: &str, bbox| Detection {
+                class_index: 0,
+                label: label.into(),
+                score: 1.0,
+                bbox,
+            };
+            Ok(vec![
+                // Covers the whole crop: cut to the 92 region pixels.
+                CropObject {
+                    detection: det("cup", BBox::new(0.0, 0.0, 10.0, 10.0)),
+                    mask: Mask::filled(10, 10, true),
+                    key: None,
+                },
+                // Only in the blanked corner top right: dropped.
+                CropObject {
+                    detection: det("mug", BBox::new(8.0, 0.0, 10.0, 2.0)),
+                    mask: Mask::from_fn(10, 10, |x, y| x >= 8 && y < 2),
+                    key: None,
+                },
+                // Half in the corner: cut, and its box with it.
+                CropObject {
+                    detection: det("pen", BBox::new(6.0, 0.0, 10.0, 2.0)),
+                    mask: Mask::from_fn(10, 10, |x, y| x >= 6 && y < 2),
+                    key: None,
+                },
+            ])
         })
         .unwrap();
-        assert_eq!(crops, 2);
+        assert_eq!(crops, 1);
+        assert_eq!(p.examined, s.examined);
+        let labels: Vec<&str> = p
+            .objects
+            .iter()
+            .map(|o| o.detection.label.as_str())
+            .collect();
+        assert_eq!(labels.len(), 2, "{labels:?}");
+        let cup = p
+            .objects
+            .iter()
+            .find(|o| o.detection.label == "cup")
+            .unwrap();
+        assert_eq!(cup.mask, s.examined);
+        let pen = p
+            .objects
+            .iter()
+            .find(|o| o.detection.label == "pen")
+            .unwrap();
+        assert_eq!(pen.mask.count(), 4);
+        assert_eq!(pen.detection.bbox, BBox::new(6.0, 0.0, 8.0, 2.0));
+        assert!(pen.centroid_px.is_some_and(|c| (c[0] - 6.5).abs() < 1e-12));
     }
 }
