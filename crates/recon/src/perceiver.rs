@@ -14,6 +14,7 @@
 
 use semcell_core::{BBox, Detection, Intrinsics, Mask, RgbdFrame, SegmentedObject};
 
+use crate::offline::mask_bbox;
 use crate::Result;
 
 /// What a perceiver found in one frame.
@@ -265,40 +266,25 @@ fn blank_outside(crop: &mut RgbdFrame, window: &Window, examined: &Mask) -> usiz
 fn clip_to(o: SegmentedObject, examined: &Mask) -> Option<SegmentedObject> {
     let SegmentedObject {
         mut detection,
-        mut mask,
+        mask,
         ..
     } = o;
-    let before = mask.count();
     let (w, h) = mask.size();
-    let (mut lo, mut hi) = ([u32::MAX; 2], [0u32; 2]);
-    let mut kept = 0;
-    for y in 0..h {
-        for x in 0..w {
-            if !mask.get(x, y) {
-                continue;
-            }
-            if !examined.get(x, y) {
-                mask.set(x, y, false);
-                continue;
-            }
-            kept += 1;
-            (lo[0], lo[1]) = (lo[0].min(x), lo[1].min(y));
-            (hi[0], hi[1]) = (hi[0].max(x + 1), hi[1].max(y + 1));
-        }
-    }
+    let cut = Mask::from_fn(w, h, |x, y| mask.get(x, y) && examined.get(x, y));
+    let kept = cut.count();
     if kept == 0 {
         return None;
     }
-    if kept < before {
-        let b = detection.bbox;
+    if kept < mask.count() {
+        let (b, m) = (detection.bbox, mask_bbox(&cut));
         detection.bbox = BBox::new(
-            b.x0.max(lo[0] as f32),
-            b.y0.max(lo[1] as f32),
-            b.x1.min(hi[0] as f32),
-            b.y1.min(hi[1] as f32),
+            b.x0.max(m.x0),
+            b.y0.max(m.y0),
+            b.x1.min(m.x1),
+            b.y1.min(m.y1),
         );
     }
-    Some(SegmentedObject::new(detection, mask))
+    Some(SegmentedObject::new(detection, cut))
 }
 
 /// Eq. 4.3-4.4: a crop object in full-image pixels (box and mask shifted by the anchor).
