@@ -51,12 +51,11 @@ pub(super) fn support_planes(
     let mut removed = Vec::new();
     while removed.len() < config.max_planes && pool.len() >= 3 && !standing.is_empty() {
         let min_front = config.min_front_frac * standing.len() as f32;
-        let ring_len = in_ring.iter().filter(|&&r| r).count();
-        let max_behind = config.max_behind_frac * (ring_len + standing.len()) as f32;
         let ring: Vec<DVec3> = (0..pool.len())
             .filter(|&i| in_ring[i])
             .map(|i| pool[i])
             .collect();
+        let max_behind = config.max_behind_frac * (ring.len() + standing.len()) as f32;
         let fit = fit_plane_where(&pool, &ransac, |plane| {
             accept(
                 plane,
