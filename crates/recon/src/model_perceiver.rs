@@ -9,7 +9,9 @@
 
 use semcell_core::{BBox, RgbdFrame};
 use semcell_perception::backend::BackendOptions;
-use semcell_perception::segment::{segment_detections, DepthView, SegmentConfig, Segmenter};
+use semcell_perception::segment::{
+    segment_detections, DepthView, SegmentConfig, Segmented, Segmenter,
+};
 use semcell_perception::{Detector, ModelDirs};
 
 use crate::perceiver::{perceive_windows, CropObject, Perceiver, Perception};
@@ -140,11 +142,9 @@ impl Perceiver for ModelPerceiver {
             if wanted.is_empty() {
                 return Ok(Vec::new());
             }
-            let has_depth = crop.depth.pixels().iter().any(|&d| d != 0 && d != u16::MAX);
-            let view = has_depth.then(|| DepthView::from_frame(crop));
             let segmented = segment_detections(
                 &crop.color,
-                view.as_ref(),
+                crop_depth(crop).as_ref(),
                 &wanted,
                 self.segmenter.as_ref(),
                 &self.config,
@@ -154,27 +154,38 @@ impl Perceiver for ModelPerceiver {
                 found = segmented.objects.len(),
                 "model perception in a window"
             );
-            Ok(segmented
-                .objects
-                .into_iter()
-                .map(|s| {
-                    let d = s.object.detection;
-                    let mut mask = s.object.mask;
-                    // A mask covering almost none of its box is a failed segmentation
-                    // (depth-based masks can collapse onto a few pixels): the box is a
-                    // better estimate of where the object is.
-                    if (mask.count() as f32) < MIN_MASK_FRAC * d.bbox.area() {
-                        tracing::warn!(label = %d.label, pixels = mask.count(), "mask collapsed; using the box");
-                        let (w, h) = mask.size();
-                        mask = semcell_core::Mask::from_fn(w, h, |x, y| d.bbox.contains_pixel(x, y));
-                    }
-                    CropObject {
-                        detection: d,
-                        mask,
-                        key: None,
-                    }
-                })
-                .collect())
+            Ok(crop_objects(segmented))
         })
     }
+}
+
+/// The depth of a crop for depth-based segmentation, `None` when it holds no
+/// measurement at all (a colour-only frame).
+pub fn crop_depth(crop: &RgbdFrame) -> Option<DepthView<'_>> {
+    let has_depth = crop.depth.pixels().iter().any(|&d| d != 0 && d != u16::MAX);
+    has_depth.then(|| DepthView::from_frame(crop))
+}
+
+/// The crop objects of a two-stage result. A mask covering almost none of its box
+/// ([`MIN_MASK_FRAC`]) is a failed segmentation (depth-based masks can collapse onto a
+/// few pixels): the box is a better estimate of where the object is.
+pub fn crop_objects(segmented: Segmented) -> Vec<CropObject> {
+    segmented
+        .objects
+        .into_iter()
+        .map(|s| {
+            let d = s.object.detection;
+            let mut mask = s.object.mask;
+            if (mask.count() as f32) < MIN_MASK_FRAC * d.bbox.area() {
+                tracing::warn!(label = %d.label, pixels = mask.count(), "mask collapsed; using the box");
+                let (w, h) = mask.size();
+                mask = semcell_core::Mask::from_fn(w, h, |x, y| d.bbox.contains_pixel(x, y));
+            }
+            CropObject {
+                detection: d,
+                mask,
+                key: None,
+            }
+        })
+        .collect()
 }

@@ -213,3 +213,18 @@ pub fn mask_bbox(mask: &Mask) -> semcell_core::BBox {
     }
     semcell_core::BBox::new(x0 as f32, y0 as f32, x1 as f32, y1 as f32)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mask_bbox_is_the_half_open_pixel_box() {
+        let m = Mask::from_fn(6, 5, |x, y| (1..=3).contains(&x) && (2..=3).contains(&y));
+        assert_eq!(mask_bbox(&m), semcell_core::BBox::new(1.0, 2.0, 4.0, 4.0));
+        assert_eq!(
+            mask_bbox(&Mask::filled(3, 3, false)),
+            semcell_core::BBox::new(0.0, 0.0, 0.0, 0.0)
+        );
+    }
+}

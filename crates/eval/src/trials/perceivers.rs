@@ -15,10 +15,11 @@ use std::sync::Arc;
 
 use semcell_core::{BBox, Detection, Mask, RgbdFrame, SegmentedObject};
 use semcell_perception::segment::Segmenter;
-use semcell_perception::segment::{segment_detections, segment_raw, DepthView, SegmentConfig};
+use semcell_perception::segment::{segment_detections, segment_raw, SegmentConfig};
 use semcell_perception::Detector;
-use semcell_recon::model_perceiver::MIN_MASK_FRAC;
-use semcell_recon::perceiver::{perceive_windows, CropObject, Perceiver, Perception};
+use semcell_recon::model_perceiver::{crop_depth, crop_objects};
+use semcell_recon::offline::mask_bbox;
+use semcell_recon::perceiver::{perceive_windows, Perceiver, Perception};
 
 use super::clock::StageClock;
 
@@ -88,35 +89,16 @@ impl Perceiver for StagedModelPerceiver {
             if wanted.is_empty() {
                 return Ok(Vec::new());
             }
-            let has_depth = crop.depth.pixels().iter().any(|&d| d != 0 && d != u16::MAX);
-            let view = has_depth.then(|| DepthView::from_frame(crop));
             let segmented = segment_detections(
                 &crop.color,
-                view.as_ref(),
+                crop_depth(crop).as_ref(),
                 &wanted,
                 self.segmenter.as_deref(),
                 &self.config,
             )?;
             self.clock.record(|t| t.add_segment(&segmented.timings));
-            Ok(segmented
-                .objects
-                .into_iter()
-                .map(|s| {
-                    let d = s.object.detection;
-                    let mut mask = s.object.mask;
-                    // As ModelPerceiver: a mask covering almost none of its box is a
-                    // failed segmentation, and the box is the better estimate.
-                    if (mask.count() as f32) < MIN_MASK_FRAC * d.bbox.area() {
-                        let (w, h) = mask.size();
-                        mask = Mask::from_fn(w, h, |x, y| d.bbox.contains_pixel(x, y));
-                    }
-                    CropObject {
-                        detection: d,
-                        mask,
-                        key: None,
-                    }
-                })
-                .collect())
+            // As ModelPerceiver, collapsed masks included.
+            Ok(crop_objects(segmented))
         })
     }
 }
@@ -189,12 +171,11 @@ impl Perceiver for RawPerceiver {
                 continue;
             };
             let mask = raw.labels.map(|l| l as usize == c);
-            if mask.count() < self.min_pixels {
+            // At least one pixel, so the box is the mask's.
+            if mask.count() < self.min_pixels.max(1) {
                 continue;
             }
-            let Some(bbox) = mask_bounds(&mask) else {
-                continue;
-            };
+            let bbox = mask_bbox(&mask);
             let detection = Detection {
                 class_index: self.labels.iter().position(|l| l == class).unwrap_or(c),
                 label: class.clone(),
@@ -232,35 +213,8 @@ impl Perceiver for WholeFrame {
     }
 }
 
-/// The box `[x0, x1) x [y0, y1)` of the mask's pixels; `None` when it is empty.
-fn mask_bounds(mask: &Mask) -> Option<BBox> {
-    let mut b: Option<[u32; 4]> = None;
-    for y in 0..mask.height() {
-        for (x, _) in mask.row(y).iter().enumerate().filter(|(_, &m)| m) {
-            let x = x as u32;
-            b = Some(match b {
-                None => [x, y, x, y],
-                Some([x0, y0, x1, _]) => [x0.min(x), y0, x1.max(x), y],
-            });
-        }
-    }
-    b.map(|[x0, y0, x1, y1]| BBox::new(x0 as f32, y0 as f32, x1 as f32 + 1.0, y1 as f32 + 1.0))
-}
-
 fn stem(p: &std::path::Path) -> String {
     p.file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn mask_bounds_are_half_open_pixel_boxes() {
-        let m = Mask::from_fn(6, 5, |x, y| (1..=3).contains(&x) && (2..=3).contains(&y));
-        assert_eq!(mask_bounds(&m), Some(BBox::new(1.0, 2.0, 4.0, 4.0)));
-        assert_eq!(mask_bounds(&Mask::filled(3, 3, false)), None);
-    }
 }
