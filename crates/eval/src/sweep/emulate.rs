@@ -16,13 +16,9 @@
 //! model's at every `N`. The mask goes back through the same Eq. 4.1-4.4 mapping (every
 //! step is a stretch of the crop, so the model's grid still covers the crop exactly).
 
-use std::time::Instant;
-
 use semcell_core::{BBox, Mask, RgbImage};
-use semcell_perception::resize_bilinear;
-use semcell_perception::segment::remap::{argmax_mask, probability_mask};
 use semcell_perception::segment::{
-    CropWindow, MaskRule, ResizeMap, SegmentConfig, SegmentError, SegmentTimings, Segmenter,
+    segmenter_mask_via, SegmentConfig, SegmentError, SegmentTimings, Segmenter,
 };
 
 /// The emulation, in one paragraph for reports.
@@ -54,52 +50,6 @@ pub fn mask_at_size(
     config: &SegmentConfig,
     timings: &mut SegmentTimings,
 ) -> Result<Mask, SegmentError> {
-    let (w, h) = image.size();
-    let Some(window) = CropWindow::from_box(bbox, config.margin_frac, w, h) else {
-        return Ok(Mask::filled(w, h, false));
-    };
-    let t0 = Instant::now();
-    let crop = image.crop(window.x0, window.y0, window.width, window.height)?;
-    let input = if is_native(segmenter, n) {
-        segmenter.prepare(&crop)
-    } else {
-        segmenter.prepare(&resize_bilinear(&crop, n, n))
-    };
-    let t1 = Instant::now();
-    let output = segmenter.run_tensor(input)?;
-    let t2 = Instant::now();
-    let scores = output.scores();
-    let map = ResizeMap::new(window, scores.width() as u32, scores.height() as u32);
-    let mut mask = match config.mask_rule {
-        MaskRule::Argmax => argmax_mask(&scores, class, &map, config.sampling, w, h),
-        MaskRule::Probability => {
-            let grid = if segmenter.outputs_logits() {
-                scores.probability_grid(class)
-            } else {
-                scores.channel_grid(class)
-            };
-            probability_mask(
-                &scores,
-                &grid,
-                config.min_probability,
-                &map,
-                config.sampling,
-                w,
-                h,
-            )
-        }
-    };
-    if config.clip_to_box {
-        for y in window.y0..window.y0 + window.height {
-            for x in window.x0..window.x0 + window.width {
-                if !bbox.contains_pixel(x, y) {
-                    mask.set(x, y, false);
-                }
-            }
-        }
-    }
-    timings.crop_resize += t1 - t0;
-    timings.inference += t2 - t1;
-    timings.remap += t2.elapsed();
-    Ok(mask)
+    let via = (!is_native(segmenter, n)).then_some((n, n));
+    segmenter_mask_via(image, bbox, segmenter, class, config, timings, via)
 }

@@ -146,13 +146,32 @@ pub fn segmenter_mask(
     config: &SegmentConfig,
     timings: &mut SegmentTimings,
 ) -> Result<Mask, SegmentError> {
+    segmenter_mask_via(image, bbox, seg, class, config, timings, None)
+}
+
+/// [`segmenter_mask`] with the crop first resized to `via` (bilinear, as OpenCV's
+/// INTER_LINEAR) before the segmenter's own preprocessing stretches it to the model's
+/// input: the segmenter then sees the detail of a `via`-sized input (the input-size
+/// sweep's emulation). `None` is [`segmenter_mask`]; the resize counts as crop/resize.
+pub fn segmenter_mask_via(
+    image: &RgbImage,
+    bbox: &BBox,
+    seg: &Segmenter,
+    class: usize,
+    config: &SegmentConfig,
+    timings: &mut SegmentTimings,
+    via: Option<(u32, u32)>,
+) -> Result<Mask, SegmentError> {
     let (w, h) = image.size();
     let Some(window) = CropWindow::from_box(bbox, config.margin_frac, w, h) else {
         return Ok(Mask::filled(w, h, false));
     };
     let t0 = Instant::now();
     let crop = image.crop(window.x0, window.y0, window.width, window.height)?;
-    let input = seg.prepare(&crop);
+    let input = match via {
+        None => seg.prepare(&crop),
+        Some((vw, vh)) => seg.prepare(&crate::resize_bilinear(&crop, vw, vh)),
+    };
     let t1 = Instant::now();
     let output = seg.run_tensor(input)?;
     let t2 = Instant::now();
