@@ -27,6 +27,28 @@ pub struct Relation {
     pub task: String,
 }
 
+impl Relation {
+    /// The ontology's relation, checked by [`semcell_ontology::Relation::new`] (an
+    /// empty name is bad input).
+    pub fn to_ontology(&self) -> Result<semcell_ontology::Relation, crate::ServiceError> {
+        semcell_ontology::Relation::new(&self.dynamic_object, &self.static_object, &self.task)
+            .map_err(|e| crate::ServiceError::BadInput {
+                path: None,
+                message: e.to_string(),
+            })
+    }
+}
+
+impl From<&semcell_ontology::Relation> for Relation {
+    fn from(r: &semcell_ontology::Relation) -> Self {
+        Self {
+            dynamic_object: r.dynamic.clone(),
+            static_object: r.static_object.clone(),
+            task: r.task.clone(),
+        }
+    }
+}
+
 /// The models' label lists.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Labels {

@@ -187,22 +187,14 @@ impl CellService for EngineService {
 
     fn ontology(&self) -> Result<Vec<Relation>, ServiceError> {
         let o = self.engine.ontology().map_err(recon_error)?;
-        Ok(o.relations().iter().map(relation_dto).collect())
+        Ok(o.relations().iter().map(Relation::from).collect())
     }
 
     fn set_relation(&self, relation: &Relation) -> Result<Vec<Relation>, ServiceError> {
-        let r = semcell_ontology::Relation::new(
-            &relation.dynamic_object,
-            &relation.static_object,
-            &relation.task,
-        )
-        .map_err(|e| ServiceError::BadInput {
-            path: None,
-            message: e.to_string(),
-        })?;
+        let r = relation.to_ontology()?;
         let (o, outcome) = self.engine.set_relation(r).map_err(recon_error)?;
         tracing::info!("ontology: {outcome:?}");
-        Ok(o.relations().iter().map(relation_dto).collect())
+        Ok(o.relations().iter().map(Relation::from).collect())
     }
 
     fn remove_relation(&self, dynamic_object: &str) -> Result<Vec<Relation>, ServiceError> {
@@ -215,7 +207,7 @@ impl CellService for EngineService {
                 what: format!("relation for {dynamic_object:?}"),
             });
         }
-        Ok(o.relations().iter().map(relation_dto).collect())
+        Ok(o.relations().iter().map(Relation::from).collect())
     }
 
     fn survey(
@@ -264,13 +256,5 @@ impl CellService for EngineService {
             .map_err(recon_error)?;
         progress.report(0.9, "drawing the overlays");
         convert::online_result(&frame, &survey, &run)
-    }
-}
-
-fn relation_dto(r: &semcell_ontology::Relation) -> Relation {
-    Relation {
-        dynamic_object: r.dynamic.clone(),
-        static_object: r.static_object.clone(),
-        task: r.task.clone(),
     }
 }

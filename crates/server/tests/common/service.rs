@@ -67,14 +67,7 @@ impl TestService {
 
 /// The relations as the API's DTOs.
 fn relations(o: &Ontology) -> Vec<Relation> {
-    o.relations()
-        .iter()
-        .map(|r| Relation {
-            dynamic_object: r.dynamic.clone(),
-            static_object: r.static_object.clone(),
-            task: r.task.clone(),
-        })
-        .collect()
+    o.relations().iter().map(Relation::from).collect()
 }
 
 impl CellService for TestService {
@@ -118,15 +111,7 @@ impl CellService for TestService {
     }
 
     fn set_relation(&self, relation: &Relation) -> Result<Vec<Relation>, ServiceError> {
-        let r = semcell_ontology::Relation::new(
-            &relation.dynamic_object,
-            &relation.static_object,
-            &relation.task,
-        )
-        .map_err(|e| ServiceError::BadInput {
-            path: None,
-            message: e.to_string(),
-        })?;
+        let r = relation.to_ontology()?;
         self.change(|o| {
             o.set(r);
             Ok(())
