@@ -315,6 +315,15 @@ fn empty_depth_gives_no_segment() {
     assert!(segment_box(&view, &b, &DepthSegConfig::default()).is_none());
 }
 
+/// TUM fr1/desk frame 0: colour and its associated depth (TUM scale 5000, Kinect
+/// intrinsics as [`kinect`]); `None` (skipped, or failed in CI) without the shared data.
+fn tum_frame_0(test: &str) -> Option<(semcell_core::RgbImage, DepthImage)> {
+    let dir = semcell_io::shared::require("data/rgbd/tum_fr1_desk", test)?;
+    let color = semcell_io::read_color(dir.join("rgb/1305031453.359684.png")).unwrap();
+    let depth = semcell_io::read_depth(dir.join("depth/1305031453.374112.png")).unwrap();
+    Some((color, depth))
+}
+
 /// TUM fr1/desk frame 0 with YOLOX-nano's boxes for the keyboard, mouse and monitor
 /// (from `semcell segment --model yolox-nano`, fixed here so detection does not enter).
 /// No truth exists for this frame; the bounds below come from looking at the overlay
@@ -323,11 +332,9 @@ fn empty_depth_gives_no_segment() {
 #[test]
 fn real_tum_frame_keyboard_mouse_monitor() {
     let test = "real_tum_frame_keyboard_mouse_monitor";
-    let Some(dir) = semcell_io::shared::require("data/rgbd/tum_fr1_desk", test) else {
+    let Some((color, depth)) = tum_frame_0(test) else {
         return;
     };
-    let color = semcell_io::read_color(dir.join("rgb/1305031453.359684.png")).unwrap();
-    let depth = semcell_io::read_depth(dir.join("depth/1305031453.374112.png")).unwrap();
     let k = kinect();
     let view = DepthView {
         depth: &depth,
@@ -401,11 +408,9 @@ fn real_tum_frame_keyboard_mouse_monitor() {
 #[test]
 fn wide_box_centred_on_the_desk_still_gives_the_keyboard() {
     let test = "wide_box_centred_on_the_desk_still_gives_the_keyboard";
-    let Some(dir) = semcell_io::shared::require("data/rgbd/tum_fr1_desk", test) else {
+    let Some((color, depth)) = tum_frame_0(test) else {
         return;
     };
-    let color = semcell_io::read_color(dir.join("rgb/1305031453.359684.png")).unwrap();
-    let depth = semcell_io::read_depth(dir.join("depth/1305031453.374112.png")).unwrap();
     let k = kinect();
     let view = DepthView {
         depth: &depth,
