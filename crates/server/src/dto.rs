@@ -4,13 +4,15 @@
 //!
 //! # Coordinate system
 //! 3D values (`centroid_m`, `aabb_m`, cloud points, octree leaves) are in the camera frame
-//! of the processed frame: x right, y down, z forward. Boxes are image pixels
+//! of the processed frame: x right, y down, z forward; `centroid_world_m` and
+//! `aabb_world_m` are in the world frame of a posed frame (`null` otherwise). Boxes are image pixels
 //! `[x0, x1) x [y0, y1)`.
 //!
 //! # Units
 //! Metres for 3D values, pixels for boxes and pixel centroids, scores in `[0, 1]`.
 
-use semcell_core::{Aabb, BBox, ClassTable, PointCloud};
+use semcell_core::{BBox, ClassTable, PointCloud};
+use semcell_recon::geometry::{optional_fields, MaskGeometry};
 use serde::{Deserialize, Serialize};
 
 /// The models' label lists.
@@ -100,10 +102,11 @@ pub struct StaticObject {
     pub bbox: BBox,
     /// Mask centroid in pixels, when the mask is not empty.
     pub centroid_px: Option<[f64; 2]>,
-    /// Mask centroid in metres (camera frame), when depth covers it.
-    pub centroid_m: Option<[f64; 3]>,
-    /// 3D axis-aligned box (camera frame), when depth covers the mask.
-    pub aabb_m: Option<Aabb>,
+    /// The mask's 3D geometry when depth covers it, flattened: `centroid_m` and `aabb_m`
+    /// (camera frame), `centroid_world_m` and `aabb_world_m` (world frame, posed frames
+    /// only); all `null` without depth.
+    #[serde(flatten, with = "optional_fields")]
+    pub geometry: Option<MaskGeometry>,
 }
 
 /// Whether a detection came from the static (offline) or dynamic (online) model.
@@ -140,10 +143,10 @@ pub struct Answer {
     pub score: Option<f32>,
     /// Box in image pixels, when found.
     pub bbox: Option<BBox>,
-    /// 3D centroid in metres (camera frame), when found and depth covers it.
-    pub centroid_m: Option<[f64; 3]>,
-    /// 3D axis-aligned box in metres (camera frame).
-    pub aabb_m: Option<Aabb>,
+    /// The best instance's 3D geometry, flattened as in [`StaticObject`]; all `null`
+    /// when not found or without depth.
+    #[serde(flatten, with = "optional_fields")]
+    pub geometry: Option<MaskGeometry>,
     /// The static object it lies on or in (from the ontology and the survey).
     pub on: Option<String>,
     /// The task it serves (from the ontology).

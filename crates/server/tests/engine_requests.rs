@@ -43,19 +43,33 @@ fn uploads_are_kept_in_the_cell_and_offered_as_frames() {
     assert_ready(&r.json());
     let from_upload = get(addr, "/api/results/survey").json();
     assert_eq!(from_upload["frame"]["name"], "frame-000000");
-    // Detected (not plane-fitted) objects are the same; surfaces may differ, as the
-    // upload has no pose (up is then the camera's -y axis, not the world's z).
-    let perceived = |s: &Value| -> Vec<Value> {
+    // Detected (not plane-fitted) objects are the same in the camera frame; surfaces may
+    // differ, as the upload has no pose (up is then the camera's -y axis, not the
+    // world's z), and only the posed dataset frame has world-frame geometry.
+    let perceived = |s: &Value, posed: bool| -> Vec<Value> {
         s["objects"]
             .as_array()
             .unwrap()
             .iter()
             .filter(|o| o["label"] != "surface")
-            .cloned()
+            .map(|o| {
+                let mut o = o.clone();
+                let o_map = o.as_object_mut().unwrap();
+                for world in ["centroid_world_m", "aabb_world_m"] {
+                    let v = o_map
+                        .remove(world)
+                        .expect("world fields are always written");
+                    assert_eq!(v.is_null(), !posed, "{world} of {o_map:?}");
+                }
+                o
+            })
             .collect()
     };
-    assert!(!perceived(&from_dataset).is_empty());
-    assert_eq!(perceived(&from_upload), perceived(&from_dataset));
+    assert!(!perceived(&from_dataset, true).is_empty());
+    assert_eq!(
+        perceived(&from_upload, false),
+        perceived(&from_dataset, true)
+    );
     let up = cell.join("uploads/0001-frame-000000");
     for f in [
         "frame-000000.png",

@@ -126,8 +126,7 @@ fn static_object(o: &ReconStatic) -> StaticObject {
         score: o.score,
         bbox: o.bbox,
         centroid_px: o.centroid_px,
-        centroid_m: o.geometry.map(|g| g.centroid_m.to_array()),
-        aabb_m: o.geometry.map(|g| g.aabb_m),
+        geometry: o.geometry,
     }
 }
 
@@ -140,10 +139,7 @@ pub fn answer(a: &ReconAnswer) -> Answer {
         found: a.found,
         score: best.map(|b| b.score),
         bbox: best.map(|b| b.bbox),
-        centroid_m: best
-            .and_then(|b| b.geometry)
-            .map(|g| g.centroid_m.to_array()),
-        aabb_m: best.and_then(|b| b.geometry).map(|g| g.aabb_m),
+        geometry: best.and_then(|b| b.geometry),
         on: best
             .and_then(|b| b.placement.as_ref().map(|p| p.static_label.clone()))
             .or_else(|| best.and(a.related_static.clone())),

@@ -7,6 +7,7 @@ use image::{ImageBuffer, Luma, RgbImage};
 use semcell_core::glam::DVec3;
 use semcell_core::{Aabb, BBox, ClassTable, Intrinsics, PointCloud};
 use semcell_ontology::Relation;
+use semcell_recon::geometry::MaskGeometry;
 use semcell_server::dto::{Answer, OctreeLeaf, Scene3d};
 
 use super::scene::{self, Depth16, CLASSES, DEPTH_SCALE};
@@ -42,10 +43,8 @@ pub struct Found {
     pub bbox: BBox,
     /// Pixel centroid.
     pub centroid_px: [f64; 2],
-    /// 3D centroid, camera frame.
-    pub centroid_m: Option<[f64; 3]>,
-    /// 3D box.
-    pub aabb_m: Option<Aabb>,
+    /// 3D centroid and box, camera frame (unposed: no world fields).
+    pub geometry: Option<MaskGeometry>,
 }
 
 /// Box, centroids and 3D box of a set of pixels (`None` when empty).
@@ -68,15 +67,16 @@ pub fn measure(px: &[(u32, u32)], depth: &Depth16, k: &Intrinsics) -> Option<Fou
         }
     }
     let n = px.len() as f64;
-    let centroid_m = (!points.is_empty()).then(|| {
-        let c = points.iter().copied().sum::<DVec3>() / points.len() as f64;
-        [c.x, c.y, c.z]
+    let geometry = (!points.is_empty()).then(|| MaskGeometry {
+        centroid_m: points.iter().copied().sum::<DVec3>() / points.len() as f64,
+        aabb_m: Aabb::from_points(points.iter().copied()),
+        centroid_world_m: None,
+        aabb_world_m: None,
     });
     Some(Found {
         bbox: BBox::new(x0 as f32, y0 as f32, x1 as f32, y1 as f32),
         centroid_px: [sx / n, sy / n],
-        centroid_m,
-        aabb_m: (!points.is_empty()).then(|| Aabb::from_points(points.iter().copied())),
+        geometry,
     })
 }
 
@@ -188,10 +188,10 @@ pub fn answer(rel: &Relation, found: Option<&Found>, regions: &[semcell_core::BB
     } else {
         vec![rel.static_object.clone()]
     };
-    let summary = match found.and_then(|f| f.centroid_m) {
+    let summary = match found.and_then(|f| f.geometry).map(|g| g.centroid_m) {
         Some(c) => format!(
             "{} on {} at ({:.2}, {:.2}, {:.2}) m, for {}",
-            rel.dynamic, rel.static_object, c[0], c[1], c[2], rel.task
+            rel.dynamic, rel.static_object, c.x, c.y, c.z, rel.task
         ),
         None if regions.is_empty() => format!(
             "{} not searched: no {} in the survey",
@@ -204,8 +204,7 @@ pub fn answer(rel: &Relation, found: Option<&Found>, regions: &[semcell_core::BB
         found: found.is_some(),
         score: found.map(|_| 0.9),
         bbox: found.map(|f| f.bbox),
-        centroid_m: found.and_then(|f| f.centroid_m),
-        aabb_m: found.and_then(|f| f.aabb_m),
+        geometry: found.and_then(|f| f.geometry),
         on: found.map(|_| rel.static_object.clone()),
         task: Some(rel.task.clone()),
         searched,

@@ -153,8 +153,7 @@ impl CellService for TestService {
                 score: 0.95 - 0.05 * i as f32,
                 bbox: found.bbox,
                 centroid_px: Some(found.centroid_px),
-                centroid_m: found.centroid_m,
-                aabb_m: found.aabb_m,
+                geometry: found.geometry,
             });
         }
         self.step(progress, 0.6, "segmenting static objects");
