@@ -347,5 +347,5 @@ fn ten_thousand_mixed_requests_without_errors_or_memory_growth() {
         // warm-up, the measured requests read their results, edit the ontology and poll.
         measured_jobs: false,
     };
-    soak("engine, synthetic cell", server.addr, &mix, 3_000);
+    soak("engine, synthetic cell", server.addr, &mix, 10_000);
 }
