@@ -1,7 +1,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::parse::{parse_all, parse_value};
-use crate::{Problem, Relation, SetOutcome};
+use crate::{check_name, Problem, Relation, SetOutcome};
 
 /// The ontology: an ordered list of relations, at most one per dynamic object.
 ///
@@ -21,7 +21,8 @@ impl Ontology {
     }
 
     /// An ontology holding `relations` in order; fails on a duplicate dynamic object or
-    /// an empty name.
+    /// a name that [`check_name`] refuses (relations built field by field skip
+    /// [`Relation::new`]).
     pub fn from_relations(relations: impl IntoIterator<Item = Relation>) -> Result<Self, Problem> {
         let mut out = Self::new();
         for (i, r) in relations.into_iter().enumerate() {
@@ -30,11 +31,7 @@ impl Ontology {
                 ("static", &r.static_object),
                 ("task", &r.task),
             ] {
-                if name.trim().is_empty() {
-                    return Err(Problem::EmptyName {
-                        at: format!("ontologies[{i}].{field}"),
-                    });
-                }
+                check_name(&format!("ontologies[{i}].{field}"), name)?;
             }
             if let Some(first) = out.position(&r.dynamic) {
                 return Err(Problem::Duplicate {

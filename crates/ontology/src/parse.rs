@@ -3,7 +3,7 @@
 
 use serde_json::{Map, Value};
 
-use crate::{Problem, Relation};
+use crate::{check_name, Problem, Relation};
 
 const TOP_KEYS: &[&str] = &["ontologies"];
 const RELATION_KEYS: &[&str] = &["dynamic", "static", "task"];
@@ -64,10 +64,10 @@ pub(crate) fn parse_value(value: &Value) -> (Vec<Relation>, Vec<Problem>) {
                     at: at.clone(),
                     key,
                 }),
-                Some(Value::String(s)) if s.trim().is_empty() => {
-                    problems.push(Problem::EmptyName { at: field_at })
-                }
-                Some(Value::String(s)) => names.push(s.clone()),
+                Some(Value::String(s)) => match check_name(&field_at, s) {
+                    Ok(name) => names.push(name),
+                    Err(p) => problems.push(p),
+                },
                 Some(other) => problems.push(Problem::WrongType {
                     at: field_at,
                     expected: "a string",
@@ -188,6 +188,28 @@ mod tests {
         assert_eq!(
             problems("[1]"),
             ["document: expected an object, got an array"]
+        );
+    }
+
+    /// A file is held to the rules of [`Relation::new`]: names trimmed, too long or
+    /// multi-line names refused with their place.
+    #[test]
+    fn file_names_are_checked_as_relation_new_checks_them() {
+        let long = "x".repeat(crate::MAX_NAME_CHARS + 1);
+        let text = format!(
+            r#"{{"ontologies": [{{"dynamic": " cup ", "static": "table", "task": "a\nb"}},
+                {{"dynamic": "{long}", "static": "shelf", "task": "storing"}}]}}"#
+        );
+        let got = problems(&text);
+        assert_eq!(got.len(), 2, "{got:?}");
+        assert!(got[0].starts_with("ontologies[0].task: "), "{got:?}");
+        assert!(got[1].starts_with("ontologies[1].dynamic: "), "{got:?}");
+        let (relations, _) = parse_all(
+            r#"{"ontologies": [{"dynamic": " cup ", "static": "table", "task": "drinking"}]}"#,
+        );
+        assert_eq!(
+            relations,
+            [Relation::new("cup", "table", "drinking").unwrap()]
         );
     }
 
