@@ -1,6 +1,7 @@
 //! COCO instances JSON: `semcell_io::coco::read_dataset` on a scratch file, then what
 //! the evaluation does with each annotation: its mask as an RLE at the image's size
-//! (polygons rasterised, compressed strings decoded), area, box, IoU with itself.
+//! (polygons rasterised, compressed strings decoded), area, box, decoded mask, IoU with
+//! itself.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use semcell_fuzz::{fresh_dir, write};
@@ -16,7 +17,7 @@ fuzz_target!(|data: &[u8]| {
         let (h, w) = image.map_or((0, 0), |i| (i.height.unwrap_or(0), i.width.unwrap_or(0)));
         if let Some(seg) = &ann.segmentation {
             if let Ok(rle) = seg.to_rle(h, w) {
-                let _ = (rle.area(), rle.to_bbox(), rle.to_compressed());
+                let _ = (rle.area(), rle.to_bbox(), rle.to_compressed(), rle.to_mask());
                 let _ = coco::iou::rle_iou_one(&rle, &rle, ann.iscrowd.unwrap_or(false));
                 let _ = Rle::merge(&[rle.clone(), rle], false);
             }

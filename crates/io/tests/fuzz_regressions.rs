@@ -140,3 +140,21 @@ fn coco_rle_iou_with_runs_not_adding_up_to_the_size_terminates() {
     let full = Rle::from_bbox([0.0, 0.0, 3.0, 3.0], 6, 6).unwrap();
     assert_eq!(rle_iou_one(&full, &full, false), 1.0);
 }
+
+/// Added with `Rle::to_mask` to the fuzz targets `coco_instances` and `coco_results`:
+/// runs adding up to a 65 536 x 65 536 RLE (a 50-byte annotation) made the decoder
+/// allocate the whole 4.3-gigapixel mask. Such masks are now refused.
+#[test]
+fn coco_rle_claiming_gigapixels_is_refused_not_allocated() {
+    use semcell_io::coco::{Rle, Segmentation};
+    let max = u32::MAX;
+    let json = format!(r#"{{"size": [65536, 65536], "counts": [0, {max}, 1]}}"#);
+    let seg: Segmentation = serde_json::from_str(&json).unwrap();
+    let rle = seg.to_rle(0, 0).unwrap();
+    let err = rle.to_mask().unwrap_err().to_string();
+    assert!(err.contains("65536x65536"), "{err}");
+    // The largest size still decodes.
+    let side = 1u32 << 14;
+    let big = Rle::from_bbox([0.0, 0.0, 2.0, 2.0], side, side).unwrap();
+    assert_eq!(big.to_mask().unwrap().count(), 4);
+}

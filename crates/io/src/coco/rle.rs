@@ -24,6 +24,10 @@ pub struct Rle {
 }
 
 impl Rle {
+    /// Largest mask [`Rle::to_mask`] decodes: 2^28 pixels (16384 x 16384, 256 MB of
+    /// flags), far above any camera image.
+    pub const MAX_MASK_PIXELS: u64 = 1 << 28;
+
     /// Encodes a row-major mask (pycocotools `encode`, `rleEncode`).
     pub fn from_mask(mask: &Mask) -> Rle {
         let (w, h) = mask.size();
@@ -72,10 +76,21 @@ impl Rle {
 
     /// Decodes to a row-major mask (pycocotools `decode`). Fails when the runs do not
     /// add up to `height * width` (pycocotools raises when they overflow and reads
-    /// uninitialised memory when they fall short).
+    /// uninitialised memory when they fall short), or when the mask would have more
+    /// than [`Rle::MAX_MASK_PIXELS`] pixels (a few bytes of runs can claim gigapixels).
     pub fn to_mask(&self) -> Result<Mask, CocoError> {
         let total: u64 = self.counts.iter().map(|&c| c as u64).sum();
         let expected = self.height as u64 * self.width as u64;
+        if expected > Self::MAX_MASK_PIXELS {
+            return Err(CocoError::InvalidRle {
+                reason: format!(
+                    "a {}x{} mask is over the {} pixels semcell decodes",
+                    self.height,
+                    self.width,
+                    Self::MAX_MASK_PIXELS
+                ),
+            });
+        }
         if total != expected {
             return Err(CocoError::InvalidRle {
                 reason: format!(
