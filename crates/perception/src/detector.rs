@@ -61,6 +61,16 @@ impl Model {
     /// matches the spec, the spec's outputs exist and (detectors) the label count equals
     /// the model's class dimension.
     pub fn load(model: &ResolvedModel, options: &BackendOptions) -> Result<Self, PerceptionError> {
+        Self::load_lanes(model, options, 1)
+    }
+
+    /// [`Model::load`] for `lanes` concurrent runs of `options.threads` threads each
+    /// ([`backend::load_lanes`]).
+    pub fn load_lanes(
+        model: &ResolvedModel,
+        options: &BackendOptions,
+        lanes: usize,
+    ) -> Result<Self, PerceptionError> {
         let spec = &model.spec;
         if !model.model_present() {
             let hint = if spec.fetch.is_some() {
@@ -83,7 +93,8 @@ impl Model {
             })?;
         let labels = read_labels(&labels_path)?;
         let path = model.model_path.clone();
-        let backend = backend::load(&path, &spec.input.name, &spec.input.shape(), options)?;
+        let backend =
+            backend::load_lanes(&path, &spec.input.name, &spec.input.shape(), options, lanes)?;
         if let Some(decoder) = &spec.decoder {
             let outputs = output_shapes(&path, backend.as_ref())?;
             let classes =

@@ -116,6 +116,8 @@ pub trait Backend: Send + Sync {
     fn outputs(&self) -> &[TensorInfo];
     /// Threads used for one inference.
     fn threads(&self) -> usize;
+    /// How many runs can go at once without waiting for each other (see [`load_lanes`]).
+    fn lanes(&self) -> usize;
     /// Runs the model on `input` (shape must equal [`Backend::input`]'s).
     fn run(&self, input: Tensor) -> Result<Outputs, PerceptionError>;
 }
@@ -134,14 +136,30 @@ pub fn load(
     shape: &[usize],
     options: &BackendOptions,
 ) -> Result<Box<dyn Backend>, PerceptionError> {
+    load_lanes(model_path, input_name, shape, options, 1)
+}
+
+/// [`load`] for `lanes` concurrent runs, each with `options.threads` threads: ONNX
+/// Runtime gets one session per lane (a session serves one run at a time), tract one
+/// plan (its runs keep their own state). This is how a thread budget is spent on many
+/// small independent runs, such as the crops of one frame: for DeepLabV3 on 257x257
+/// crops, two lanes of one thread each beat one run of two threads (measured in
+/// `semcell bench perception --threads 2`; ARCHITECTURE.md, "Threads").
+pub fn load_lanes(
+    model_path: &Path,
+    input_name: &str,
+    shape: &[usize],
+    options: &BackendOptions,
+    lanes: usize,
+) -> Result<Box<dyn Backend>, PerceptionError> {
     check_onnx_header(model_path)?;
     match options.kind {
         BackendKind::Tract => Ok(Box::new(TractBackend::load(
-            model_path, input_name, shape, options,
+            model_path, input_name, shape, options, lanes,
         )?)),
         #[cfg(feature = "ort")]
         BackendKind::Ort => Ok(Box::new(OrtBackend::load(
-            model_path, input_name, shape, options,
+            model_path, input_name, shape, options, lanes,
         )?)),
         #[cfg(not(feature = "ort"))]
         BackendKind::Ort => Err(PerceptionError::BackendUnavailable {

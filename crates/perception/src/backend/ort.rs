@@ -7,6 +7,7 @@
 //! package) with the same checks. Nothing is downloaded.
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Mutex, OnceLock};
 
 use ::ort::environment::Environment;
@@ -77,10 +78,13 @@ fn environment() -> Result<&'static Environment, PerceptionError> {
         })
 }
 
-/// A model loaded into ONNX Runtime.
+/// A model loaded into ONNX Runtime: one session per lane (`ort` runs a session from
+/// one caller at a time), so `lanes` callers run at once.
 pub struct OrtBackend {
     path: PathBuf,
-    session: Mutex<Session>,
+    sessions: Vec<Mutex<Session>>,
+    /// The lane the next run tries first (round robin).
+    next: AtomicUsize,
     input: TensorInfo,
     outputs: Vec<TensorInfo>,
     threads: usize,
@@ -93,6 +97,7 @@ impl std::fmt::Debug for OrtBackend {
             .field("input", &self.input)
             .field("outputs", &self.outputs)
             .field("threads", &self.threads)
+            .field("lanes", &self.sessions.len())
             .finish()
     }
 }
@@ -106,12 +111,14 @@ fn dims(shape: &[i64]) -> Vec<Option<usize>> {
 }
 
 impl OrtBackend {
-    /// Loads `path` into an ONNX Runtime session with `options.threads` intra-op threads.
+    /// Loads `path` into `lanes` (at least 1) ONNX Runtime sessions, each with
+    /// `options.threads` intra-op threads.
     pub fn load(
         path: &Path,
         input_name: &str,
         shape: &[usize],
         options: &BackendOptions,
+        lanes: usize,
     ) -> Result<Self, PerceptionError> {
         let env = environment()?;
         let threads = options.effective_threads();
@@ -119,19 +126,22 @@ impl OrtBackend {
             path: path.to_path_buf(),
             reason: e.replace('\n', " "),
         };
-        let session = Session::builder(env)
-            .map_err(|e| not_onnx(e.to_string()))?
-            .with_optimization_level(GraphOptimizationLevel::Level3)
-            .map_err(|e| not_onnx(e.to_string()))?
-            .with_intra_threads(threads)
-            .map_err(|e| not_onnx(e.to_string()))?
-            // Idle worker threads would otherwise spin after each run, taking the
-            // cores from the next model's run: the detector and the segmenter take
-            // turns in every frame.
-            .with_intra_op_spinning(false)
-            .map_err(|e| not_onnx(e.to_string()))?
-            .commit_from_file(path)
-            .map_err(|e| not_onnx(e.to_string()))?;
+        let build = || {
+            Session::builder(env)
+                .map_err(|e| not_onnx(e.to_string()))?
+                .with_optimization_level(GraphOptimizationLevel::Level3)
+                .map_err(|e| not_onnx(e.to_string()))?
+                .with_intra_threads(threads)
+                .map_err(|e| not_onnx(e.to_string()))?
+                // Idle worker threads would otherwise spin after each run, taking the
+                // cores from the next model's run: the detector and the segmenter take
+                // turns in every frame.
+                .with_intra_op_spinning(false)
+                .map_err(|e| not_onnx(e.to_string()))?
+                .commit_from_file(path)
+                .map_err(|e| not_onnx(e.to_string()))
+        };
+        let session = build()?;
         let names: Vec<String> = session
             .inputs()
             .iter()
@@ -167,10 +177,15 @@ impl OrtBackend {
                     .unwrap_or_default(),
             })
             .collect();
-        tracing::debug!(?path, threads, "ONNX Runtime session ready");
+        let mut sessions = vec![Mutex::new(session)];
+        for _ in 1..lanes.max(1) {
+            sessions.push(Mutex::new(build()?));
+        }
+        tracing::debug!(?path, threads, lanes, "ONNX Runtime session ready");
         Ok(Self {
             path: path.to_path_buf(),
-            session: Mutex::new(session),
+            sessions,
+            next: AtomicUsize::new(0),
             input,
             outputs,
             threads,
@@ -195,6 +210,10 @@ impl Backend for OrtBackend {
         self.threads
     }
 
+    fn lanes(&self) -> usize {
+        self.sessions.len()
+    }
+
     fn run(&self, input: super::Tensor) -> Result<Outputs, PerceptionError> {
         let fail = |message: String| PerceptionError::Inference {
             path: self.path.clone(),
@@ -203,10 +222,16 @@ impl Backend for OrtBackend {
         };
         let (shape, data) = input.into_parts();
         let value = OrtTensor::from_array((shape, data)).map_err(|e| fail(e.to_string()))?;
-        let mut session = self
-            .session
-            .lock()
-            .map_err(|_| fail("a previous run panicked".into()))?;
+        // A free lane if there is one (starting round robin), else wait for the first.
+        let n = self.sessions.len();
+        let first = self.next.fetch_add(1, Ordering::Relaxed) % n;
+        let free = (0..n).find_map(|i| self.sessions[(first + i) % n].try_lock().ok());
+        let mut session = match free {
+            Some(s) => s,
+            None => self.sessions[first]
+                .lock()
+                .map_err(|_| fail("a previous run panicked".into()))?,
+        };
         let results = session
             .run(::ort::inputs![self.input.name.as_str() => value])
             .map_err(|e| fail(e.to_string()))?;

@@ -20,6 +20,7 @@ pub struct TractBackend {
     input: TensorInfo,
     outputs: Vec<TensorInfo>,
     threads: usize,
+    lanes: usize,
 }
 
 impl std::fmt::Debug for TractBackend {
@@ -29,6 +30,7 @@ impl std::fmt::Debug for TractBackend {
             .field("input", &self.input)
             .field("outputs", &self.outputs)
             .field("threads", &self.threads)
+            .field("lanes", &self.lanes)
             .finish()
     }
 }
@@ -40,11 +42,14 @@ fn chain(e: &TractError) -> String {
 
 impl TractBackend {
     /// Loads `path`, fixes input `input_name` (empty: the first) to `shape`, optimises.
+    /// The plan runs from any number of callers at once (each run has its own state);
+    /// `lanes` is how many the caller means to run.
     pub fn load(
         path: &Path,
         input_name: &str,
         shape: &[usize],
         options: &BackendOptions,
+        lanes: usize,
     ) -> Result<Self, PerceptionError> {
         let not_onnx = |e: TractError| PerceptionError::NotOnnx {
             path: path.to_path_buf(),
@@ -139,6 +144,7 @@ impl TractBackend {
             },
             outputs,
             threads,
+            lanes: lanes.max(1),
         })
     }
 }
@@ -158,6 +164,10 @@ impl Backend for TractBackend {
 
     fn threads(&self) -> usize {
         self.threads
+    }
+
+    fn lanes(&self) -> usize {
+        self.lanes
     }
 
     fn run(&self, input: super::Tensor) -> Result<Outputs, PerceptionError> {

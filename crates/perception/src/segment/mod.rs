@@ -47,8 +47,8 @@ pub use self::results::{coco_results, raw_results, SegmentResult};
 pub use self::scores::ScoreMap;
 pub use self::segmenter::{Segmenter, SegmenterOutput};
 pub use self::two_stage::{
-    label_image, segment_detections, segmenter_mask, segmenter_mask_via, SegmentTimings, Segmented,
-    SegmentedDetection,
+    label_image, segment_detections, segmenter_mask, segmenter_mask_via, segmenter_masks,
+    SegmentTimings, Segmented, SegmentedDetection,
 };
 use crate::PerceptionError;
 

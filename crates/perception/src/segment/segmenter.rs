@@ -40,6 +40,11 @@ impl SegmenterOutput {
 
 impl Segmenter {
     /// Loads a segmentation model (a spec with `task = "segment"` and a stretch resize).
+    ///
+    /// `options.threads` is spent as that many lanes of one thread each
+    /// ([`crate::backend::load_lanes`]): the crops of a frame are independent and run
+    /// side by side ([`super::segment_detections`]), which uses the cores better than
+    /// threads inside one small run.
     pub fn load(model: &ResolvedModel, options: &BackendOptions) -> Result<Self, SegmentError> {
         let bad = |message: String| SegmentError::Segmenter {
             path: model.spec_path.clone(),
@@ -54,7 +59,20 @@ impl Segmenter {
                     .into(),
             ));
         }
-        Self::from_model(Model::load(model, options)?)
+        let lane = BackendOptions {
+            threads: 1,
+            ..*options
+        };
+        Self::from_model(Model::load_lanes(
+            model,
+            &lane,
+            options.effective_threads(),
+        )?)
+    }
+
+    /// How many crops can be segmented at once (the lanes it was loaded with).
+    pub fn lanes(&self) -> usize {
+        self.model.backend.lanes()
     }
 
     /// Wraps a loaded model, checking that its declared output fits the spec's layout

@@ -1,6 +1,8 @@
 //! The two-stage pipeline: a [`Segmenter`] run on each detection's crop, masks mapped
 //! back to the full image, with depth or box masks for the classes it does not know.
 
+use std::ops::AddAssign;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use semcell_core::{
@@ -32,6 +34,15 @@ pub struct SegmentTimings {
     pub remap: Duration,
     /// Depth-based and box masks.
     pub depth: Duration,
+}
+
+impl AddAssign for SegmentTimings {
+    fn add_assign(&mut self, o: Self) {
+        self.crop_resize += o.crop_resize;
+        self.inference += o.inference;
+        self.remap += o.remap;
+        self.depth += o.depth;
+    }
 }
 
 impl SegmentTimings {
@@ -75,30 +86,45 @@ pub fn segment_detections(
             });
         }
     }
-    let mut out = Segmented::default();
+    // The method of each detection, and the segmenter jobs (run together, below).
+    let mut methods = Vec::with_capacity(detections.len());
+    let mut jobs = Vec::new();
     for det in detections {
         let explicit = config.methods.get(&det.label).copied();
         let seg_class = segmenter.and_then(|s| config.label_map.resolve(&det.label, s.labels()));
-        let mut method = explicit.unwrap_or(if seg_class.is_some() {
+        let method = explicit.unwrap_or(if seg_class.is_some() {
             Method::Segmenter
         } else {
             config.unknown_class
         });
-        let mask = match (method, seg_class, segmenter) {
-            (Method::Segmenter, Some(class), Some(seg)) => {
-                segmenter_mask(image, &det.bbox, seg, class, config, &mut out.timings)?
+        if method == Method::Segmenter {
+            match seg_class {
+                Some(class) if segmenter.is_some() => jobs.push((det.bbox, class)),
+                _ => {
+                    return Err(SegmentError::SegmenterClass {
+                        label: det.label.clone(),
+                        reason: if segmenter.is_some() {
+                            "does not know it (see label_map)".into()
+                        } else {
+                            "was not given".into()
+                        },
+                    })
+                }
             }
-            (Method::Segmenter, _, _) => {
-                return Err(SegmentError::SegmenterClass {
-                    label: det.label.clone(),
-                    reason: if segmenter.is_some() {
-                        "does not know it (see label_map)".into()
-                    } else {
-                        "was not given".into()
-                    },
-                })
-            }
-            (Method::Depth, _, _) => {
+        }
+        methods.push((method, explicit));
+    }
+    let mut out = Segmented::default();
+    let mut seg_masks = match segmenter {
+        Some(seg) if !jobs.is_empty() => {
+            segmenter_masks(image, &jobs, seg, config, &mut out.timings)?.into_iter()
+        }
+        _ => Vec::new().into_iter(),
+    };
+    for (det, (mut method, explicit)) in detections.iter().zip(methods) {
+        let mask = match method {
+            Method::Segmenter => seg_masks.next().expect("one segmenter mask per job"),
+            Method::Depth => {
                 let t0 = Instant::now();
                 let found = match depth {
                     Some(d) => depth::segment_box(d, &det.bbox, &config.depth).map(|s| s.mask),
@@ -119,7 +145,7 @@ pub fn segment_detections(
                 out.timings.depth += t0.elapsed();
                 mask
             }
-            (Method::Box, _, _) => {
+            Method::Box => {
                 let t0 = Instant::now();
                 let mask = box_mask(&det.bbox, w, h);
                 out.timings.depth += t0.elapsed();
@@ -133,6 +159,68 @@ pub fn segment_detections(
         });
     }
     Ok(out)
+}
+
+/// The segmenter's full-image masks of `jobs` (box, segmenter class), in order, each as
+/// [`segmenter_mask`] makes it. The crops run side by side on the segmenter's lanes
+/// ([`Segmenter::lanes`], one worker thread each): while one crop is in inference the
+/// next one is cropped and stretched, or the last one mapped back. Stage times are
+/// summed over the crops into `timings` (so with several lanes they add up to more
+/// than the wall time).
+pub fn segmenter_masks(
+    image: &RgbImage,
+    jobs: &[(BBox, usize)],
+    seg: &Segmenter,
+    config: &SegmentConfig,
+    timings: &mut SegmentTimings,
+) -> Result<Vec<Mask>, SegmentError> {
+    let workers = seg.lanes().min(jobs.len());
+    if workers <= 1 {
+        return jobs
+            .iter()
+            .map(|(bbox, class)| segmenter_mask(image, bbox, seg, *class, config, timings))
+            .collect();
+    }
+    let next = AtomicUsize::new(0);
+    let work = || {
+        let mut t = SegmentTimings::default();
+        let mut done = Vec::new();
+        loop {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            let Some((bbox, class)) = jobs.get(i) else {
+                break;
+            };
+            let mask = segmenter_mask(image, bbox, seg, *class, config, &mut t);
+            let failed = mask.is_err();
+            done.push((i, mask));
+            if failed {
+                // The others stop at their next crop.
+                next.store(jobs.len(), Ordering::Relaxed);
+                break;
+            }
+        }
+        (done, t)
+    };
+    let results: Vec<_> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..workers).map(|_| scope.spawn(work)).collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a segmentation worker panicked"))
+            .collect()
+    });
+    let mut masks: Vec<Option<Result<Mask, SegmentError>>> = jobs.iter().map(|_| None).collect();
+    for (done, t) in results {
+        *timings += t;
+        for (i, mask) in done {
+            masks[i] = Some(mask);
+        }
+    }
+    // Crops are taken in order, so every crop before a failed one ran: the first error
+    // in job order is the one a sequential loop reports.
+    masks
+        .into_iter()
+        .map(|m| m.expect("every crop before a failure ran"))
+        .collect()
 }
 
 /// The segmenter's full-image mask of segmenter class `class` inside `bbox`: crop (with

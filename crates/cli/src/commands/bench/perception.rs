@@ -8,11 +8,12 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::time::Instant;
 
 use anyhow::Context;
 use semcell_core::{BBox, Detection, PixelWindow, RgbImage};
 use semcell_perception::segment::{
-    segment_raw, segmenter_mask, SegmentConfig, SegmentTimings, Segmenter,
+    segment_raw, segmenter_masks, SegmentConfig, SegmentTimings, Segmenter,
 };
 use semcell_perception::{BackendKind, BackendOptions, Detector, ModelDirs, PerceptionError};
 use serde::Serialize;
@@ -21,7 +22,7 @@ use crate::exit::{bad_input, ResultExt};
 
 mod stats;
 
-use stats::{measure, print_table, rows_for, Report, Row};
+use stats::{measure, print_table, rows_for, rows_with_wall, Report, Row};
 
 const EXAMPLES: &str = "\
 Examples:
@@ -54,7 +55,8 @@ pub struct Args {
     /// Backends to measure (repeatable) [default: tract and ort].
     #[arg(long, value_name = "tract|ort")]
     backend: Vec<BackendKind>,
-    /// Threads per inference.
+    /// Thread budget: the detector's threads, and the segmenter's lanes (crops run side
+    /// by side, one thread each).
     #[arg(long, value_name = "N", default_value_t = 1)]
     threads: usize,
     /// Largest number of objects for the two-stage cases (1..=K).
@@ -246,16 +248,23 @@ fn bench_two_stage(
     kind: BackendKind,
     args: &Args,
 ) -> anyhow::Result<Vec<Row>> {
+    let jobs: Vec<(BBox, usize)> = boxes
+        .iter()
+        .map(|b| {
+            let bbox = BBox::new(b.bbox[0], b.bbox[1], b.bbox[2], b.bbox[3]);
+            (bbox, b.segmenter_class)
+        })
+        .collect();
     let samples = measure(args.warmup, args.repeats, || {
         let mut t = SegmentTimings::default();
-        for b in boxes {
-            let bbox = BBox::new(b.bbox[0], b.bbox[1], b.bbox[2], b.bbox[3]);
-            segmenter_mask(image, &bbox, segmenter, b.segmenter_class, config, &mut t)?;
-        }
-        Ok([t.crop_resize, t.inference, t.remap])
+        let t0 = Instant::now();
+        segmenter_masks(image, &jobs, segmenter, config, &mut t)?;
+        Ok([t.crop_resize, t.inference, t.remap, t0.elapsed()])
     })?;
     let case = format!("two_stage_{}", boxes.len());
-    Ok(rows_for(
+    // The crops run side by side on the segmenter's lanes: the stages are summed over
+    // the crops, the total is the wall time.
+    Ok(rows_with_wall(
         kind,
         &case,
         ["crop_resize", "inference", "remap"],

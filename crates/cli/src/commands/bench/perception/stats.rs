@@ -60,6 +60,22 @@ pub(super) fn rows_for<const N: usize>(
     rows
 }
 
+/// [`rows_for`] for samples whose last value is the wall time of the case: the stages
+/// are the first `N`, the total is the wall time (not their sum: the stages overlap).
+pub(super) fn rows_with_wall<const N: usize, const M: usize>(
+    kind: BackendKind,
+    case: &str,
+    stages: [&'static str; N],
+    samples: &[[Duration; M]],
+) -> Vec<Row> {
+    assert_eq!(M, N + 1, "one wall time after the stages");
+    let mut rows: Vec<Row> = (0..N)
+        .map(|i| stats(kind, case, stages[i], samples.iter().map(|s| s[i])))
+        .collect();
+    rows.push(stats(kind, case, "total", samples.iter().map(|s| s[N])));
+    rows
+}
+
 fn stats(
     kind: BackendKind,
     case: &str,
