@@ -64,7 +64,7 @@ impl Model {
         Self::load_lanes(model, options, 1)
     }
 
-    /// [`Model::load`] for `lanes` concurrent runs of `options.threads` threads each
+    /// [`Model::load`] for `lanes` concurrent runs sharing `options.threads`
     /// ([`backend::load_lanes`]).
     pub fn load_lanes(
         model: &ResolvedModel,

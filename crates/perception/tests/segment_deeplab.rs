@@ -275,9 +275,19 @@ fn check_two_stage(golden: &Golden) -> BTreeMap<String, SourceStats> {
         min_probability: golden.min_probability,
         ..config.clone()
     };
+    // All the cores as lanes: each image's objects are segmented in one call, their
+    // crops side by side (`segmenter_masks`), as the pipeline does.
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    assert_eq!(
+        seg.lanes(),
+        cores,
+        "the segmenter spends its threads as lanes"
+    );
     let mut images: BTreeMap<&str, RgbImage> = BTreeMap::new();
     let mut stats: BTreeMap<String, SourceStats> = BTreeMap::new();
     let mut failures = Vec::new();
+    // Per image, in golden order: (description, detection, the reference's two masks).
+    let mut per_image: BTreeMap<&str, Vec<(String, Detection, [Mask; 2])>> = BTreeMap::new();
     for o in &golden.objects {
         let img = images
             .entry(&o.image)
@@ -308,26 +318,41 @@ fn check_two_stage(golden: &Golden) -> BTreeMap<String, SourceStats> {
         });
         s.objects += 1;
         s.tum_objects += usize::from(o.image.starts_with("data/rgbd/"));
-        for (rule, (config, theirs)) in [&config, &config_p].into_iter().zip(&theirs).enumerate() {
-            let out = segment_detections(img, None, std::slice::from_ref(&det), Some(&seg), config)
-                .unwrap();
-            let ours = &out.objects[0];
-            assert_eq!(ours.method.name(), "segmenter", "{what}");
-            let iou = ours.object.mask.iou(theirs);
-            s.min_iou[rule] = s.min_iou[rule].min(iou);
-            s.sum_iou[rule] += iou;
-            s.identical += usize::from(ours.object.mask.pixels() == theirs.pixels());
-            // Tolerance from the issue: IoU >= 0.99 per object, for both rules (argmax;
-            // softmax per cell, interpolated, >= threshold). Same pixels in; what may
-            // differ is f32 rounding (normalisation, tract vs onnxruntime kernels,
-            // bilinear weights), which can flip pixels only where two logits nearly tie.
-            if iou < 0.99 {
-                failures.push(format!(
-                    "{what} rule {}: IoU {iou:.4} (ours {} px, reference {} px)",
-                    ["argmax", "probability"][rule],
-                    ours.object.mask.count(),
-                    theirs.count()
-                ));
+        per_image
+            .entry(&o.image)
+            .or_default()
+            .push((what, det, theirs));
+    }
+    for (image, objects) in &per_image {
+        let img = &images[image];
+        let dets: Vec<Detection> = objects.iter().map(|(_, d, _)| d.clone()).collect();
+        for (rule, config) in [&config, &config_p].into_iter().enumerate() {
+            let out = segment_detections(img, None, &dets, Some(&seg), config).unwrap();
+            assert_eq!(out.objects.len(), objects.len(), "{image}");
+            for (ours, (what, det, theirs)) in out.objects.iter().zip(objects) {
+                let theirs = &theirs[rule];
+                let source = what.split(' ').next().unwrap();
+                let s = stats.get_mut(source).unwrap();
+                assert_eq!(ours.method.name(), "segmenter", "{what}");
+                // In input order.
+                assert_eq!(ours.object.detection.bbox, det.bbox, "{what}");
+                let iou = ours.object.mask.iou(theirs);
+                s.min_iou[rule] = s.min_iou[rule].min(iou);
+                s.sum_iou[rule] += iou;
+                s.identical += usize::from(ours.object.mask.pixels() == theirs.pixels());
+                // Tolerance from the issue: IoU >= 0.99 per object, for both rules
+                // (argmax; softmax per cell, interpolated, >= threshold). Same pixels in;
+                // what may differ is f32 rounding (normalisation, tract vs onnxruntime
+                // kernels, bilinear weights), which can flip pixels only where two
+                // logits nearly tie.
+                if iou < 0.99 {
+                    failures.push(format!(
+                        "{what} rule {}: IoU {iou:.4} (ours {} px, reference {} px)",
+                        ["argmax", "probability"][rule],
+                        ours.object.mask.count(),
+                        theirs.count()
+                    ));
+                }
             }
         }
     }

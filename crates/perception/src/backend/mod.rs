@@ -116,7 +116,7 @@ pub trait Backend: Send + Sync {
     fn outputs(&self) -> &[TensorInfo];
     /// Threads used for one inference.
     fn threads(&self) -> usize;
-    /// How many runs can go at once without waiting for each other (see [`load_lanes`]).
+    /// How many runs can go at once without waiting for each other ([`load_lanes`]).
     fn lanes(&self) -> usize;
     /// Runs the model on `input` (shape must equal [`Backend::input`]'s).
     fn run(&self, input: Tensor) -> Result<Outputs, PerceptionError>;
@@ -139,12 +139,11 @@ pub fn load(
     load_lanes(model_path, input_name, shape, options, 1)
 }
 
-/// [`load`] for `lanes` concurrent runs, each with `options.threads` threads: ONNX
-/// Runtime gets one session per lane (a session serves one run at a time), tract one
-/// plan (its runs keep their own state). This is how a thread budget is spent on many
-/// small independent runs, such as the crops of one frame: for DeepLabV3 on 257x257
-/// crops, two lanes of one thread each beat one run of two threads (measured in
-/// `semcell bench perception --threads 2`; ARCHITECTURE.md, "Threads").
+/// [`load`] for `lanes` concurrent runs sharing the budget of `options.threads`: ONNX
+/// Runtime gets one session per lane (a session serves one run at a time) with
+/// `threads / lanes` intra-op threads each (at least 1), tract one plan whose runs keep
+/// their own state, with `threads / lanes` threads a run. This is how a budget is spent on many small independent runs,
+/// such as the crops of one frame (ARCHITECTURE.md, Segmentation, "Threads").
 pub fn load_lanes(
     model_path: &Path,
     input_name: &str,

@@ -111,8 +111,8 @@ fn dims(shape: &[i64]) -> Vec<Option<usize>> {
 }
 
 impl OrtBackend {
-    /// Loads `path` into `lanes` (at least 1) ONNX Runtime sessions, each with
-    /// `options.threads` intra-op threads.
+    /// Loads `path` into `lanes` (at least 1) ONNX Runtime sessions, sharing
+    /// `options.threads`: each gets `threads / lanes` intra-op threads, at least 1.
     pub fn load(
         path: &Path,
         input_name: &str,
@@ -121,7 +121,8 @@ impl OrtBackend {
         lanes: usize,
     ) -> Result<Self, PerceptionError> {
         let env = environment()?;
-        let threads = options.effective_threads();
+        let lanes = lanes.max(1);
+        let threads = (options.effective_threads() / lanes).max(1);
         let not_onnx = |e: String| PerceptionError::NotOnnx {
             path: path.to_path_buf(),
             reason: e.replace('\n', " "),
@@ -178,7 +179,7 @@ impl OrtBackend {
             })
             .collect();
         let mut sessions = vec![Mutex::new(session)];
-        for _ in 1..lanes.max(1) {
+        for _ in 1..lanes {
             sessions.push(Mutex::new(build()?));
         }
         tracing::debug!(?path, threads, lanes, "ONNX Runtime session ready");

@@ -43,7 +43,8 @@ fn chain(e: &TractError) -> String {
 impl TractBackend {
     /// Loads `path`, fixes input `input_name` (empty: the first) to `shape`, optimises.
     /// The plan runs from any number of callers at once (each run has its own state);
-    /// `lanes` is how many the caller means to run.
+    /// `lanes` is how many the caller means to run at once, each with
+    /// `options.threads / lanes` threads (at least 1).
     pub fn load(
         path: &Path,
         input_name: &str,
@@ -126,7 +127,8 @@ impl TractBackend {
                 }
             })
             .collect();
-        let threads = options.effective_threads();
+        let lanes = lanes.max(1);
+        let threads = (options.effective_threads() / lanes).max(1);
         let run_options = RunOptions {
             executor: (threads > 1).then(|| multithread::Executor::multithread(threads)),
             ..RunOptions::default()
@@ -144,7 +146,7 @@ impl TractBackend {
             },
             outputs,
             threads,
-            lanes: lanes.max(1),
+            lanes,
         })
     }
 }

@@ -41,7 +41,7 @@ impl SegmenterOutput {
 impl Segmenter {
     /// Loads a segmentation model (a spec with `task = "segment"` and a stretch resize).
     ///
-    /// `options.threads` is spent as that many lanes of one thread each
+    /// The budget of `options.threads` is shared by as many lanes
     /// ([`crate::backend::load_lanes`]): the crops of a frame are independent and run
     /// side by side ([`super::segment_detections`]), which uses the cores better than
     /// threads inside one small run.
@@ -59,13 +59,9 @@ impl Segmenter {
                     .into(),
             ));
         }
-        let lane = BackendOptions {
-            threads: 1,
-            ..*options
-        };
         Self::from_model(Model::load_lanes(
             model,
-            &lane,
+            options,
             options.effective_threads(),
         )?)
     }
