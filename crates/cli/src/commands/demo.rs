@@ -1,5 +1,6 @@
 //! `semcell demo`: the whole story on built-in data.
 
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -59,7 +60,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let backend = match source {
         DemoSource::Real { .. } => {
             let choice = args.models.backend_choice();
-            println!("backend: {choice}");
+            // On a terminal `resolve_backend` has just printed it on stderr.
+            if !std::io::stderr().is_terminal() {
+                println!("backend: {choice}");
+            }
             args.models.backend_options()
         }
         DemoSource::Synthetic { .. } => Default::default(),

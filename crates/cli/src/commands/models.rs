@@ -96,7 +96,8 @@ pub struct ModelArgs {
     /// Inference backend: auto is ONNX Runtime when its library is found, else tract.
     #[arg(long, value_enum, default_value = "auto", global = true)]
     pub backend: BackendArg,
-    /// Inference threads (0 = all cores).
+    /// Thread budget (0 = all cores): the detector's threads, and the segmenter's lanes
+    /// (a frame's crops run side by side, one thread each).
     #[arg(long, value_name = "N", default_value_t = 0, global = true)]
     pub threads: usize,
 }
