@@ -9,6 +9,7 @@ pub mod demo;
 pub mod engine;
 mod error;
 pub mod geometry;
+pub mod gravity;
 pub mod model_perceiver;
 pub mod offline;
 pub mod online;
