@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand};
 mod commands;
 mod exit;
 mod frame_args;
+mod world_up;
 
 use commands::*;
 

@@ -58,6 +58,11 @@ pub struct CellArgs {
     /// Stage config (JSON: {"offline": {...}, "online": {...}}; every field optional).
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
+    /// Up in the dataset's world: `auto` keeps the config's world_up, z for TUM and
+    /// synthetic cells, else estimates it from the sequence's horizontal planes; or
+    /// `X,Y,Z`.
+    #[arg(long, value_name = "auto|X,Y,Z", default_value = "auto")]
+    pub world_up: String,
 }
 
 /// Which perception pipeline to use.
@@ -130,12 +135,27 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 }
 
 impl CellArgs {
-    /// The stage config (`--config`, else the defaults).
+    /// The stage config (`--config`, else the defaults), with up as `--world-up` says
+    /// (the choice is printed on stderr).
     pub fn stage_config(&self) -> anyhow::Result<StageConfig> {
-        match &self.config {
-            Some(p) => StageConfig::from_file(p).bad_input(),
-            None => Ok(StageConfig::default()),
+        let (mut config, sets_up) = match &self.config {
+            Some(p) => {
+                let config = StageConfig::from_file(p).bad_input()?;
+                let text = std::fs::read_to_string(p).unwrap_or_default();
+                (config, crate::world_up::config_sets_up(&text))
+            }
+            None => (StageConfig::default(), false),
+        };
+        let source = match self.image {
+            Some(_) => None,
+            None => Some(self.frames.open()?),
+        };
+        let dataset = source.as_ref().and_then(|s| s.dataset());
+        if let Some(line) = crate::world_up::resolve(&self.world_up, &mut config, sets_up, dataset)?
+        {
+            eprintln!("{line}");
         }
+        Ok(config)
     }
 
     /// The frame and a description of it for the provenance record.
