@@ -30,6 +30,19 @@ pub fn class_table() -> ClassTable {
     ClassTable::from_names(class_names())
 }
 
+/// The class of the person who walks through a sequence.
+pub const PERSON: &str = "person";
+/// The class of the box that hides a tool for a while in a sequence.
+pub const BOX: &str = "box";
+
+/// The class table of a sequence: [`class_names`], then [`PERSON`] and [`BOX`] (so
+/// every class id of [`class_table`] keeps its value).
+pub fn sequence_class_table() -> ClassTable {
+    let mut names = class_names();
+    names.extend([PERSON, BOX]);
+    ClassTable::from_names(names)
+}
+
 /// The scene and the ontology its tools follow.
 pub struct Layout {
     /// All objects.

@@ -48,6 +48,7 @@ mod placement;
 mod raycast;
 mod render;
 mod scene;
+mod sequence;
 mod shape;
 mod tools;
 mod truth;
@@ -59,11 +60,15 @@ use semcell_ontology::Ontology;
 pub use camera::look_at;
 pub use config::SynthConfig;
 pub use error::SynthError;
-pub use layout::{class_names, class_table};
+pub use layout::{class_names, class_table, sequence_class_table, BOX, PERSON};
 pub use material::{Material, Texture};
 pub use raycast::{cast, SceneHit};
 pub use render::{render, RenderSettings, Rendered, Shading};
 pub use scene::{pose_yaw, ObjectKind, Scene, SceneObject, Support};
+pub use sequence::{
+    EventKind, FrameTruth, PresentInstance, ScriptedEvent, Sequence, SequenceConfig,
+    SEQUENCE_FORMAT,
+};
 pub use shape::{Primitive, Shape};
 pub use tools::{CHAIR, SHELF, TABLE};
 pub use truth::{project_aabb, TruthObject, VisibleInstance};
@@ -163,6 +168,17 @@ impl SynthCell {
     /// Renders the view from `world_from_camera` with the cell's intrinsics; `index`
     /// names it `frame-<index>` and selects its noise stream.
     pub fn render_view(&self, world_from_camera: &Pose, index: usize) -> SynthFrame {
+        self.render_scene_view(&self.scene, world_from_camera, index)
+    }
+
+    /// Like [`SynthCell::render_view`] but of another state of the cell's scene (a
+    /// sequence moves, adds and removes objects; instance ids stay those of `scene`).
+    pub fn render_scene_view(
+        &self,
+        scene: &Scene,
+        world_from_camera: &Pose,
+        index: usize,
+    ) -> SynthFrame {
         let k = self.config.intrinsics();
         let settings = RenderSettings {
             depth_scale: self.config.depth_scale,
@@ -175,8 +191,8 @@ impl SynthCell {
                 shadows: self.config.shadows,
             },
         };
-        let rendered = render(&self.scene, &k, world_from_camera, &settings);
-        let visible = truth::visible(&self.scene, &rendered, &k, world_from_camera);
+        let rendered = render(scene, &k, world_from_camera, &settings);
+        let visible = truth::visible(scene, &rendered, &k, world_from_camera);
         let frame = RgbdFrame::new(
             rendered.color,
             rendered.depth,

@@ -23,27 +23,13 @@ impl SynthCell {
     /// holds a previous synthetic cell and `replace` is true.
     pub fn write(&self, dir: impl AsRef<Path>, replace: bool) -> Result<(), SynthError> {
         let dir = dir.as_ref();
-        let occupied = std::fs::read_dir(dir).is_ok_and(|mut d| d.next().is_some());
-        let is_cell = dir.join("cell.json").is_file();
-        match (occupied, is_cell, replace) {
-            (true, false, _) => {
-                return Err(SynthError::OutputNotEmpty {
-                    path: dir.to_path_buf(),
-                })
-            }
-            (true, true, false) => {
-                return Err(SynthError::OutputIsCell {
-                    path: dir.to_path_buf(),
-                })
-            }
-            _ => {}
-        }
+        check_output(dir, replace)?;
         semcell_io::atomic_dir(dir, |tmp| self.write_into(tmp))?;
         tracing::info!(?dir, frames = self.frames.len(), "synthetic cell written");
         Ok(())
     }
 
-    fn write_into(&self, dir: &Path) -> Result<(), SynthError> {
+    pub(crate) fn write_into(&self, dir: &Path) -> Result<(), SynthError> {
         let truth = dir.join("truth");
         std::fs::create_dir_all(&truth).map_err(|source| SynthError::Write {
             path: truth.clone(),
@@ -216,11 +202,27 @@ fn write_text(path: &Path, text: &str) -> Result<(), SynthError> {
     })?)
 }
 
-fn write_json(path: &Path, value: &Value) -> Result<(), SynthError> {
+pub(crate) fn write_json(path: &Path, value: &Value) -> Result<(), SynthError> {
     let mut text = serde_json::to_string_pretty(value).map_err(|e| SynthError::Encode {
         path: path.to_path_buf(),
         message: e.to_string(),
     })?;
     text.push('\n');
     write_text(path, &text)
+}
+
+/// Refuses a non-empty `dir` unless it holds a previous synthetic cell and `replace`
+/// is true.
+pub(crate) fn check_output(dir: &Path, replace: bool) -> Result<(), SynthError> {
+    let occupied = std::fs::read_dir(dir).is_ok_and(|mut d| d.next().is_some());
+    let is_cell = dir.join("cell.json").is_file();
+    match (occupied, is_cell, replace) {
+        (true, false, _) => Err(SynthError::OutputNotEmpty {
+            path: dir.to_path_buf(),
+        }),
+        (true, true, false) => Err(SynthError::OutputIsCell {
+            path: dir.to_path_buf(),
+        }),
+        _ => Ok(()),
+    }
 }
