@@ -86,7 +86,14 @@ pub fn insert_point_cloud<P: Payload>(
         .iter()
         .map(|p| p.as_vec3().to_array())
         .collect();
-    insert_f32(tree, &points, cloud, origin.as_vec3().to_array(), config)
+    insert_f32(
+        tree,
+        &points,
+        cloud,
+        None,
+        origin.as_vec3().to_array(),
+        config,
+    )
 }
 
 /// Hits only (no ray casting): the cheaper insertion for a single view.
@@ -118,7 +125,27 @@ pub fn insert_posed_cloud<P: Payload>(
         .map(|&p| (*world_from_camera * p).as_vec3().to_array())
         .collect();
     let origin = world_from_camera.translation.as_vec3().to_array();
-    insert_f32(tree, &points, cloud_camera, origin, config)
+    insert_f32(tree, &points, cloud_camera, None, origin, config)
+}
+
+/// [`insert_posed_cloud`] with a weight per point (the score of its label), handed to
+/// the hit cells' payloads through [`Hit::add_weighted_point`]; `weights` has one
+/// entry per point of `cloud_camera`.
+pub fn insert_posed_cloud_weighted<P: Payload>(
+    tree: &mut Octree<P>,
+    cloud_camera: &PointCloud,
+    weights: &[f32],
+    world_from_camera: &Pose,
+    config: &InsertConfig,
+) -> InsertStats {
+    let points: Vec<[f32; 3]> = cloud_camera
+        .positions
+        .iter()
+        .map(|&p| (*world_from_camera * p).as_vec3().to_array())
+        .collect();
+    let origin = world_from_camera.translation.as_vec3().to_array();
+    let weights = (weights.len() == points.len()).then_some(weights);
+    insert_f32(tree, &points, cloud_camera, weights, origin, config)
 }
 
 /// Inserts one RGB-D frame (plus an optional label image): back-projects it with
@@ -152,6 +179,7 @@ fn insert_f32<P: Payload>(
     tree: &mut Octree<P>,
     points: &[[f32; 3]],
     attrs: &PointCloud,
+    weights: Option<&[f32]>,
     origin: [f32; 3],
     config: &InsertConfig,
 ) -> InsertStats {
@@ -207,7 +235,11 @@ fn insert_f32<P: Payload>(
                 continue;
             };
             if let Ok(c) = cells.binary_search(&k.morton()) {
-                hits[c].add_point(colors.map(|c| c[i]), labels.map(|l| l[i]));
+                let (color, label) = (colors.map(|c| c[i]), labels.map(|l| l[i]));
+                match weights {
+                    Some(w) => hits[c].add_weighted_point(color, label, w[i]),
+                    None => hits[c].add_point(color, label),
+                }
             }
         }
     }

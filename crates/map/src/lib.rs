@@ -12,6 +12,7 @@
 //! - [`octomap`]: OctoMap's `.bt` and `.ot` files, read by OctoMap's own tools.
 
 pub mod cloud;
+pub mod fusion;
 pub mod integrate;
 pub mod octomap;
 pub mod octree;

@@ -136,11 +136,11 @@ pub fn read_ot<P: OtRecord>(path: impl AsRef<Path>) -> Result<Octree<P>, Octomap
     decode_ot(&read_file(path)?, path, &OtColors::default())
 }
 
-/// Writes a semantic tree as a `ColorOcTree` `.ot`. With [`ColorMode::Labels`] the
-/// colours are the dominant labels' and the sidecar `<path>.labels.json` is written
-/// (names from `classes`); returns the sidecar path then.
-pub fn write_semantic_ot(
-    tree: &SemanticOctree,
+/// Writes a semantic (or fused) tree as a `ColorOcTree` `.ot`. With
+/// [`ColorMode::Labels`] the colours are the dominant labels' and the sidecar
+/// `<path>.labels.json` is written (names from `classes`); returns the sidecar path then.
+pub fn write_semantic_ot<P: OtRecord>(
+    tree: &Octree<P>,
     path: impl AsRef<Path>,
     mode: ColorMode,
     classes: Option<&ClassTable>,
@@ -151,8 +151,10 @@ pub fn write_semantic_ot(
         ..Default::default()
     };
     let sidecar = if mode == ColorMode::Labels {
-        let ids: std::collections::BTreeSet<u16> =
-            tree.leaves().filter_map(|l| l.payload.label()).collect();
+        let ids: std::collections::BTreeSet<u16> = tree
+            .leaves()
+            .filter_map(|l| OtRecord::label(l.payload))
+            .collect();
         let mut by_color = std::collections::HashMap::new();
         for &id in &ids {
             if let Some(other) = by_color.insert(ClassTable::color(id), id) {

@@ -52,6 +52,10 @@ pub trait OtRecord: Payload {
     fn encode(&self, colors: &OtColors, out: &mut Vec<u8>);
     /// Parses a record of [`OtRecord::RECORD_BYTES`] bytes.
     fn decode(record: &[u8], colors: &OtColors) -> Self;
+    /// The label a label-coloured file shows for this node (none by default).
+    fn label(&self) -> Option<u16> {
+        None
+    }
 }
 
 impl OtRecord for Occupancy {
@@ -80,6 +84,10 @@ impl OtRecord for SemanticPayload {
             ColorMode::Labels => self.label().map(ClassTable::color),
         };
         out.extend_from_slice(&c.unwrap_or(UNSET_COLOR));
+    }
+
+    fn label(&self) -> Option<u16> {
+        SemanticPayload::label(self)
     }
 
     fn decode(record: &[u8], colors: &OtColors) -> Self {

@@ -12,6 +12,11 @@ use super::params::OccupancyParams;
 pub trait Hit: Default + Clone + Send + Sync {
     /// Adds one measured point with its colour and label (either may be absent).
     fn add_point(&mut self, color: Option<[u8; 3]>, label: Option<u16>);
+    /// Adds one measured point whose label carries a weight (the perceiver's score);
+    /// payloads that keep no weights count it as [`Hit::add_point`] does.
+    fn add_weighted_point(&mut self, color: Option<[u8; 3]>, label: Option<u16>, _weight: f32) {
+        self.add_point(color, label);
+    }
     /// Adds all points of `other`.
     fn merge(&mut self, other: &Self);
     /// True when integrating this hit would change nothing but the occupancy, so

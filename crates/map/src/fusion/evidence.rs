@@ -1,0 +1,198 @@
+//! The class evidence of one leaf: a sparse top-k log-evidence vector with an "other"
+//! mass, and its update from one frame's observation (Eq. F.1-F.4 of ARCHITECTURE.md).
+//!
+//! A leaf tracks at most [`TOP_K`] classes, each with a log-evidence `l_c`; every
+//! class it does not track shares the log-evidence `l_o` of "other". Values are kept
+//! relative to the best one (the maximum is 0) and clamped at `-CLAMP`.
+//!
+//! One frame observes the leaf through the labelled points that fall into it, giving
+//! a distribution `q` over classes and "other" (Eq. F.1). Its log-likelihood under a
+//! floored sensor model, `lambda = ln(FLOOR + (1 - FLOOR) q)` (Eq. F.2), lies in
+//! `[ln FLOOR, 0]` whatever the number of points: one frame moves the gap between two
+//! classes by at most `ln(1 / FLOOR)` = 1.61, so no frame dominates. After adding it
+//! (Eq. F.3) the vector is shifted so its maximum is 0 and clamped at `-CLAMP` = -4
+//! (Eq. F.4): a label that lost can be won back by `ceil(CLAMP / ln(1 / FLOOR))` = 3
+//! frames that see the other class.
+
+/// Classes a leaf tracks; the rest share the "other" mass.
+pub const TOP_K: usize = 4;
+/// The floor `epsilon` of the per-frame likelihood (Eq. F.2).
+pub const FLOOR: f32 = 0.2;
+/// The clamp `C` on the log-evidence gap to the best class (Eq. F.4).
+pub const CLAMP: f32 = 4.0;
+
+/// Sparse top-k log-evidence with an "other" mass (see the module docs). The default
+/// is "no evidence": nothing tracked, `l_o = 0`.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ClassEvidence {
+    ids: [u16; TOP_K],
+    log_evidence: [f32; TOP_K],
+    len: u8,
+    other: f32,
+}
+
+impl ClassEvidence {
+    /// The tracked `(class, log-evidence)` pairs, in insertion order.
+    pub fn entries(&self) -> impl Iterator<Item = (u16, f32)> + '_ {
+        (0..self.len as usize).map(|i| (self.ids[i], self.log_evidence[i]))
+    }
+
+    /// The log-evidence of "other" (every untracked class).
+    pub fn other(&self) -> f32 {
+        self.other
+    }
+
+    /// True when no class was ever observed.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The log-evidence of `class` (`l_o` when untracked).
+    pub fn log_evidence(&self, class: u16) -> f32 {
+        self.entries()
+            .find(|&(c, _)| c == class)
+            .map_or(self.other, |(_, l)| l)
+    }
+
+    /// The winning class: the tracked class with the highest log-evidence (smaller id
+    /// on ties) when it beats "other"; `None` without evidence or when "other" leads.
+    pub fn label(&self) -> Option<u16> {
+        let mut best: Option<(u16, f32)> = None;
+        for (c, l) in self.entries() {
+            if best.is_none_or(|(bc, bl)| l > bl || (l == bl && c < bc)) {
+                best = Some((c, l));
+            }
+        }
+        best.filter(|&(_, l)| l > self.other).map(|(c, _)| c)
+    }
+
+    /// The normalised probability of `class` over the tracked classes and "other"
+    /// (softmax of the log-evidence, "other" counted once).
+    pub fn probability(&self, class: u16) -> f64 {
+        let z: f64 =
+            self.entries().map(|(_, l)| (l as f64).exp()).sum::<f64>() + (self.other as f64).exp();
+        (self.log_evidence(class) as f64).exp() / z
+    }
+
+    /// Rebuilds evidence from its parts (file readers); `None` when there are more
+    /// than [`TOP_K`] entries.
+    pub fn from_parts(entries: &[(u16, f32)], other: f32) -> Option<Self> {
+        if entries.len() > TOP_K {
+            return None;
+        }
+        let mut e = Self {
+            other,
+            ..Self::default()
+        };
+        for (i, &(c, l)) in entries.iter().enumerate() {
+            e.ids[i] = c;
+            e.log_evidence[i] = l;
+        }
+        e.len = entries.len() as u8;
+        Some(e)
+    }
+
+    /// Evidence for one class only, as a label-coloured file gives it: `class` at 0,
+    /// "other" at `-CLAMP`.
+    pub fn certain(class: u16) -> Self {
+        Self::from_parts(&[(class, 0.0)], -CLAMP).unwrap_or_default()
+    }
+
+    /// Fuses one frame's observation `q`: `(class, q_c)` pairs with `q_c` in `[0, 1]`
+    /// and `sum q_c <= 1`; `q_o = 1 - sum q_c` goes to "other" (Eq. F.1-F.4).
+    pub fn update(&mut self, q: &[(u16, f32)]) {
+        let q_other = (1.0 - q.iter().map(|&(_, v)| v).sum::<f32>()).max(0.0);
+        // Eq. F.2: floored log-likelihood.
+        let lambda = |v: f32| (FLOOR + (1.0 - FLOOR) * v.clamp(0.0, 1.0)).ln();
+        // Start tracking observed classes at the "other" level, evicting the weakest
+        // tracked class into "other" when full (the largest q first).
+        let mut observed: Vec<(u16, f32)> = q.iter().copied().filter(|&(_, v)| v > 0.0).collect();
+        observed.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        for &(c, _) in observed.iter().take(TOP_K) {
+            if self.entries().any(|(t, _)| t == c) {
+                continue;
+            }
+            let start = self.other;
+            if (self.len as usize) < TOP_K {
+                let i = self.len as usize;
+                self.ids[i] = c;
+                self.log_evidence[i] = start;
+                self.len += 1;
+            } else {
+                let weakest = (0..TOP_K)
+                    .filter(|&i| !observed.iter().any(|&(o, _)| o == self.ids[i]))
+                    .min_by(|&a, &b| self.log_evidence[a].total_cmp(&self.log_evidence[b]));
+                let Some(i) = weakest else { continue };
+                self.other = self.other.max(self.log_evidence[i]);
+                self.ids[i] = c;
+                self.log_evidence[i] = start;
+            }
+        }
+        // Eq. F.3: add the frame's log-likelihood.
+        for i in 0..self.len as usize {
+            let v = q
+                .iter()
+                .find(|&&(c, _)| c == self.ids[i])
+                .map_or(0.0, |&(_, v)| v);
+            self.log_evidence[i] += lambda(v);
+        }
+        self.other += lambda(q_other);
+        // Eq. F.4: best at 0, gaps clamped at -CLAMP.
+        let m = self.log_evidence[..self.len as usize]
+            .iter()
+            .copied()
+            .fold(self.other, f32::max);
+        for l in &mut self.log_evidence[..self.len as usize] {
+            *l = (*l - m).max(-CLAMP);
+        }
+        self.other = (self.other - m).max(-CLAMP);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_frame_worked_by_hand() {
+        let mut e = ClassEvidence::default();
+        // q = 0.75 of class 7, 0.25 other: lambda_7 = ln(0.2 + 0.8 * 0.75) = ln 0.8,
+        // lambda_o = ln(0.2 + 0.8 * 0.25) = ln 0.4; shifted by the max ln 0.8:
+        // l_7 = 0, l_o = ln 0.5.
+        e.update(&[(7, 0.75)]);
+        // Tolerance: f32 logarithms, a few ulps.
+        assert!((e.log_evidence(7) - 0.0).abs() < 1e-6);
+        assert!((e.other() - 0.5f32.ln()).abs() < 1e-6, "{e:?}");
+        assert_eq!(e.label(), Some(7));
+        // p_7 = 1 / (1 + 0.5).
+        assert!((e.probability(7) - 1.0 / 1.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_label_is_won_back_in_three_frames_whatever_the_history() {
+        let mut e = ClassEvidence::default();
+        for _ in 0..1000 {
+            e.update(&[(3, 1.0)]);
+        }
+        assert_eq!(e.label(), Some(3));
+        assert_eq!(e.other(), -CLAMP, "clamped");
+        e.update(&[(5, 1.0)]);
+        assert_eq!(e.label(), Some(3));
+        e.update(&[(5, 1.0)]);
+        assert_eq!(e.label(), Some(3), "gap 4 - 2 * 1.609 = 0.78 left");
+        e.update(&[(5, 1.0)]);
+        assert_eq!(e.label(), Some(5));
+    }
+
+    #[test]
+    fn only_top_k_classes_are_tracked() {
+        let mut e = ClassEvidence::default();
+        for c in 1..=6u16 {
+            e.update(&[(c, 1.0)]);
+        }
+        assert_eq!(e.entries().count(), TOP_K);
+        // The newest class wins; evicted ones live on in "other".
+        assert_eq!(e.label(), Some(6));
+        assert!(e.entries().all(|(_, l)| (-CLAMP..=0.0).contains(&l)));
+    }
+}
