@@ -19,6 +19,7 @@ ALLOWED = {
     "semcell-synth": {"semcell-core", "semcell-io", "semcell-ontology"},
     "semcell-testkit": {"semcell-io"},  # dev-only: the tests' harness
     "semcell-recon": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-synth"},
+    "semcell-live": {"semcell-core", "semcell-io", "semcell-map", "semcell-recon"},
     "semcell-metrics": {"semcell-core", "semcell-io"},
     "semcell-bench": {"semcell-core", "semcell-io", "semcell-metrics", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
     "semcell-server": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
@@ -35,6 +36,7 @@ NO_HEAVY = {
     "semcell-synth": HEAVY,
     "semcell-testkit": HEAVY,
     "semcell-metrics": INFERENCE_HTTP,  # plots are its job, inference is not
+    "semcell-live": {"axum", "hyper", "tokio", "reqwest", "plotters"},  # inference comes through recon
 }
 
 

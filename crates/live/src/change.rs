@@ -1,0 +1,218 @@
+//! The live map's instance life cycle: change tests against the measured depth,
+//! confirmation, moves (an absence paired with a new instance of the same class and
+//! size) and duplicate merging.
+
+use semcell_core::LabelImage;
+use semcell_core::RgbdFrame;
+use semcell_map::fusion::clear_keys;
+use semcell_map::octree::OcTreeKey;
+
+use super::instance::{Instance, InstanceState};
+use super::live_map::{FrameReport, LiveMap};
+use super::project::depth_votes;
+
+/// Fewest cells that must meet a measurement for a change test to count.
+const MIN_TEST_CELLS: usize = 4;
+
+/// True when two extents describe objects of about one size: the largest dimensions
+/// within a factor of 2 (shells seen from different sides differ that much).
+fn similar_size(a: &Instance, b: &Instance) -> bool {
+    let (x, y) = (a.extent_m.max_element(), b.extent_m.max_element());
+    x > 0.0 && y > 0.0 && x.max(y) <= 2.0 * x.min(y)
+}
+
+impl LiveMap {
+    /// Tests the live instances this frame did not observe against its depth; marks
+    /// absent (and clears) those found empty for `absent_frames` frames.
+    pub(crate) fn change_tests(
+        &mut self,
+        frame: &RgbdFrame,
+        labels: &LabelImage,
+        excluded: &[u16],
+        seen: &[bool],
+        report: &mut FrameReport,
+    ) {
+        let coder = *self.tree.coder();
+        let tol = self.config.surface_tolerance_m;
+        let i = self.frames;
+        let mut gone = Vec::new();
+        for k in 0..self.instances.len() {
+            if seen.get(k).copied().unwrap_or(false) || !self.instances[k].state.is_live() {
+                continue;
+            }
+            let class_id = self.classes.id(&self.instances[k].class).unwrap_or(0);
+            let cells = self.instances[k].core_keys(&self.tree, class_id);
+            let votes = depth_votes(frame, labels, &coder, &cells, class_id, excluded, tol);
+            let inst = &mut self.instances[k];
+            match votes.verdict(MIN_TEST_CELLS) {
+                Some(true) => inst.absent_votes += 1,
+                Some(false) => inst.absent_votes = 0,
+                None => {}
+            }
+            tracing::trace!(id = inst.id, ?votes, "change test");
+            if inst.absent_votes >= self.config.absent_frames {
+                inst.state = InstanceState::Absent;
+                inst.state_frame = i;
+                clear_keys(&mut self.tree, &cells);
+                report.absent.push(inst.id);
+                gone.push(inst.id);
+            }
+        }
+        for id in gone {
+            self.pair_absence(id, report);
+        }
+    }
+
+    /// Confirms tentative instances seen in `confirm_frames` frames; a confirmed one
+    /// that matches a recent absence becomes that instance, moved.
+    pub(crate) fn confirm(&mut self, i: usize, report: &mut FrameReport) {
+        let need = self.config.confirm_frames;
+        let ready: Vec<u32> = self
+            .instances
+            .iter()
+            .filter(|t| t.state == InstanceState::Tentative && t.observations >= need)
+            .map(|t| t.id)
+            .collect();
+        for id in ready {
+            let window = self.config.moved_window_frames as usize;
+            let Some(new) = self.instance(id).cloned() else {
+                continue;
+            };
+            let old = self
+                .instances
+                .iter()
+                .filter(|a| a.state == InstanceState::Absent && a.class == new.class)
+                .filter(|a| i - a.state_frame <= window && similar_size(a, &new))
+                .filter(|a| (a.centroid_world - new.centroid_world).length() > 0.1)
+                .max_by_key(|a| a.state_frame)
+                .map(|a| a.id);
+            match old {
+                Some(old) => self.become_moved(old, id, report),
+                None => {
+                    if let Some(t) = self.instances.iter_mut().find(|t| t.id == id) {
+                        t.state = InstanceState::Confirmed;
+                        t.state_frame = i;
+                        report.confirmed.push(id);
+                    }
+                }
+            }
+        }
+    }
+
+    /// After `absent_id` went absent: a live instance of its class and size first seen
+    /// after it was last seen (within the window) is it, moved.
+    fn pair_absence(&mut self, absent_id: u32, report: &mut FrameReport) {
+        let Some(old) = self.instance(absent_id).cloned() else {
+            return;
+        };
+        let window = self.config.moved_window_frames as usize;
+        let new = self
+            .instances
+            .iter()
+            .filter(|n| {
+                n.id != old.id && n.state == InstanceState::Confirmed && n.class == old.class
+            })
+            .filter(|n| n.first_seen_frame > old.last_seen_frame)
+            .filter(|n| self.frames - n.first_seen_frame <= window && similar_size(&old, n))
+            .filter(|n| (n.centroid_world - old.centroid_world).length() > 0.1)
+            .min_by_key(|n| n.first_seen_frame)
+            .map(|n| n.id);
+        if let Some(new) = new {
+            self.become_moved(absent_id, new, report);
+        }
+    }
+
+    /// Instance `old` takes over `new` (its new place) and is reported moved.
+    fn become_moved(&mut self, old: u32, new: u32, report: &mut FrameReport) {
+        let Some(pos) = self.instances.iter().position(|t| t.id == new) else {
+            return;
+        };
+        let n = self.instances.remove(pos);
+        let i = self.frames;
+        let class_id = self.classes.id(&n.class).unwrap_or(0);
+        if let Some(a) = self.instances.iter_mut().find(|t| t.id == old) {
+            a.moved_from_world = Some(a.centroid_world);
+            a.leaves = n.leaves;
+            for (c, k) in n.class_histogram {
+                *a.class_histogram.entry(c).or_insert(0) += k;
+            }
+            a.observations += n.observations;
+            a.last_seen_frame = n.last_seen_frame;
+            a.last_seen_s = n.last_seen_s;
+            a.centroid_world = n.centroid_world;
+            a.state = InstanceState::Moved;
+            a.state_frame = i;
+            a.absent_votes = 0;
+            a.update_geometry(&self.tree, class_id);
+            report.moved.push(old);
+            tracing::info!(id = old, from = ?a.moved_from_world, to = ?a.centroid_world, "instance moved");
+        }
+    }
+
+    /// Merges instances of one class whose core cells overlap by `merge_overlap` of the
+    /// smaller (the later into the earlier).
+    pub(crate) fn merge_duplicates(&mut self, report: &mut FrameReport) {
+        loop {
+            let cores: Vec<Vec<u64>> = self
+                .instances
+                .iter()
+                .map(|t| {
+                    if t.state == InstanceState::Absent {
+                        return Vec::new();
+                    }
+                    let id = self.classes.id(&t.class).unwrap_or(0);
+                    let mut v: Vec<u64> = t
+                        .core_keys(&self.tree, id)
+                        .into_iter()
+                        .map(OcTreeKey::morton)
+                        .collect();
+                    v.sort_unstable();
+                    v
+                })
+                .collect();
+            let mut pair = None;
+            'outer: for a in 0..self.instances.len() {
+                for b in a + 1..self.instances.len() {
+                    let (ta, tb) = (&self.instances[a], &self.instances[b]);
+                    if ta.class != tb.class || cores[a].is_empty() || cores[b].is_empty() {
+                        continue;
+                    }
+                    let both = cores[a]
+                        .iter()
+                        .filter(|m| cores[b].binary_search(m).is_ok())
+                        .count();
+                    let smaller = cores[a].len().min(cores[b].len());
+                    if both as f64 >= self.config.merge_overlap * smaller as f64 {
+                        pair = Some((a, b));
+                        break 'outer;
+                    }
+                }
+            }
+            let Some((a, b)) = pair else {
+                return;
+            };
+            let (keep, drop) =
+                if self.instances[a].first_seen_frame <= self.instances[b].first_seen_frame {
+                    (a, b)
+                } else {
+                    (b, a)
+                };
+            let d = self.instances[drop].clone();
+            let class_id = self.classes.id(&d.class).unwrap_or(0);
+            let k = &mut self.instances[keep];
+            k.add_leaves(&d.leaves);
+            for (c, n) in d.class_histogram {
+                *k.class_histogram.entry(c).or_insert(0) += n;
+            }
+            k.observations = k.observations.max(d.observations);
+            k.first_seen_frame = k.first_seen_frame.min(d.first_seen_frame);
+            k.last_seen_frame = k.last_seen_frame.max(d.last_seen_frame);
+            if d.state.is_live() && k.state == InstanceState::Tentative {
+                k.state = d.state;
+            }
+            k.update_geometry(&self.tree, class_id);
+            report.merged.push((k.id, d.id));
+            self.instances.remove(drop);
+        }
+    }
+}

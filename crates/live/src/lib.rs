@@ -1,0 +1,81 @@
+//! semcell-live: the live map. Posed frames and their perception are fused into one
+//! persistent semantic map (OctoMap occupancy plus per-leaf class evidence,
+//! [`semcell_map::fusion`]) with object instances and change detection: a tool taken
+//! away is found absent and its cells cleared, a tool put elsewhere is reported moved,
+//! a tool only hidden is kept, and people are never mapped.
+//!
+//! - [`LiveConfig`] (its `Default` works) -> [`LiveMap::new`] -> [`LiveMap::process`]
+//!   per frame -> [`FrameReport`];
+//! - [`Instance`]: id, class histogram, cells, oriented box, centroid, extent, first
+//!   and last seen, observation count, [`InstanceState`];
+//! - [`LiveMap::save`] / [`LiveMap::load`]: the map, the instances and a summary in a
+//!   folder, written atomically; loading gives back the same map bit for bit;
+//! - [`run`]: the loop over a frame source with a perceiver, saving every N frames.
+//!
+//! # Coordinate system
+//! World frame of the posed frames (`world_from_camera`), z up for the oriented boxes.
+//!
+//! ```
+//! use semcell_live::{LiveConfig, LiveMap};
+//! let map = LiveMap::new(LiveConfig::default())?;
+//! assert!(map.instances().is_empty() && map.where_is("screwdriver").is_empty());
+//! # Ok::<(), semcell_live::LiveError>(())
+//! ```
+
+mod change;
+mod config;
+mod instance;
+mod live_map;
+mod observe;
+mod persist;
+mod project;
+mod run;
+
+pub use config::LiveConfig;
+pub use instance::{Instance, InstanceState, OrientedBox};
+pub use live_map::{FrameReport, LiveMap};
+pub use persist::{LIVE_FORMAT, LIVE_VERSION};
+pub use project::DepthVotes;
+pub use run::{run, RunOptions, RunSummary};
+
+use std::path::PathBuf;
+
+/// Errors of the live map.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum LiveError {
+    /// A config value is out of range.
+    #[error("live map config: {0}")]
+    Config(String),
+    /// A frame has no pose.
+    #[error("frame {frame:?} has no pose; the live map needs posed frames")]
+    MissingPose {
+        /// Frame name.
+        frame: String,
+    },
+    /// A frame could not be fused.
+    #[error("frame {frame:?}: {message}")]
+    Frame {
+        /// Frame name.
+        frame: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// The saved map could not be read or written.
+    #[error(transparent)]
+    Map(#[from] semcell_map::fusion::FusionError),
+    /// A saved file is malformed.
+    #[error("{path:?}: {message}")]
+    Corrupt {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
+    /// Reading a frame or writing a file failed.
+    #[error(transparent)]
+    Io(#[from] semcell_io::IoError),
+    /// Perception failed.
+    #[error(transparent)]
+    Perception(#[from] semcell_recon::ReconError),
+}

@@ -1,0 +1,250 @@
+//! The live map: one fused octree plus the object instances, updated frame by frame.
+//!
+//! Per frame ([`LiveMap::process`]): the perception is painted into class and score
+//! images and its instance-class objects back-projected ([`crate::observe`]); each
+//! object is associated with the live or tentative instance of its class whose core
+//! cells, projected into the view, overlap its mask most ([`crate::project`]); the
+//! frame is fused into the map (people excluded); matched instances grow, unmatched
+//! objects start tentative instances; live instances not seen are tested against the
+//! depth (seen through, or another class at their surface, for `absent_frames`
+//! frames = absent, their cells cleared; occluded = ignored); confirmations and
+//! absences are paired into moves; duplicates are merged.
+
+use semcell_core::{ClassTable, RgbdFrame, SegmentedObject};
+use semcell_map::fusion::{integrate_labelled_frame, FusedOctree, FusionConfig};
+use semcell_map::integrate::InsertStats;
+use serde::Serialize;
+
+use super::instance::{Instance, InstanceState};
+use super::observe::{prepare, Observation};
+use super::project::{overlap, projected_mask};
+use super::{LiveConfig, LiveError};
+
+/// What one frame changed.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct FrameReport {
+    /// Frame index in the run.
+    pub frame: usize,
+    /// Objects of instance classes perceived.
+    pub observations: usize,
+    /// Of those, joined to an existing instance.
+    pub matched: usize,
+    /// Instances started.
+    pub created: Vec<u32>,
+    /// Instances confirmed.
+    pub confirmed: Vec<u32>,
+    /// Instances found absent (cells cleared).
+    pub absent: Vec<u32>,
+    /// Instances found moved.
+    pub moved: Vec<u32>,
+    /// `(kept, merged into it)` duplicate pairs.
+    pub merged: Vec<(u32, u32)>,
+    /// The occupancy insertion.
+    pub insert: InsertStats,
+}
+
+/// The fused map and its instances.
+#[derive(Debug, Clone)]
+pub struct LiveMap {
+    pub(crate) config: LiveConfig,
+    pub(crate) tree: FusedOctree,
+    pub(crate) classes: ClassTable,
+    pub(crate) instances: Vec<Instance>,
+    pub(crate) next_id: u32,
+    pub(crate) frames: usize,
+}
+
+impl LiveMap {
+    /// An empty map.
+    pub fn new(config: LiveConfig) -> Result<Self, LiveError> {
+        config.validate().map_err(LiveError::Config)?;
+        let tree =
+            FusedOctree::new(config.resolution_m).map_err(|e| LiveError::Config(e.to_string()))?;
+        Ok(Self {
+            config,
+            tree,
+            classes: ClassTable::default(),
+            instances: Vec::new(),
+            next_id: 1,
+            frames: 0,
+        })
+    }
+
+    /// The fused octree.
+    pub fn tree(&self) -> &FusedOctree {
+        &self.tree
+    }
+
+    /// Class names and the ids the map's cells use.
+    pub fn classes(&self) -> &ClassTable {
+        &self.classes
+    }
+
+    /// Every instance, tentative and absent ones included, by id.
+    pub fn instances(&self) -> &[Instance] {
+        &self.instances
+    }
+
+    /// The instance with id `id`.
+    pub fn instance(&self, id: u32) -> Option<&Instance> {
+        self.instances.iter().find(|i| i.id == id)
+    }
+
+    /// Frames processed.
+    pub fn frames(&self) -> usize {
+        self.frames
+    }
+
+    /// The effective config.
+    pub fn config(&self) -> &LiveConfig {
+        &self.config
+    }
+
+    /// The live instances of `class` (confirmed or moved), most recently seen first:
+    /// "where is X" from the map alone.
+    pub fn where_is(&self, class: &str) -> Vec<&Instance> {
+        let mut v: Vec<&Instance> = self
+            .instances
+            .iter()
+            .filter(|i| i.class == class && i.state.is_live())
+            .collect();
+        v.sort_by(|a, b| {
+            b.last_seen_frame
+                .cmp(&a.last_seen_frame)
+                .then(a.id.cmp(&b.id))
+        });
+        v
+    }
+
+    fn class_id(&self, class: &str) -> u16 {
+        self.classes.id(class).unwrap_or(0)
+    }
+
+    fn excluded(&mut self) -> Vec<u16> {
+        let names = self.config.person_classes.clone();
+        names.iter().map(|c| self.classes.intern(c)).collect()
+    }
+
+    /// Fuses one posed frame and its perceived objects (masks in full-image pixels).
+    pub fn process(
+        &mut self,
+        frame: &RgbdFrame,
+        objects: &[SegmentedObject],
+    ) -> Result<FrameReport, LiveError> {
+        if frame.world_from_camera.is_none() {
+            return Err(LiveError::MissingPose {
+                frame: frame.name.clone(),
+            });
+        }
+        let i = self.frames;
+        let time = frame.timestamp;
+        let excluded = self.excluded();
+        let perception = prepare(frame, objects, &mut self.classes, &self.tree, &self.config);
+        let mut report = FrameReport {
+            frame: i,
+            observations: perception.observations.len(),
+            ..FrameReport::default()
+        };
+        let matches = self.associate(frame, &perception.observations);
+        let fusion = FusionConfig {
+            excluded_classes: excluded.clone(),
+            ..self.config.fusion.clone()
+        };
+        report.insert = integrate_labelled_frame(
+            &mut self.tree,
+            frame,
+            &perception.labels,
+            Some(&perception.scores),
+            &fusion,
+        )
+        .map_err(|e| LiveError::Frame {
+            frame: frame.name.clone(),
+            message: e.to_string(),
+        })?;
+
+        let mut seen = vec![false; self.instances.len()];
+        for (o, obs) in perception.observations.iter().enumerate() {
+            let class_id = self.class_id(&obs.class);
+            match matches.iter().find(|m| m.0 == o) {
+                Some(&(_, k)) => {
+                    seen[k] = true;
+                    report.matched += 1;
+                    let inst = &mut self.instances[k];
+                    inst.add_leaves(&obs.cells);
+                    inst.count_class(&obs.class);
+                    if inst.last_seen_frame != i {
+                        inst.observations += 1;
+                    }
+                    inst.last_seen_frame = i;
+                    inst.last_seen_s = time;
+                    inst.absent_votes = 0;
+                    inst.update_geometry(&self.tree, class_id);
+                }
+                None => {
+                    let mut inst = Instance::new(self.next_id, &obs.class, i, time);
+                    self.next_id += 1;
+                    inst.add_leaves(&obs.cells);
+                    inst.centroid_world = obs.centroid_world;
+                    inst.update_geometry(&self.tree, class_id);
+                    report.created.push(inst.id);
+                    self.instances.push(inst);
+                    seen.push(true);
+                }
+            }
+        }
+        self.change_tests(frame, &perception.labels, &excluded, &seen, &mut report);
+        self.confirm(i, &mut report);
+        self.merge_duplicates(&mut report);
+        let timeout = self.config.tentative_timeout_frames as usize;
+        self.instances.retain(|inst| {
+            inst.state != InstanceState::Tentative || i - inst.last_seen_frame <= timeout
+        });
+        self.frames += 1;
+        tracing::debug!(?report, "live frame");
+        Ok(report)
+    }
+
+    /// `(observation, instance index)` pairs, greedily by mask overlap.
+    fn associate(&self, frame: &RgbdFrame, observations: &[Observation]) -> Vec<(usize, usize)> {
+        let coder = *self.tree.coder();
+        let tol = self.config.surface_tolerance_m;
+        let mut candidates: Vec<(f64, usize, usize)> = Vec::new();
+        for (k, inst) in self.instances.iter().enumerate() {
+            if !(inst.state.is_live() || inst.state == InstanceState::Tentative) {
+                continue;
+            }
+            if !observations.iter().any(|o| o.class == inst.class) {
+                continue;
+            }
+            let mut cells = inst.core_keys(&self.tree, self.class_id(&inst.class));
+            if cells.is_empty() {
+                cells = inst
+                    .leaves
+                    .iter()
+                    .map(|&m| semcell_map::octree::OcTreeKey::from_morton(m))
+                    .collect();
+            }
+            let projected = projected_mask(frame, &coder, &cells, tol);
+            let reach = 0.5 * inst.extent_m.max_element() + 0.15;
+            for (o, obs) in observations.iter().enumerate() {
+                if obs.class != inst.class
+                    || (obs.centroid_world - inst.centroid_world).length() > reach
+                {
+                    continue;
+                }
+                let score = overlap(&projected, &obs.mask);
+                if score >= self.config.min_overlap {
+                    candidates.push((score, o, k));
+                }
+            }
+        }
+        candidates.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+        let mut out: Vec<(usize, usize)> = Vec::new();
+        for (_, o, k) in candidates {
+            if out.iter().all(|&(oo, kk)| oo != o && kk != k) {
+                out.push((o, k));
+            }
+        }
+        out
+    }
+}

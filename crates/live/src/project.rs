@@ -1,0 +1,145 @@
+//! Instances seen from a new view: their core cells projected into the image (for
+//! association by mask overlap) and tested against the measured depth (change
+//! detection).
+//!
+//! # Coordinate system
+//! Cells in the world frame, projected with the frame's `camera_from_world` and
+//! intrinsics (pixel centres at integers).
+
+use semcell_core::glam::DVec3;
+use semcell_core::{LabelImage, Mask, RgbdFrame, LABEL_NONE};
+use semcell_map::octree::{KeyCoder, OcTreeKey};
+
+/// How one instance's cells meet one frame's depth.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct DepthVotes {
+    /// Cells whose pixel measures something nearer (occluded: ignored).
+    pub in_front: usize,
+    /// Cells whose pixel measures farther (seen through: the place is empty).
+    pub seen_through: usize,
+    /// Cells at the measured surface whose pixel another class was perceived at.
+    pub other_class: usize,
+    /// Cells at the measured surface whose pixel shows its class or nothing.
+    pub at_surface: usize,
+}
+
+impl DepthVotes {
+    /// Cells that met a measurement.
+    pub fn total(&self) -> usize {
+        self.in_front + self.seen_through + self.other_class + self.at_surface
+    }
+
+    /// The frame's verdict: `None` when too few cells met a measurement or most are
+    /// occluded; `Some(true)` when most of the rest say the place is empty (seen
+    /// through, or another class perceived at the surface), `Some(false)` otherwise.
+    pub fn verdict(&self, min_cells: usize) -> Option<bool> {
+        let n = self.total();
+        if n < min_cells || 2 * self.in_front > n {
+            return None;
+        }
+        let empty = self.seen_through + self.other_class;
+        Some(2 * empty > n - self.in_front)
+    }
+}
+
+/// A cell centre in the camera frame and its pixel, `None` behind the camera or out
+/// of the image (with a margin of `margin` pixels).
+fn pixel_of(frame: &RgbdFrame, p_world: DVec3, margin: f64) -> Option<(DVec3, u32, u32)> {
+    let camera_from_world = frame.world_from_camera.unwrap_or_default().inverse();
+    let p = camera_from_world * p_world;
+    if p.z <= 0.05 {
+        return None;
+    }
+    let k = &frame.intrinsics;
+    let (u, v) = k.project(p)?;
+    let (w, h) = (k.width as f64, k.height as f64);
+    if u < margin || v < margin || u > w - 1.0 - margin || v > h - 1.0 - margin {
+        return None;
+    }
+    Some((p, u.round() as u32, v.round() as u32))
+}
+
+/// The pixels `cells` cover in `frame`: each centre projected and splatted over the
+/// cell's apparent size; only cells at the measured surface (within `tol_m`), so an
+/// occluded instance projects nothing.
+pub fn projected_mask(
+    frame: &RgbdFrame,
+    coder: &KeyCoder,
+    cells: &[OcTreeKey],
+    tol_m: f64,
+) -> Mask {
+    let (w, h) = frame.depth.size();
+    let mut mask = Mask::filled(w, h, false);
+    let f = frame.intrinsics.fx;
+    for &key in cells {
+        let Some((p, u, v)) = pixel_of(frame, DVec3::from_array(coder.center(key)), 0.0) else {
+            continue;
+        };
+        let Some(d) = frame.depth_m(u, v) else {
+            continue;
+        };
+        if (d as f64 - p.z).abs() > tol_m {
+            continue;
+        }
+        let r = (0.5 * f * coder.resolution() / p.z).ceil() as i64;
+        for dy in -r..=r {
+            for dx in -r..=r {
+                let (x, y) = (u as i64 + dx, v as i64 + dy);
+                if x >= 0 && y >= 0 && x < w as i64 && y < h as i64 {
+                    mask.set(x as u32, y as u32, true);
+                }
+            }
+        }
+    }
+    mask
+}
+
+/// Overlap of two masks as a fraction of the smaller (0 when either is empty).
+pub fn overlap(a: &Mask, b: &Mask) -> f64 {
+    let (mut both, mut na, mut nb) = (0usize, 0usize, 0usize);
+    for (&x, &y) in a.pixels().iter().zip(b.pixels()) {
+        na += usize::from(x);
+        nb += usize::from(y);
+        both += usize::from(x && y);
+    }
+    let smaller = na.min(nb);
+    if smaller == 0 {
+        0.0
+    } else {
+        both as f64 / smaller as f64
+    }
+}
+
+/// The change test of `cells` (an instance of class id `class_id`) against the
+/// frame's depth and perceived labels.
+pub fn depth_votes(
+    frame: &RgbdFrame,
+    labels: &LabelImage,
+    coder: &KeyCoder,
+    cells: &[OcTreeKey],
+    class_id: u16,
+    excluded: &[u16],
+    tol_m: f64,
+) -> DepthVotes {
+    let mut votes = DepthVotes::default();
+    for &key in cells {
+        let Some((p, u, v)) = pixel_of(frame, DVec3::from_array(coder.center(key)), 2.0) else {
+            continue;
+        };
+        let Some(d) = frame.depth_m(u, v) else {
+            continue;
+        };
+        let d = d as f64;
+        let label = labels.get(u, v);
+        if d < p.z - tol_m || excluded.contains(&label) {
+            votes.in_front += 1;
+        } else if d > p.z + tol_m {
+            votes.seen_through += 1;
+        } else if label != LABEL_NONE && label != class_id {
+            votes.other_class += 1;
+        } else {
+            votes.at_surface += 1;
+        }
+    }
+    votes
+}
