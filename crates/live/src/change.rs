@@ -41,7 +41,11 @@ impl LiveMap {
                 continue;
             }
             let class_id = self.classes.id(&self.instances[k].class).unwrap_or(0);
-            let cells = self.instances[k].core_keys(&self.tree, class_id);
+            let cells: Vec<OcTreeKey> = self.instances[k]
+                .core_leaves
+                .iter()
+                .map(|&m| OcTreeKey::from_morton(m))
+                .collect();
             let votes = depth_votes(frame, labels, &coder, &cells, class_id, excluded, tol);
             let inst = &mut self.instances[k];
             match votes.verdict(MIN_TEST_CELLS) {
@@ -53,7 +57,10 @@ impl LiveMap {
             if inst.absent_votes >= self.config.absent_frames {
                 inst.state = InstanceState::Absent;
                 inst.state_frame = i;
-                clear_keys(&mut self.tree, &cells);
+                // Its cells that still hold its class (the ones now showing what was
+                // under it keep that).
+                let still = inst.core_keys(&self.tree, class_id);
+                clear_keys(&mut self.tree, &still);
                 report.absent.push(inst.id);
                 gone.push(inst.id);
             }

@@ -59,8 +59,12 @@ pub struct Instance {
     pub class: String,
     /// Observations per class name.
     pub class_histogram: BTreeMap<String, u32>,
-    /// Morton codes of the map cells observed as this object, sorted.
-    pub leaves: Vec<u64>,
+    /// The map cells observed as this object: `(Morton code, points that fell into
+    /// it over all observations)`, sorted by code.
+    pub leaves: Vec<(u64, u32)>,
+    /// Morton codes of its core cells (occupied with its class) when it was last
+    /// observed, sorted: what change detection tests and clears.
+    pub core_leaves: Vec<u64>,
     /// Centroid of its leaves that the map holds occupied with its class, world frame.
     pub centroid_world: DVec3,
     /// Size of those leaves' oriented box (full extents), metres.
@@ -95,6 +99,7 @@ impl Instance {
             class: class.to_string(),
             class_histogram: BTreeMap::from([(class.to_string(), 1)]),
             leaves: Vec::new(),
+            core_leaves: Vec::new(),
             centroid_world: DVec3::ZERO,
             extent_m: DVec3::ZERO,
             oriented_box: OrientedBox {
@@ -115,10 +120,24 @@ impl Instance {
     }
 
     /// Adds the cells of one observation.
-    pub fn add_leaves(&mut self, codes: &[u64]) {
-        self.leaves.extend_from_slice(codes);
-        self.leaves.sort_unstable();
-        self.leaves.dedup();
+    pub fn add_leaves(&mut self, cells: &[(u64, u32)]) {
+        self.leaves.extend_from_slice(cells);
+        self.leaves.sort_unstable_by_key(|c| c.0);
+        let mut merged: Vec<(u64, u32)> = Vec::with_capacity(self.leaves.len());
+        for &(m, n) in &self.leaves {
+            match merged.last_mut() {
+                Some(last) if last.0 == m => last.1 = last.1.saturating_add(n),
+                _ => merged.push((m, n)),
+            }
+        }
+        self.leaves = merged;
+    }
+
+    /// Points observed in cell `code` (0 for a cell not of this instance).
+    pub fn points_in(&self, code: u64) -> u32 {
+        self.leaves
+            .binary_search_by_key(&code, |c| c.0)
+            .map_or(0, |i| self.leaves[i].1)
     }
 
     /// Counts one more observation of class `class` and re-derives the class.
@@ -139,7 +158,7 @@ impl Instance {
         let params = *tree.params();
         self.leaves
             .iter()
-            .map(|&m| OcTreeKey::from_morton(m))
+            .map(|&(m, _)| OcTreeKey::from_morton(m))
             .filter(|&k| {
                 tree.search_key(k).is_some_and(|(p, _)| {
                     params.is_occupied(p.log_odds) && p.label() == Some(class_id)
@@ -152,14 +171,15 @@ impl Instance {
     /// keeps the old values when there are none.
     pub fn update_geometry(&mut self, tree: &FusedOctree, class_id: u16) {
         let coder = tree.coder();
-        let centers: Vec<DVec3> = self
-            .core_keys(tree, class_id)
+        let core = self.core_keys(tree, class_id);
+        if core.is_empty() {
+            return;
+        }
+        self.core_leaves = core.iter().map(|k| k.morton()).collect();
+        let centers: Vec<DVec3> = core
             .into_iter()
             .map(|k| DVec3::from_array(coder.center(k)))
             .collect();
-        if centers.is_empty() {
-            return;
-        }
         let res = coder.resolution();
         let mean = column_centroid(&centers, res);
         // Yaw: principal axis of the centres in xy (2x2 covariance).
@@ -192,12 +212,14 @@ impl Instance {
     }
 }
 
-/// The centroid of the solid under the cells `centers` (leaf centres, edge `res`): the
-/// objects rest on a support and the map sees their top and sides, not their bottom,
-/// so each column of cells is taken as filled from the support up to its highest
-/// cell. The support is taken three quarters of a leaf below the lowest cell centre: the leaf that straddles the
-/// support holds more of the support's points and carries its class. The centroid is
-/// the mean of the columns' mid-points weighted by their heights.
+/// The centroid of the solid under the cells (leaf centres, edge `res`): the objects rest on a support and the map sees their top
+/// and sides, not their bottom, so each column of cells is taken as filled from the
+/// support up to its highest cell. The support is taken three quarters of a leaf below
+/// the lowest cell centre: the leaf that straddles the support holds more of the
+/// support's points and carries its class. A column weighs its height (weighing it by
+/// the points observed in it too was tried: points come mostly from the sides the
+/// cameras face, which pulled centroids towards the cameras by up to 2 cm). The
+/// centroid is the weighted mean of the columns' mid-points.
 fn column_centroid(centers: &[DVec3], res: f64) -> DVec3 {
     let bottom = centers.iter().map(|c| c.z).fold(f64::MAX, f64::min) - 0.75 * res;
     let mut columns: BTreeMap<(i64, i64), (DVec2, f64)> = BTreeMap::new();
@@ -208,9 +230,9 @@ fn column_centroid(centers: &[DVec3], res: f64) -> DVec3 {
     }
     let (mut sum, mut weight) = (DVec3::ZERO, 0.0);
     for (xy, top) in columns.values() {
-        let h = top - bottom;
-        sum += xy.extend((top + bottom) * 0.5) * h;
-        weight += h;
+        let w = top - bottom;
+        sum += xy.extend((top + bottom) * 0.5) * w;
+        weight += w;
     }
     sum / weight
 }

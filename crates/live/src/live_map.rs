@@ -221,7 +221,7 @@ impl LiveMap {
                 cells = inst
                     .leaves
                     .iter()
-                    .map(|&m| semcell_map::octree::OcTreeKey::from_morton(m))
+                    .map(|&(m, _)| semcell_map::octree::OcTreeKey::from_morton(m))
                     .collect();
             }
             let projected = projected_mask(frame, &coder, &cells, tol);

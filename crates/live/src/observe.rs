@@ -21,8 +21,8 @@ pub struct Observation {
     pub mask: Mask,
     /// Mean of the back-projected mask pixels, world frame.
     pub centroid_world: DVec3,
-    /// Morton codes of the cells those points fall into, sorted, unique.
-    pub cells: Vec<u64>,
+    /// The cells those points fall into: `(Morton code, points)`, sorted by code.
+    pub cells: Vec<(u64, u32)>,
 }
 
 /// The frame's perception prepared for fusion and association.
@@ -100,7 +100,14 @@ pub fn prepare(
             continue;
         }
         cells.sort_unstable();
-        cells.dedup();
+        let mut counted: Vec<(u64, u32)> = Vec::new();
+        for m in cells {
+            match counted.last_mut() {
+                Some(last) if last.0 == m => last.1 += 1,
+                _ => counted.push((m, 1)),
+            }
+        }
+        let cells = counted;
         observations.push(Observation {
             class: class.clone(),
             mask: o.mask.clone(),
