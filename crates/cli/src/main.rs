@@ -45,8 +45,10 @@ enum Command {
     Offline(offline::Args),
     /// Online stage: find dynamic objects in the regions the ontology gives.
     Online(online::Args),
-    /// Render a synthetic work cell with exact ground truth.
+    /// Render a synthetic work cell with exact ground truth (or a sequence with events).
     Synth(synth::Args),
+    /// Fuse a posed sequence into the live map: instances and change detection.
+    Live(live::Args),
     /// The whole story on built-in data: survey, ontology, request, answer.
     Demo(demo::Args),
     /// Evaluate detections and masks against ground truth.
@@ -73,6 +75,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
     match command {
         Command::Cloud(a) => cloud::run(a),
         Command::Map(a) => map::run(a),
+        Command::Live(a) => live::run(a),
         Command::Detect(a) => detect::run(a),
         Command::Segment(a) => segment::run(a),
         Command::Models(a) => models::run(a),

@@ -99,7 +99,7 @@ impl LiveConfig {
         if self.confirm_frames == 0 || self.absent_frames == 0 {
             return Err("confirm_frames and absent_frames must be at least 1".into());
         }
-        if !(self.surface_tolerance_m > 0.0) {
+        if !(self.surface_tolerance_m.is_finite() && self.surface_tolerance_m > 0.0) {
             return Err(format!(
                 "surface_tolerance_m = {}: must be positive",
                 self.surface_tolerance_m

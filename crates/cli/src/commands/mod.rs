@@ -5,6 +5,7 @@ pub mod cloud;
 pub mod demo;
 pub mod detect;
 pub mod eval;
+pub mod live;
 pub mod map;
 pub mod models;
 pub mod offline;

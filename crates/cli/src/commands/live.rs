@@ -1,0 +1,170 @@
+//! `semcell live`: fuse a posed sequence into the cell's live map (occupancy, per-leaf
+//! classes, object instances with change detection), saved to the cell store every N
+//! frames and at the end.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use semcell_live::{run as run_live, LiveConfig, LiveError, LiveMap, RunOptions};
+use semcell_recon::store::CellStore;
+
+use super::offline::{recon_error, CellArgs, PerceptionArgs};
+use crate::exit::{bad_input, ResultExt};
+use crate::frame_args::FrameArgs;
+
+const HELP: &str = "\
+Fuses every frame of a posed sequence into the cell's live map: OctoMap occupancy plus
+a class distribution per leaf, object instances (class, oriented box, centroid, first
+and last seen, state tentative/confirmed/absent/moved) and change detection (a tool
+taken away is found absent and its leaves cleared, a tool put elsewhere is reported
+moved, an occluded one is kept, people are never mapped). Writes <cell>/live/:
+map.semcell (exact, versioned), instances.json, summary.json, map.bt, map.ot +
+map.ot.labels.json (OctoMap-readable, labels as colours).
+
+Examples:
+  # A synthetic sequence with oracle perception (its truth labels)
+  semcell synth --sequence --out seq --seed 1
+  semcell live --cell seq-cell --dataset seq --oracle
+  # Go on from the saved map (the frames it already holds are skipped)
+  semcell live --cell seq-cell --dataset seq --oracle --resume
+  # A real posed sequence with the default detector, saved every 10 frames
+  semcell live --cell shelf-cell --dataset ../shared/data/rgbd/apc_shelf --every 10
+  # Another resolution or any LiveConfig field
+  semcell live --cell c --dataset seq --oracle --resolution 0.01 --live-config live.json";
+
+/// Arguments of `semcell live`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = HELP)]
+pub struct Args {
+    /// The cell store directory (created when missing); the map goes to <cell>/live.
+    #[arg(long, value_name = "DIR")]
+    cell: PathBuf,
+    #[command(flatten)]
+    frames: FrameArgs,
+    #[command(flatten)]
+    perception: PerceptionArgs,
+    /// Save every N frames (0: only at the end).
+    #[arg(long, value_name = "N", default_value_t = 20)]
+    every: usize,
+    /// Load the saved live map and go on with the frames it does not hold yet.
+    #[arg(long)]
+    resume: bool,
+    /// Leaf size, metres [default: 0.02].
+    #[arg(long, value_name = "M")]
+    resolution: Option<f64>,
+    /// A JSON file with LiveConfig fields (every field optional).
+    #[arg(long, value_name = "FILE")]
+    live_config: Option<PathBuf>,
+}
+
+/// Runs `semcell live`.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let store = CellStore::open_or_create(&args.cell).map_err(recon_error)?;
+    let out = store.dir().join("live");
+    let source = args.frames.open()?;
+    let cell_args = CellArgs {
+        cell: args.cell.clone(),
+        frames: args.frames.clone(),
+        image: None,
+        perception: args.perception.clone(),
+        config: None,
+    };
+    let perceiver = cell_args.perceiver()?;
+    let mut map = if args.resume {
+        LiveMap::load(&out).bad_input()?
+    } else {
+        let mut config = match &args.live_config {
+            None => LiveConfig::default(),
+            Some(p) => {
+                let text = std::fs::read_to_string(p)
+                    .map_err(|e| anyhow::anyhow!("reading live config {p:?}: {e}"))
+                    .bad_input()?;
+                serde_json::from_str(&text)
+                    .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
+                    .bad_input()?
+            }
+        };
+        if let Some(r) = args.resolution {
+            config.resolution_m = r;
+        }
+        LiveMap::new(config).bad_input()?
+    };
+    let skip = map.frames();
+    if skip > source.len() {
+        return Err(bad_input(anyhow::anyhow!(
+            "the saved map holds {skip} frames, the selection has {}",
+            source.len()
+        )));
+    }
+    let todo = source.len() - skip;
+    let bar = progress_bar(todo);
+    let frames = (skip..source.len()).map(|i| {
+        source.frame(i).map_err(|e| LiveError::Frame {
+            frame: format!("#{i}"),
+            message: format!("{e:#}"),
+        })
+    });
+    let options = RunOptions {
+        classes: Vec::new(),
+        save_every: args.every,
+        out_dir: Some(out.clone()),
+    };
+    let summary = run_live(&mut map, frames, perceiver.as_ref(), &options, |done| {
+        bar.set_position(done as u64)
+    });
+    bar.finish_and_clear();
+    let summary = summary.map_err(|e| match e {
+        LiveError::Frame { .. } | LiveError::MissingPose { .. } => bad_input(e),
+        other => anyhow::Error::new(other),
+    })?;
+    println!(
+        "{} frame(s) fused ({} skipped as already in the map) by {}: {:.1} ms/frame \
+         ({:.1} ms perception); map {} leaves at {} m -> {}",
+        summary.frames,
+        skip,
+        perceiver.describe(),
+        summary.ms_per_frame,
+        summary.perception_ms_per_frame,
+        map.tree().leaf_count(),
+        map.tree().resolution(),
+        out.display()
+    );
+    let mut live: Vec<_> = map
+        .instances()
+        .iter()
+        .filter(|i| i.state.is_live())
+        .collect();
+    live.sort_by_key(|i| i.id);
+    for i in live {
+        let c = i.centroid_world;
+        let moved = i
+            .moved_from_world
+            .map(|f| format!(", moved from ({:.3}, {:.3}, {:.3})", f.x, f.y, f.z))
+            .unwrap_or_default();
+        println!(
+            "  #{:<3} {:<14} {:?} at ({:.3}, {:.3}, {:.3}) m, last seen frame {}{moved}",
+            i.id, i.class, i.state, c.x, c.y, c.z, i.last_seen_frame
+        );
+    }
+    let absent = map
+        .instances()
+        .iter()
+        .filter(|i| i.state == semcell_live::InstanceState::Absent)
+        .count();
+    println!("  ({absent} instance(s) absent)");
+    Ok(ExitCode::SUCCESS)
+}
+
+/// A bar on a terminal; hidden when piped.
+fn progress_bar(frames: usize) -> ProgressBar {
+    if frames < 2 || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(frames as u64), ProgressDrawTarget::stderr());
+    if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} frames {elapsed}") {
+        bar.set_style(style);
+    }
+    bar
+}
