@@ -143,3 +143,61 @@ pub fn depth_votes(
     }
     votes
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn verdicts_worked_by_hand() {
+        let v = |in_front, seen_through, other_class, at_surface| DepthVotes {
+            in_front,
+            seen_through,
+            other_class,
+            at_surface,
+        };
+        // Too few cells met a measurement.
+        assert_eq!(v(0, 3, 0, 0).verdict(4), None);
+        // 3 of 5 in front: occluded, no verdict.
+        assert_eq!(v(3, 2, 0, 0).verdict(4), None);
+        // 2 in front of 6; of the other 4, 3 say empty: 2 * 3 > 4.
+        assert_eq!(v(2, 2, 1, 1).verdict(4), Some(true));
+        // Half empty is not enough: 2 * 2 > 4 is false.
+        assert_eq!(v(0, 1, 1, 2).verdict(4), Some(false));
+        assert_eq!(v(0, 0, 0, 9).verdict(4), Some(false));
+    }
+
+    #[test]
+    fn a_cell_in_front_behind_and_at_the_surface() {
+        use semcell_core::{Image, Intrinsics, Pose};
+        // A 21x21 camera at the origin looking along world z; one cell 1 m ahead.
+        let k = Intrinsics::new(10.0, 10.0, 10.0, 10.0, 21, 21);
+        let coder = KeyCoder::new(0.02);
+        let key = coder.key_checked([0.0, 0.0, 1.0]).unwrap();
+        let z = coder.center(key)[2];
+        let vote = |depth_m: f64, label: u16| {
+            let raw = (depth_m * 1000.0).round() as u16;
+            let frame = RgbdFrame::new(
+                Image::filled(21, 21, [0u8; 3]),
+                Image::filled(21, 21, raw),
+                1000.0,
+                k,
+                "f",
+            )
+            .unwrap()
+            .with_pose(Pose::IDENTITY);
+            let labels = Image::filled(21, 21, label);
+            depth_votes(&frame, &labels, &coder, &[key], 7, &[9], 0.02)
+        };
+        assert_eq!(vote(z - 0.1, 0).in_front, 1);
+        assert_eq!(vote(z + 0.1, 0).seen_through, 1);
+        assert_eq!(vote(z, 7).at_surface, 1);
+        assert_eq!(vote(z, 0).at_surface, 1, "nothing perceived: present");
+        assert_eq!(vote(z, 3).other_class, 1);
+        assert_eq!(
+            vote(z + 0.1, 9).in_front,
+            1,
+            "a person's pixel is an occluder"
+        );
+    }
+}

@@ -45,6 +45,8 @@ struct Figures {
     occluded_kept: bool,
     occluded_frames: usize,
     person_instances: usize,
+    /// Occupied leaves inside the person's box, summed over the frames it walks.
+    person_leaves: usize,
 }
 
 fn run_seed(seed: u64) -> Figures {
@@ -152,6 +154,26 @@ fn run_seed(seed: u64) -> Figures {
                 fig.added_confirmed_after = Some(f - v);
             }
         }
+        if (person.frame..person.until.unwrap()).contains(&f) {
+            // No occupied leaf where the person stands, other objects aside.
+            let params = *map.tree().params();
+            let p = truth.get(person.id).unwrap().aabb_world;
+            fig.person_leaves += map
+                .tree()
+                .leaves_in_box(&p)
+                .filter(|l| params.is_occupied(l.payload.log_odds) && l.center.z > 0.05)
+                .filter(|l| {
+                    !truth.present.iter().any(|o| {
+                        o.id != person.id
+                            && Aabb::new(
+                                o.aabb_world.min - DVec3::splat(RES),
+                                o.aabb_world.max + DVec3::splat(RES),
+                            )
+                            .contains(l.center)
+                    })
+                })
+                .count();
+        }
         if f == person.until.unwrap() - 1 {
             fig.person_instances = map
                 .instances()
@@ -226,6 +248,7 @@ fn check(seed: u64) {
     assert!(fig.added_confirmed_after.is_some_and(|n| n <= 8), "{f}");
     assert!(fig.occluded_frames >= 60 && fig.occluded_kept, "{f}");
     assert_eq!(fig.person_instances, 0, "{f}");
+    assert_eq!(fig.person_leaves, 0, "{f}");
 }
 
 #[test]
