@@ -1,0 +1,130 @@
+//! `semcell synth --sequence` then `semcell live` end to end: the run writes the map,
+//! the instances and the summary to `<cell>/live`; a run stopped halfway and resumed
+//! gives the same map file, byte for byte, as one run; a damaged map is refused on
+//! resume with exit code 2 and one line naming the file.
+
+mod common;
+
+use common::{assert_bad_input, read_json, s, semcell};
+
+#[test]
+fn live_over_a_synthetic_sequence_resumes_exactly() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let seq = dir.join("seq");
+    let synth = semcell(
+        &[
+            "synth",
+            "--sequence",
+            "--out",
+            s(&seq),
+            "--seed",
+            "6",
+            "--visit-frames",
+            "6",
+            "--laps",
+            "3",
+            "--occlusion-frames",
+            "12",
+        ],
+        dir,
+    );
+    assert!(
+        synth.status.success(),
+        "{}",
+        String::from_utf8_lossy(&synth.stderr)
+    );
+    let events = read_json(&seq.join("truth/sequence.json"));
+    assert_eq!(events["events"].as_array().unwrap().len(), 5);
+
+    let one = semcell(
+        &[
+            "live",
+            "--cell",
+            "one",
+            "--dataset",
+            s(&seq),
+            "--oracle",
+            "--every",
+            "10",
+        ],
+        dir,
+    );
+    assert!(
+        one.status.success(),
+        "{}",
+        String::from_utf8_lossy(&one.stderr)
+    );
+    let summary = read_json(&dir.join("one/live/summary.json"));
+    assert_eq!(summary["frames"], 36);
+    assert!(
+        summary["instances"]["confirmed"].as_u64().unwrap() >= 3,
+        "{summary}"
+    );
+    assert!(dir.join("one/live/map.ot.labels.json").is_file());
+
+    let half = semcell(
+        &[
+            "live",
+            "--cell",
+            "two",
+            "--dataset",
+            s(&seq),
+            "--oracle",
+            "--frames",
+            "0..17",
+        ],
+        dir,
+    );
+    assert!(
+        half.status.success(),
+        "{}",
+        String::from_utf8_lossy(&half.stderr)
+    );
+    assert_eq!(read_json(&dir.join("two/live/summary.json"))["frames"], 17);
+    let rest = semcell(
+        &[
+            "live",
+            "--cell",
+            "two",
+            "--dataset",
+            s(&seq),
+            "--oracle",
+            "--resume",
+        ],
+        dir,
+    );
+    assert!(
+        rest.status.success(),
+        "{}",
+        String::from_utf8_lossy(&rest.stderr)
+    );
+    let map = |cell: &str| std::fs::read(dir.join(cell).join("live/map.semcell")).unwrap();
+    assert!(
+        map("one") == map("two"),
+        "resumed map differs from the one-run map"
+    );
+    assert_eq!(
+        read_json(&dir.join("one/live/instances.json")),
+        read_json(&dir.join("two/live/instances.json"))
+    );
+
+    let path = dir.join("two/live/map.semcell");
+    let mut bytes = map("two");
+    let n = bytes.len();
+    bytes[n / 2] ^= 0x10;
+    std::fs::write(&path, &bytes).unwrap();
+    let bad = semcell(
+        &[
+            "live",
+            "--cell",
+            "two",
+            "--dataset",
+            s(&seq),
+            "--oracle",
+            "--resume",
+        ],
+        dir,
+    );
+    assert_bad_input(&bad, &["map.semcell", "corrupt"]);
+}
