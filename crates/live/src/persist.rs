@@ -6,15 +6,19 @@
 //! | `instances.json` | format, version, frames, class names by id, next id, config, instances |
 //! | `summary.json` | counts and the live instances (class, state, centroid, last seen) |
 //! | `map.bt`, `map.ot`, `map.ot.labels.json` | OctoMap-readable exports (labels as colours) |
+//! | `instances/<id>.ply`, `instances/<id>.json` | per live instance: its core cell centres (world frame, labelled with its class id), its oriented box, centroid, extent, state and times |
 //!
 //! [`LiveMap::load`] reads `map.semcell` and `instances.json` back into the same map,
 //! bit for bit; a file of another format or version is refused with one line naming it.
 
 use std::path::Path;
 
-use semcell_core::ClassTable;
+use semcell_core::glam::DVec3;
+use semcell_core::{ClassTable, PointCloud};
+use semcell_io::CloudWriteOptions;
 use semcell_map::fusion;
 use semcell_map::octomap::{write_bt, write_semantic_ot, ColorMode};
+use semcell_map::octree::OcTreeKey;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 
@@ -78,9 +82,54 @@ impl LiveMap {
                 Some(&self.classes),
             )
             .map_err(export)?;
-            Ok(())
+            self.write_instance_files(&tmp.join("instances"))
         })?;
         tracing::info!(?dir, frames = self.frames, "live map saved");
+        Ok(())
+    }
+
+    /// `<id>.ply` and `<id>.json` of every live instance into `dir`.
+    fn write_instance_files(&self, dir: &Path) -> Result<(), LiveError> {
+        std::fs::create_dir_all(dir).map_err(|e| semcell_io::IoError::os(dir, e))?;
+        let coder = *self.tree.coder();
+        for inst in self.instances.iter().filter(|i| i.state.is_live()) {
+            let label = self.classes.id(&inst.class).unwrap_or(0);
+            let positions: Vec<DVec3> = inst
+                .core_leaves
+                .iter()
+                .map(|&m| DVec3::from_array(coder.center(OcTreeKey::from_morton(m))))
+                .collect();
+            let cloud = PointCloud {
+                labels: vec![label; positions.len()],
+                positions,
+                colors: Vec::new(),
+            };
+            let options = CloudWriteOptions {
+                comments: vec![format!(
+                    "semcell live instance {} ({})",
+                    inst.id, inst.class
+                )],
+                ..CloudWriteOptions::default()
+            };
+            semcell_io::write_ply(dir.join(format!("{}.ply", inst.id)), &cloud, &options)?;
+            let json = json!({
+                "id": inst.id,
+                "class": inst.class,
+                "state": inst.state,
+                "centroid_world": inst.centroid_world,
+                "extent_m": inst.extent_m,
+                "oriented_box": inst.oriented_box,
+                "first_seen_frame": inst.first_seen_frame,
+                "last_seen_frame": inst.last_seen_frame,
+                "first_seen_s": inst.first_seen_s,
+                "last_seen_s": inst.last_seen_s,
+                "observations": inst.observations,
+                "moved_from_world": inst.moved_from_world,
+                "points": format!("{}.ply", inst.id),
+            });
+            let text = serde_json::to_string_pretty(&json).unwrap_or_default();
+            write_text(&dir.join(format!("{}.json", inst.id)), &text)?;
+        }
         Ok(())
     }
 

@@ -63,6 +63,21 @@ fn resume_is_exact_and_bad_files_are_refused() {
         assert!(dir.join(name).is_file(), "{name}");
     }
 
+    // Per live instance: its core cells as a PLY and its box as JSON.
+    for inst in map.instances().iter().filter(|i| i.state.is_live()) {
+        let cloud = semcell_io::read_ply(dir.join(format!("instances/{}.ply", inst.id))).unwrap();
+        assert_eq!(cloud.len(), inst.core_leaves.len());
+        let text =
+            std::fs::read_to_string(dir.join(format!("instances/{}.json", inst.id))).unwrap();
+        let json: serde_json::Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(json["class"], inst.class.as_str());
+        // Tolerance: JSON prints f64 exactly (shortest round-trip form).
+        assert_eq!(
+            json["oriented_box"]["yaw"].as_f64(),
+            Some(inst.oriented_box.yaw)
+        );
+    }
+
     let map_file = dir.join("map.semcell");
     let bytes = std::fs::read(&map_file).unwrap();
     let mut damaged = bytes.clone();

@@ -21,7 +21,8 @@ and last seen, state tentative/confirmed/absent/moved) and change detection (a t
 taken away is found absent and its leaves cleared, a tool put elsewhere is reported
 moved, an occluded one is kept, people are never mapped). Writes <cell>/live/:
 map.semcell (exact, versioned), instances.json, summary.json, map.bt, map.ot +
-map.ot.labels.json (OctoMap-readable, labels as colours).
+map.ot.labels.json (OctoMap-readable, labels as colours), instances/<id>.ply (the
+instance's cells) and instances/<id>.json (oriented box, centroid, state, times).
 
 Examples:
   # A synthetic sequence with oracle perception (its truth labels)
