@@ -1,14 +1,18 @@
-//! The live map on a real posed sequence (apc_shelf, 50 frames) with the default
-//! detector and segmentation: the stability figures, measured and printed:
-//! the number of live instances after the first 20 % of frames, the share of labelled
-//! leaves whose label changes per frame, the RMS centroid jitter of instances seen in
-//! 20 frames or more.
+//! The live map with the default detector and segmentation (real networks): on a real
+//! posed sequence (apc_shelf, 50 frames), the stability figures, measured and
+//! printed (the number of live instances after the first 20 % of frames, the share of
+//! labelled leaves whose label changes per frame, the RMS centroid jitter of instances
+//! seen in 20 frames or more); on a synthetic sequence at 640x480, the figures of the
+//! oracle test, printed (the detector knows only the COCO classes of the tools).
+
+mod sequence_figures;
 
 use std::collections::HashMap;
 
 use semcell_io::Dataset;
 use semcell_live::{LiveConfig, LiveMap};
 use semcell_recon::{ModelPerceiver, Perceiver};
+use semcell_synth::{Sequence, SequenceConfig};
 use semcell_testkit::require;
 
 #[test]
@@ -82,4 +86,22 @@ fn apc_shelf_with_the_default_detector() {
     // of the labelled leaves seen in two frames in a row change label.
     assert!(hi > 0, "no live instance");
     assert!(mean_change < 0.01, "mean label change share {mean_change}");
+}
+
+#[test]
+fn synthetic_sequence_with_the_default_detector() {
+    let dirs = semcell_perception::ModelDirs::discover(&[]);
+    let perceiver = ModelPerceiver::load_default(&dirs, &Default::default()).unwrap();
+    let mut config = SequenceConfig::with_seed(1);
+    config.cell.width = 640;
+    config.cell.height = 480;
+    let seq = Sequence::generate(&config).unwrap();
+    let fig = sequence_figures::run_sequence(&seq, &perceiver);
+    eprintln!(
+        "synthetic seed 1, 640x480, {}: {fig:?}",
+        perceiver.describe()
+    );
+    // People are never mapped, whatever the detector finds.
+    assert_eq!(fig.person_instances, 0, "{fig:?}");
+    assert_eq!(fig.person_leaves, 0, "{fig:?}");
 }

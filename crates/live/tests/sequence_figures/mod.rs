@@ -1,0 +1,235 @@
+//! The figures of the "done when" for one synthetic sequence and one
+//! perceiver, measured against the sequence's exact truth (shared by the oracle and the
+//! real-detector tests).
+
+#![allow(dead_code)] // each test file reads a part
+
+use semcell_core::glam::DVec3;
+use semcell_core::Aabb;
+use semcell_live::{InstanceState, LiveConfig, LiveMap};
+use semcell_recon::Perceiver;
+use semcell_synth::{EventKind, Sequence};
+
+/// The map's leaf size in these runs, metres.
+pub const RES: f64 = 0.02;
+
+/// The live instance of `class` nearest to `p` within `reach` metres.
+fn nearest(map: &LiveMap, class: &str, p: DVec3, reach: f64) -> Option<u32> {
+    map.instances()
+        .iter()
+        .filter(|i| i.class == class && i.state.is_live())
+        .map(|i| (i.id, (i.centroid_world - p).length()))
+        .filter(|&(_, d)| d <= reach)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(id, _)| id)
+}
+
+/// The figures of one run (see the "done when").
+#[derive(Debug, Default)]
+pub struct Figures {
+    /// Tools present in every frame.
+    pub steady_total: usize,
+    /// Of those, seen and made an instance near their truth.
+    pub steady_tools: usize,
+    pub steady_one_instance: usize,
+    pub id_switches: usize,
+    pub worst_centroid_error_m: f64,
+    pub removed_absent_after: Option<usize>,
+    /// Leaves labelled as the removed tool before its removal.
+    pub removed_leaves: usize,
+    /// Of those, free or no longer of its class 10 frames after its place is in view.
+    pub removed_gone_fraction: f64,
+    /// Of those, the ones more than half a leaf above its support.
+    pub removed_leaves_above: usize,
+    /// Of those, free 10 frames after its place is in view.
+    pub removed_free_fraction: Option<f64>,
+    pub moved_reported: bool,
+    pub moved_error_m: f64,
+    pub added_confirmed_after: Option<usize>,
+    pub occluded_kept: bool,
+    pub occluded_frames: usize,
+    pub person_instances: usize,
+    /// Occupied leaves inside the person's box, summed over the frames it walks.
+    pub person_leaves: usize,
+}
+
+/// Runs the live map over `seq` with `perceiver` and measures the figures.
+pub fn run_sequence(seq: &Sequence, perceiver: &dyn Perceiver) -> Figures {
+    let seed = seq.config.cell.seed;
+    let labels = perceiver.labels();
+    let mut map = LiveMap::new(LiveConfig::default()).unwrap();
+    let n = seq.cell.frames.len();
+    let ev = |k| seq.event(k).unwrap().clone();
+    let (removed, moved, added, hidden, person) = (
+        ev(EventKind::Removed),
+        ev(EventKind::Moved),
+        ev(EventKind::Added),
+        ev(EventKind::Occluded),
+        ev(EventKind::Person),
+    );
+    let mut fig = Figures::default();
+    let steady = seq.steady_tools();
+    let mut steady_ids: Vec<Vec<u32>> = vec![Vec::new(); steady.len()];
+    let mut removed_id = None;
+    let mut removed_cells: Vec<(DVec3, bool)> = Vec::new();
+    let removed_view =
+        (removed.frame..n).find(|&f| seq.place_in_view(&removed.from_world.unwrap(), f));
+    let added_view = (added.frame..n).find(|&f| seq.place_in_view(&added.to_world.unwrap(), f));
+    let mut moved_id = None;
+    let mut hidden_id = None;
+    for (f, sf) in seq.cell.frames.iter().enumerate() {
+        let objects = perceiver
+            .perceive(&sf.frame, &labels, None)
+            .unwrap()
+            .objects;
+        map.process(&sf.frame, &objects).unwrap();
+        let truth = &seq.truth[f];
+        for (k, &id) in steady.iter().enumerate() {
+            let t = truth.get(id).unwrap();
+            if let Some(i) = nearest(&map, &t.class, t.centroid_world, 0.15) {
+                if steady_ids[k].last() != Some(&i) {
+                    steady_ids[k].push(i);
+                }
+            }
+        }
+        if f + 1 == removed.frame {
+            let t = truth.get(removed.id).unwrap();
+            removed_id = nearest(&map, &t.class, t.centroid_world, 0.15);
+            // Its leaves: occupied with its class, inside its box, their centre more
+            // than half a leaf above the support (the leaf straddling the support
+            // stays occupied by it).
+            let params = *map.tree().params();
+            let b = t.aabb_world;
+            let class = map.classes().id(&t.class);
+            let g = Aabb::new(
+                b.min - DVec3::splat(0.25 * RES),
+                b.max + DVec3::splat(0.25 * RES),
+            );
+            removed_cells = map
+                .tree()
+                .leaves_in_box(&g)
+                .filter(|l| params.is_occupied(l.payload.log_odds) && g.contains(l.center))
+                .filter(|l| class.is_some() && l.payload.label() == class)
+                .map(|l| (l.center, l.center.z > b.min.z + 0.5 * RES))
+                .collect();
+        }
+        if f + 1 == moved.frame {
+            let t = truth.get(moved.id).unwrap();
+            moved_id = nearest(&map, &t.class, t.centroid_world, 0.15);
+        }
+        if f + 1 == hidden.frame {
+            let t = truth.get(hidden.id).unwrap();
+            hidden_id = nearest(&map, &t.class, t.centroid_world, 0.15);
+        }
+        if let (Some(id), Some(v), None) = (removed_id, removed_view, fig.removed_absent_after) {
+            if f >= v
+                && map
+                    .instance(id)
+                    .is_some_and(|i| i.state == InstanceState::Absent)
+            {
+                fig.removed_absent_after = Some(f - v);
+            }
+        }
+        if let Some(v) = removed_view {
+            if f == v + 10 {
+                let params = *map.tree().params();
+                let class = map.classes().id(&removed.class);
+                let state = |c: DVec3| {
+                    map.tree()
+                        .search(c)
+                        .map(|(p, _)| (params.is_occupied(p.log_odds), p.label()))
+                };
+                let gone = removed_cells
+                    .iter()
+                    .filter(|(c, _)| state(*c).is_none_or(|(occ, l)| !occ || l != class))
+                    .count();
+                let above: Vec<DVec3> = removed_cells.iter().filter(|c| c.1).map(|c| c.0).collect();
+                let free = above
+                    .iter()
+                    .filter(|c| state(**c).is_none_or(|(occ, _)| !occ))
+                    .count();
+                fig.removed_leaves = removed_cells.len();
+                fig.removed_gone_fraction = gone as f64 / removed_cells.len().max(1) as f64;
+                fig.removed_leaves_above = above.len();
+                fig.removed_free_fraction =
+                    (!above.is_empty()).then(|| free as f64 / above.len() as f64);
+            }
+        }
+        if let (Some(v), None) = (added_view, fig.added_confirmed_after) {
+            let to = added.to_centroid_world.unwrap();
+            if f >= v && nearest(&map, &added.class, to, 0.15).is_some() {
+                fig.added_confirmed_after = Some(f - v);
+            }
+        }
+        if (person.frame..person.until.unwrap()).contains(&f) {
+            // No occupied leaf where the person stands, other objects aside.
+            let params = *map.tree().params();
+            let p = truth.get(person.id).unwrap().aabb_world;
+            fig.person_leaves += map
+                .tree()
+                .leaves_in_box(&p)
+                .filter(|l| params.is_occupied(l.payload.log_odds) && l.center.z > 0.05)
+                .filter(|l| {
+                    !truth.present.iter().any(|o| {
+                        o.id != person.id
+                            && Aabb::new(
+                                o.aabb_world.min - DVec3::splat(RES),
+                                o.aabb_world.max + DVec3::splat(RES),
+                            )
+                            .contains(l.center)
+                    })
+                })
+                .count();
+        }
+        if f == person.until.unwrap() - 1 {
+            fig.person_instances = map
+                .instances()
+                .iter()
+                .filter(|i| i.class == "person")
+                .count();
+        }
+    }
+    for (k, ids) in steady_ids.iter().enumerate() {
+        let t = seq.truth[n - 1].get(steady[k]).unwrap();
+        if ids.is_empty() {
+            continue; // never confirmed near its truth: counted below as a miss
+        }
+        fig.steady_tools += 1;
+        fig.id_switches += ids.len() - 1;
+        let live_of_class: Vec<_> = map
+            .instances()
+            .iter()
+            .filter(|i| i.class == t.class && i.state.is_live())
+            .filter(|i| (i.centroid_world - t.centroid_world).length() < 0.3)
+            .collect();
+        if live_of_class.len() == 1 {
+            fig.steady_one_instance += 1;
+            let e = (live_of_class[0].centroid_world - t.centroid_world).length();
+            fig.worst_centroid_error_m = fig.worst_centroid_error_m.max(e);
+        }
+    }
+    if let Some(id) = moved_id {
+        let i = map.instance(id).unwrap();
+        fig.moved_reported = i.state == InstanceState::Moved;
+        fig.moved_error_m = (i.centroid_world - moved.to_centroid_world.unwrap()).length();
+    }
+    fig.occluded_kept =
+        hidden_id.is_some_and(|id| map.instance(id).is_some_and(|i| i.state.is_live()));
+    fig.occluded_frames = hidden.until.unwrap() - hidden.frame;
+    fig.steady_total = steady.len();
+    // No live instance where the person walked.
+    fig.person_instances += map
+        .instances()
+        .iter()
+        .filter(|i| i.state.is_live())
+        .filter(|i| {
+            (person.frame..person.until.unwrap()).any(|f| {
+                seq.truth[f]
+                    .get(person.id)
+                    .is_some_and(|p| p.aabb_world.contains(i.centroid_world))
+            })
+        })
+        .count();
+    eprintln!("seed {seed}: {fig:?}");
+    fig
+}
