@@ -63,6 +63,25 @@ fn resume_is_exact_and_bad_files_are_refused() {
         assert!(dir.join(name).is_file(), "{name}");
     }
 
+    // "Where is X" from the loaded map alone, every class, under 10 ms (the bound;
+    // it is a scan of the instances, microseconds here).
+    let loaded = LiveMap::load(&dir).unwrap();
+    let t = std::time::Instant::now();
+    let found: usize = loaded
+        .classes()
+        .iter()
+        .map(|(_, name)| loaded.where_is(name).len())
+        .sum();
+    let query_ms = t.elapsed().as_secs_f64() * 1e3;
+    eprintln!(
+        "where_is over {} classes: {query_ms:.3} ms, {found} answers",
+        loaded.classes().len()
+    );
+    assert!(
+        found > 0 && query_ms < 10.0,
+        "{found} answers in {query_ms} ms"
+    );
+
     // Per live instance: its core cells as a PLY and its box as JSON.
     for inst in map.instances().iter().filter(|i| i.state.is_live()) {
         let cloud = semcell_io::read_ply(dir.join(format!("instances/{}.ply", inst.id))).unwrap();
