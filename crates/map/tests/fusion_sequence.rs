@@ -23,6 +23,14 @@ fn short(seed: u64) -> SequenceConfig {
     c
 }
 
+/// Every second pixel of every second row: at 320x240 and 1-2 m a pixel spans 4-8 mm,
+/// two still less than a 2 cm leaf (and a third of the time).
+fn config() -> FusionConfig {
+    let mut c = FusionConfig::default();
+    c.cloud.stride = 2;
+    c
+}
+
 fn fused(seq: &Sequence) -> FusedOctree {
     fused_until(seq, seq.cell.frames.len())
 }
@@ -31,7 +39,7 @@ fn fused(seq: &Sequence) -> FusedOctree {
 fn fused_until(seq: &Sequence, frames: usize) -> FusedOctree {
     let config = FusionConfig {
         excluded_classes: vec![seq.cell.classes.id(PERSON).unwrap()],
-        ..FusionConfig::default()
+        ..config()
     };
     let mut tree = FusedOctree::new(RES).unwrap();
     for f in &seq.cell.frames[..frames] {
@@ -85,7 +93,7 @@ fn steady_tools_carry_their_class_and_the_person_leaves_nothing() {
         let person = seq.event(EventKind::Person).unwrap();
         let config = FusionConfig {
             excluded_classes: vec![seq.cell.classes.id(PERSON).unwrap()],
-            ..FusionConfig::default()
+            ..config()
         };
         let mut tree = fused_until(&seq, person.frame);
         let mut stray = 0;
