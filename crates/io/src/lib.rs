@@ -48,6 +48,7 @@ pub mod dataset;
 mod error;
 mod images;
 mod intrinsics;
+pub mod labels;
 mod pcd;
 mod pgm;
 mod ply;
