@@ -17,6 +17,11 @@ use crate::{IoError, Result};
 /// labelme's label for ignore regions.
 pub const IGNORE: &str = "__ignore__";
 
+/// How far outside the image a point may lie before it is a problem: labelme lets a
+/// click on the border land up to a pixel out (its examples have `375.38` in a
+/// 375-row image), and rasterising clips it.
+pub const POINT_TOLERANCE_PX: f64 = 1.0;
+
 /// Reads a folder of labelme JSON files (or one file).
 pub fn read(input: &Path, options: &ReadOptions, problems: &mut Problems) -> Result<LabelSet> {
     let files = if input.is_dir() {
@@ -114,7 +119,11 @@ fn read_file(
             }
         };
         let [x0, y0, x1, y1] = shape.extent();
-        if x0 < 0.0 || y0 < 0.0 || x1 > width as f64 || y1 > height as f64 {
+        let (wf, hf) = (
+            width as f64 + POINT_TOLERANCE_PX,
+            height as f64 + POINT_TOLERANCE_PX,
+        );
+        if x0 < -POINT_TOLERANCE_PX || y0 < -POINT_TOLERANCE_PX || x1 > wf || y1 > hf {
             problems.push(
                 file,
                 None,

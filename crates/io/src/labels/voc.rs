@@ -192,7 +192,7 @@ fn read_masks(
         .filter(|&v| v != IGNORE_LABEL)
         .max()
         .unwrap_or(0);
-    let boxes_only = std::mem::take(&mut image.objects);
+    let boxes = std::mem::take(&mut image.objects);
     for id in 1..=max_id {
         let mut votes = vec![0usize; n_classes + 1];
         for (&ov, &cv) in o.pixels().iter().zip(c.pixels()) {
@@ -234,8 +234,29 @@ fn read_masks(
             line: None,
         });
     }
-    if image.objects.is_empty() {
-        image.objects = boxes_only;
+    // The XML's objects are the instances in order (as this writer and labelme's
+    // number them): keep their boxes, classes and flags, with the masks attached.
+    let instances = image.objects.iter().filter(|o| o.class.is_some()).count();
+    if boxes.len() == instances
+        && boxes
+            .iter()
+            .zip(&image.objects)
+            .all(|(b, m)| b.class == m.class)
+    {
+        let masks = std::mem::take(&mut image.objects);
+        let (with_class, ignore): (Vec<_>, Vec<_>) =
+            masks.into_iter().partition(|m| m.class.is_some());
+        image.objects = boxes
+            .into_iter()
+            .zip(with_class)
+            .map(|(mut b, m)| {
+                b.region = m.region;
+                b
+            })
+            .chain(ignore)
+            .collect();
+    } else if image.objects.is_empty() {
+        image.objects = boxes;
     }
 }
 
@@ -252,11 +273,11 @@ pub fn write(set: &LabelSet, dir: &Path) -> Result<()> {
         super::make_dir(&dir.join("SegmentationClass"))?;
         super::make_dir(&dir.join("SegmentationObject"))?;
     }
-    let mut names = String::from("_background_\n");
-    for c in &set.classes {
-        names.push_str(c);
-        names.push('\n');
-    }
+    // labelme's layout: one name a line, no newline after the last.
+    let names = std::iter::once("_background_")
+        .chain(set.classes.iter().map(String::as_str))
+        .collect::<Vec<_>>()
+        .join("\n");
     super::write_text(&dir.join("class_names.txt"), &names)?;
     let mut list = String::new();
     for image in &set.images {
