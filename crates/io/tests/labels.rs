@@ -344,3 +344,83 @@ fn rokey_ultralytics_polygons_load_and_round_trip() {
     );
     assert!(n > 10_000, "{n} numbers compared");
 }
+
+/// Copies the files of `from` into `to` (one level of folders, as the samples have).
+fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let p = e.unwrap().path();
+        let target = to.join(p.file_name().unwrap());
+        if p.is_dir() {
+            copy_tree(&p, &target);
+        } else {
+            std::fs::copy(&p, &target).unwrap();
+        }
+    }
+}
+
+/// Each planted error, as `(file name, line, words the message must contain)`.
+pub const PLANTED: [(&str, Option<usize>, &str); 6] = [
+    ("air1.txt", Some(2), "class id 7 out of range"),
+    ("air2.txt", Some(1), "outside the image"),
+    ("air3.txt", Some(2), "duplicate of line 1"),
+    ("bird1.txt", Some(1), "\"0.4x\" is not a number"),
+    ("bird2.txt", None, "label file without an image"),
+    ("air5.txt", Some(1), "expected `class cx cy w h`"),
+];
+
+/// Plants [`PLANTED`] into a copy of YOLO_mark's sample.
+pub fn plant_errors(dir: &Path) {
+    let edit = |name: &str, f: &dyn Fn(&str) -> String| {
+        let p = dir.join("img").join(name);
+        let text = std::fs::read_to_string(&p).unwrap();
+        std::fs::write(&p, f(&text)).unwrap();
+    };
+    edit("air1.txt", &|t| {
+        format!("{}7 0.5 0.5 0.1 0.1\n", ensure_newline(t))
+    });
+    edit("air2.txt", &|_| "0 0.98 0.5 0.1 0.1\n".into());
+    edit("air3.txt", &|t| {
+        let first = t.lines().next().unwrap();
+        format!("{first}\n{first}\n")
+    });
+    edit("bird1.txt", &|_| "1 0.4x 0.5 0.1 0.1\n".into());
+    edit("air5.txt", &|_| "0 0.5 0.5 0.1\n".into());
+    std::fs::remove_file(dir.join("img/bird2.jpg")).unwrap();
+}
+
+fn ensure_newline(t: &str) -> String {
+    if t.ends_with('\n') || t.is_empty() {
+        t.to_string()
+    } else {
+        format!("{t}\n")
+    }
+}
+
+#[test]
+fn check_names_every_planted_error_with_file_and_line() {
+    let Some(dir) = require("data/labelling/yolo_mark", "check_planted") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let copy = tmp.path().join("yolo");
+    copy_tree(&dir, &copy);
+    let (_, clean) = labels::read(Format::Yolo, &copy, &ReadOptions::default()).unwrap();
+    assert!(clean.is_empty(), "the sample itself is clean: {clean:?}");
+    plant_errors(&copy);
+    let (_, problems) = labels::read(Format::Yolo, &copy, &ReadOptions::default()).unwrap();
+    for (name, line, words) in PLANTED {
+        let found = problems.iter().any(|p| {
+            p.file.file_name().unwrap() == name && p.line == line && p.message.contains(words)
+        });
+        assert!(
+            found,
+            "{name}:{line:?} {words:?} not reported; got {problems:#?}"
+        );
+    }
+    assert_eq!(
+        problems.len(),
+        PLANTED.len(),
+        "exactly the planted errors: {problems:#?}"
+    );
+}
