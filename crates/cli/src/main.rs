@@ -51,6 +51,8 @@ enum Command {
     Demo(demo::Args),
     /// Evaluate detections and masks against ground truth.
     Eval(eval::Args),
+    /// Labelled image datasets: convert, stats, check, split, merge, map classes.
+    Dataset(dataset::Args),
     /// Benchmarks, printed as tables and JSON.
     Bench(bench::Args),
     /// Serve the HTTP API and the web GUI.
@@ -82,6 +84,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         Command::Synth(a) => synth::run(a),
         Command::Demo(a) => demo::run(a),
         Command::Eval(a) => eval::run(a),
+        Command::Dataset(a) => dataset::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Serve(a) => serve::run(a),
     }

@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod cloud;
+pub mod dataset;
 pub mod demo;
 pub mod detect;
 pub mod eval;
