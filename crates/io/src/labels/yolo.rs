@@ -207,7 +207,7 @@ pub fn parse_line(
             values.len()
         ));
     }
-    if values.len() < 6 || values.len() % 2 != 0 {
+    if values.len() < 6 || !values.len().is_multiple_of(2) {
         return Err(format!(
             "expected a box (4 numbers) or a polygon (3 or more x y pairs), got {} numbers",
             values.len()
