@@ -36,11 +36,17 @@ use std::path::{Path, PathBuf};
 use crate::coco::Rle;
 use crate::{IoError, Result};
 
+pub(crate) use files::{copy_image, image_files, is_image, make_dir, write_text};
+pub use files::{extent, parse_class_names, read_class_names, source_key};
+
 pub mod coco_json;
+mod files;
 pub mod labelme;
 pub mod ops;
 pub mod palette;
 pub mod raster;
+mod shape;
+pub mod ultralytics;
 pub mod voc;
 pub mod yaml;
 pub mod yolo;
@@ -218,7 +224,7 @@ pub fn read(
     }
     let set = match format {
         Format::Yolo => yolo::read_darknet(input, options, &mut problems)?,
-        Format::Ultralytics => yolo::read_ultralytics(input, options, &mut problems)?,
+        Format::Ultralytics => ultralytics::read(input, options, &mut problems)?,
         Format::Labelme => labelme::read(input, options, &mut problems)?,
         Format::Voc => voc::read(input, options, &mut problems)?,
         Format::Coco => coco_json::read(input, options, &mut problems)?,
@@ -232,7 +238,7 @@ pub fn read(
 pub fn write(format: Format, set: &LabelSet, out: &Path) -> Result<()> {
     crate::atomic_dir(out, |dir| match format {
         Format::Yolo => yolo::write_darknet(set, dir),
-        Format::Ultralytics => yolo::write_ultralytics(set, dir),
+        Format::Ultralytics => ultralytics::write(set, dir),
         Format::Labelme => labelme::write(set, dir),
         Format::Voc => voc::write(set, dir),
         Format::Coco => coco_json::write(set, dir),
@@ -311,158 +317,4 @@ impl LabelObject {
         let [x0, y0, x1, y1] = self.bbox;
         semcell_core::BBox::new(x0 as f32, y0 as f32, x1 as f32, y1 as f32)
     }
-}
-
-impl Shape {
-    /// The shape's vertices (a rectangle's four corners, a circle's box corners).
-    pub fn extent(&self) -> [f64; 4] {
-        let points: Vec<[f64; 2]> = match self {
-            Shape::Polygon(p) => p.clone(),
-            Shape::Rectangle(a, b) => vec![*a, *b],
-            Shape::Circle { center, edge } => {
-                let r = (center[0] - edge[0]).hypot(center[1] - edge[1]);
-                vec![
-                    [center[0] - r, center[1] - r],
-                    [center[0] + r, center[1] + r],
-                ]
-            }
-        };
-        extent(&points)
-    }
-
-    /// The shape as a polygon: a rectangle's four corners; a circle as labelme's COCO
-    /// export writes it (`max(int(pi / arccos(1 - 1 / r)), 12)` points from angle 0,
-    /// `x = cx + r sin(a)`, `y = cy + r cos(a)`).
-    pub fn to_polygon(&self) -> Vec<[f64; 2]> {
-        match self {
-            Shape::Polygon(p) => p.clone(),
-            Shape::Rectangle(a, b) => {
-                let (x0, x1) = (a[0].min(b[0]), a[0].max(b[0]));
-                let (y0, y1) = (a[1].min(b[1]), a[1].max(b[1]));
-                vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
-            }
-            Shape::Circle { center, edge } => {
-                let r = (edge[0] - center[0]).hypot(edge[1] - center[1]);
-                let n = ((std::f64::consts::PI / (1.0 - 1.0 / r).acos()) as usize).max(12);
-                (0..n)
-                    .map(|i| {
-                        let a = 2.0 * std::f64::consts::PI / n as f64 * i as f64;
-                        [center[0] + r * a.sin(), center[1] + r * a.cos()]
-                    })
-                    .collect()
-            }
-        }
-    }
-}
-
-impl Region {
-    /// The region's pixels in a `width x height` image: shapes by Pillow's rules
-    /// ([`raster`]), a mask as it is.
-    pub fn to_mask(&self, width: u32, height: u32) -> semcell_core::Mask {
-        let mut mask = semcell_core::Mask::filled(width, height, false);
-        match self {
-            Region::Shapes(shapes) => {
-                for s in shapes {
-                    raster::fill_shape(&mut mask, s);
-                }
-            }
-            Region::Mask(rle) => {
-                if let Ok(m) = rle.to_mask() {
-                    if m.size() == mask.size() {
-                        mask = m;
-                    }
-                }
-            }
-        }
-        mask
-    }
-}
-
-/// The box around `points` (`[x0, y0, x1, y1]`; zeros for no points).
-pub fn extent(points: &[[f64; 2]]) -> [f64; 4] {
-    if points.is_empty() {
-        return [0.0; 4];
-    }
-    let mut b = [f64::MAX, f64::MAX, f64::MIN, f64::MIN];
-    for p in points {
-        b = [
-            b[0].min(p[0]),
-            b[1].min(p[1]),
-            b[2].max(p[0]),
-            b[3].max(p[1]),
-        ];
-    }
-    b
-}
-
-/// The source-photo key of an image file: its stem, cut before roboflow's `.rf.HASH`
-/// augmentation suffix (`Hammer-12-_jpg.rf.ab12.jpg` -> `Hammer-12-_jpg`), so every
-/// augmented copy of a photo has the same key.
-pub fn source_key(file: &Path) -> String {
-    let stem = file
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    match stem.find(".rf.") {
-        Some(i) => stem[..i].to_string(),
-        None => stem,
-    }
-}
-
-/// Class names from a names file (labelme's `labels.txt`, Darknet's `obj.names`): one
-/// a line, blank lines, `__ignore__` and `_background_` skipped.
-pub fn read_class_names(path: &Path) -> Result<Vec<String>> {
-    let text = std::fs::read_to_string(path).map_err(|e| IoError::os(path, e))?;
-    Ok(parse_class_names(&text))
-}
-
-/// [`read_class_names`] on text.
-pub fn parse_class_names(text: &str) -> Vec<String> {
-    text.lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty() && *l != "__ignore__" && *l != "_background_")
-        .map(str::to_string)
-        .collect()
-}
-
-/// Copies `image`'s file to `dir/name` (hard link when possible: same bytes, no copy).
-pub(crate) fn copy_image(image: &LabelledImage, dir: &Path, name: &str) -> Result<()> {
-    let to = dir.join(name);
-    if let Some(parent) = to.parent() {
-        std::fs::create_dir_all(parent).map_err(|e| IoError::os(parent, e))?;
-    }
-    if std::fs::hard_link(&image.file, &to).is_ok() {
-        return Ok(());
-    }
-    std::fs::copy(&image.file, &to)
-        .map(|_| ())
-        .map_err(|e| IoError::os(&image.file, e))
-}
-
-/// Creates `dir` (and its parents).
-pub(crate) fn make_dir(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| IoError::os(dir, e))
-}
-
-/// Writes `text` to `path` (inside a folder that [`write`] renames into place).
-pub(crate) fn write_text(path: &Path, text: &str) -> Result<()> {
-    std::fs::write(path, text).map_err(|e| IoError::os(path, e))
-}
-
-/// Image files (jpg, jpeg, png, bmp) directly in `dir`, sorted.
-pub(crate) fn image_files(dir: &Path) -> Result<Vec<PathBuf>> {
-    let entries = std::fs::read_dir(dir).map_err(|e| IoError::os(dir, e))?;
-    let mut files: Vec<PathBuf> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.is_file() && is_image(p))
-        .collect();
-    files.sort();
-    Ok(files)
-}
-
-/// True for the image extensions the formats use.
-pub(crate) fn is_image(p: &Path) -> bool {
-    p.extension()
-        .map(|e| e.to_string_lossy().to_ascii_lowercase())
-        .is_some_and(|e| matches!(e.as_str(), "jpg" | "jpeg" | "png" | "bmp"))
 }

@@ -5,10 +5,8 @@
 //!   class names in `obj.names` (one a line), `obj.data` (`classes`, `train`, `valid`,
 //!   `names`, `backup`), `train.txt` listing the images; images and labels side by side
 //!   (`img/`).
-//! - ultralytics ([`read_ultralytics`], [`write_ultralytics`]): `data.yaml` (`path`,
-//!   `train`, `val`, `test`, `nc`, `names`; see [`super::yaml`]), `SPLIT/images/` beside
-//!   `SPLIT/labels/` (a label's path is its image's with the last `images` folder
-//!   replaced by `labels`); a line is a box or a polygon `class x1 y1 x2 y2 ...`.
+//! - ultralytics ([`super::ultralytics`]) shares the lines, with polygons
+//!   `class x1 y1 x2 y2 ...` besides boxes.
 //!
 //! # Units
 //! `cx = (x0 + x1) / 2 / W`, `w = (x1 - x0) / W` (and the same in `y` with `H`); polygon
@@ -16,7 +14,6 @@
 
 use std::path::{Path, PathBuf};
 
-use super::yaml::{self, Value};
 use super::{LabelObject, LabelSet, LabelledImage, Problems, ReadOptions, Region, Shape};
 use crate::{IoError, Result};
 
@@ -60,7 +57,7 @@ pub fn read_darknet(
 }
 
 /// Images under `dir`, recursively, sorted.
-fn collect_images(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
+pub(super) fn collect_images(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
     let entries = std::fs::read_dir(dir).map_err(|e| IoError::os(dir, e))?;
     let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
     paths.sort();
@@ -107,7 +104,7 @@ fn is_list(p: &Path) -> bool {
 }
 
 /// One image and its label file (absent: an image without objects).
-fn read_image(
+pub(super) fn read_image(
     file: &Path,
     label: &Path,
     nc: usize,
@@ -227,91 +224,6 @@ pub fn parse_line(
     Ok(object)
 }
 
-/// Reads an ultralytics dataset: the folder holding `data.yaml` (or the file).
-pub fn read_ultralytics(
-    input: &Path,
-    options: &ReadOptions,
-    problems: &mut Problems,
-) -> Result<LabelSet> {
-    let yaml_file = if input.is_dir() {
-        ["data.yaml", "data.yml", "dataset.yaml"]
-            .iter()
-            .map(|n| input.join(n))
-            .find(|p| p.is_file())
-            .ok_or_else(|| IoError::invalid(input, "no data.yaml in this folder"))?
-    } else {
-        input.to_path_buf()
-    };
-    let text = std::fs::read_to_string(&yaml_file).map_err(|e| IoError::os(&yaml_file, e))?;
-    let pairs = yaml::parse(&yaml_file, &text)?;
-    let get = |k: &str| {
-        pairs
-            .iter()
-            .find(|(key, _)| key == k)
-            .map(|(_, v)| v.clone())
-    };
-    let names = match get("names") {
-        Some(Value::List(names)) => names,
-        _ => return Err(IoError::invalid(&yaml_file, "no `names` list")),
-    };
-    if let Some(Value::Scalar(nc)) = get("nc") {
-        if nc.parse::<usize>().ok() != Some(names.len()) {
-            return Err(IoError::invalid(
-                &yaml_file,
-                format!("nc is {nc} but names has {} entries", names.len()),
-            ));
-        }
-    }
-    let classes = options.classes.clone().unwrap_or(names);
-    let dir = yaml_file.parent().unwrap_or(Path::new(".")).to_path_buf();
-    let base = match get("path") {
-        Some(Value::Scalar(p)) => dir.join(p),
-        _ => dir.clone(),
-    };
-    let mut set = LabelSet::new(classes);
-    for (key, split) in [("train", "train"), ("val", "valid"), ("test", "test")] {
-        let Some(Value::Scalar(rel)) = get(key) else {
-            continue;
-        };
-        // roboflow writes `../train/images` for a folder beside data.yaml.
-        let found = [base.join(&rel), base.join(rel.trim_start_matches("../"))]
-            .into_iter()
-            .find(|p| p.exists());
-        let Some(images_dir) = found else {
-            if key != "test" {
-                problems.push(&yaml_file, None, format!("{key}: {rel:?} not found"));
-            }
-            continue;
-        };
-        let mut images = Vec::new();
-        collect_images(&images_dir, &mut images)?;
-        for file in images {
-            let label = label_path(&file);
-            if let Some(mut image) = read_image(&file, &label, set.classes.len(), true, problems) {
-                image.split = Some(split.to_string());
-                set.images.push(image);
-            }
-        }
-    }
-    Ok(set)
-}
-
-/// The label file of an ultralytics image: the last `images` folder of its path
-/// replaced by `labels`, extension `.txt`.
-pub fn label_path(image: &Path) -> PathBuf {
-    let parts: Vec<_> = image.components().collect();
-    let at = parts.iter().rposition(|c| c.as_os_str() == "images");
-    let mut out = PathBuf::new();
-    for (i, c) in parts.iter().enumerate() {
-        if Some(i) == at {
-            out.push("labels");
-        } else {
-            out.push(c.as_os_str());
-        }
-    }
-    out.with_extension("txt")
-}
-
 /// The YOLO line of `object` in `image`: a polygon when it has drawn shapes (the
 /// largest part, as a line holds one polygon; a rectangle's corners, a circle's
 /// polygon) and `polygons` is set, else its box.
@@ -357,7 +269,7 @@ fn polygon_area(p: &[[f64; 2]]) -> f64 {
         / 2.0
 }
 
-fn label_text(image: &LabelledImage, polygons: bool) -> String {
+pub(super) fn label_text(image: &LabelledImage, polygons: bool) -> String {
     let mut text = String::new();
     for o in &image.objects {
         if let Some(line) = line_of(image, o, polygons) {
@@ -400,39 +312,4 @@ pub fn write_darknet(set: &LabelSet, dir: &Path) -> Result<()> {
     }
     let data = format!("classes = {}\ntrain = train.txt\nvalid = {valid_list}\nnames = obj.names\nbackup = backup/\n", set.classes.len());
     super::write_text(&dir.join("obj.data"), &data)
-}
-
-/// Writes `set` as an ultralytics dataset: `data.yaml` and `SPLIT/images`,
-/// `SPLIT/labels` (images without a split go to `train`), polygons where the objects
-/// have drawn shapes.
-pub fn write_ultralytics(set: &LabelSet, dir: &Path) -> Result<()> {
-    let mut splits: Vec<String> = Vec::new();
-    for image in &set.images {
-        let split = image.split.clone().unwrap_or_else(|| "train".into());
-        super::copy_image(image, dir, &format!("{split}/images/{}", image.file_name()))?;
-        super::make_dir(&dir.join(&split).join("labels"))?;
-        super::write_text(
-            &dir.join(format!("{split}/labels/{}.txt", image.stem())),
-            &label_text(image, true),
-        )?;
-        if !splits.contains(&split) {
-            splits.push(split);
-        }
-    }
-    let mut text = String::from("path: .\n");
-    for split in &splits {
-        let key = match split.as_str() {
-            "valid" | "val" => "val",
-            "test" => "test",
-            _ => "train",
-        };
-        text.push_str(&format!("{key}: {split}/images\n"));
-    }
-    let names: Vec<String> = set.classes.iter().map(|c| yaml::quote(c)).collect();
-    text.push_str(&format!(
-        "nc: {}\nnames: [{}]\n",
-        set.classes.len(),
-        names.join(", ")
-    ));
-    super::write_text(&dir.join("data.yaml"), &text)
 }
