@@ -40,6 +40,7 @@ pub(crate) use files::{copy_image, image_files, is_image, make_dir, write_text};
 pub use files::{extent, parse_class_names, read_class_names, source_key};
 
 pub mod coco_json;
+pub mod ellipse;
 mod files;
 pub mod labelme;
 pub mod ops;

@@ -12,12 +12,12 @@ use semcell_io::labels::{self, raster, Format, ReadOptions, Shape};
 use semcell_testkit::{require, require_python, run_ok, workspace_root};
 
 #[test]
-fn raster_equals_pillow_9_5_on_random_shapes() {
+fn raster_equals_pillow_9_5_on_random_polygons_rectangles_and_circles() {
     let path = workspace_root().join("crates/io/tests/data/pillow_polygons.json");
     let golden: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
     let cases = golden["cases"].as_array().unwrap();
-    assert_eq!(cases.len(), 300);
+    assert_eq!(cases.len(), 400);
     let mut differing = Vec::new();
     for (i, case) in cases.iter().enumerate() {
         let (w, h) = (
@@ -32,6 +32,10 @@ fn raster_equals_pillow_9_5_on_random_shapes() {
             .collect();
         let shape = match case["shape"].as_str().unwrap() {
             "rectangle" => Shape::Rectangle(points[0], points[1]),
+            "circle" => Shape::Circle {
+                center: points[0],
+                edge: points[1],
+            },
             _ => Shape::Polygon(points),
         };
         let mut mask = Mask::filled(w, h, false);

@@ -23,14 +23,19 @@ use semcell_core::Mask;
 
 use super::Shape;
 
-/// Paints `shape` into `mask` as labelme's `shape_to_mask` does. Circles are filled
-/// as the polygon labelme's COCO export writes for them ([`Shape::to_polygon`]), not
-/// with Pillow's ellipse rule: pixels on the rim may differ.
+/// Paints `shape` into `mask` as labelme's `shape_to_mask` does: a circle of radius
+/// `d` (centre to edge point) is Pillow's ellipse in `[cx - d, cy - d, cx + d, cy + d]`
+/// ([`super::ellipse`]).
 pub fn fill_shape(mask: &mut Mask, shape: &Shape) {
     match shape {
         Shape::Polygon(points) => fill_polygon(mask, points),
         Shape::Rectangle(a, b) => fill_rectangle(mask, *a, *b),
-        Shape::Circle { .. } => fill_polygon(mask, &shape.to_polygon()),
+        Shape::Circle { center, edge } => {
+            // labelme: `math.sqrt((cx - px) ** 2 + (cy - py) ** 2)`.
+            let d = ((center[0] - edge[0]).powi(2) + (center[1] - edge[1]).powi(2)).sqrt();
+            let [cx, cy] = *center;
+            super::ellipse::fill_ellipse(mask, [cx - d, cy - d, cx + d, cy + d]);
+        }
     }
 }
 
@@ -91,7 +96,7 @@ impl Edge {
 }
 
 /// Paints row `y` from `x0` to `x1` inclusive, clipped (Pillow's `hline8`).
-fn hline(mask: &mut Mask, x0: i32, y: i32, x1: i32) {
+pub(super) fn hline(mask: &mut Mask, x0: i32, y: i32, x1: i32) {
     let (w, h) = (mask.width() as i32, mask.height() as i32);
     if y < 0 || y >= h || x1 < 0 || x0 >= w {
         return;
