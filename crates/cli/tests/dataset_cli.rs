@@ -278,3 +278,79 @@ fn bad_input_is_one_line_naming_the_file() {
     let o = semcell(&["dataset", "stats", "--format", "yolo", "missing"], d);
     assert_bad_input(&o, &["missing", "no such file or folder"]);
 }
+
+#[test]
+fn crops_cut_each_labelled_mask_at_the_segmenter_size() {
+    let Some(dir) = require(
+        "data/labelling/labelme/instance_segmentation",
+        "dataset_crops",
+    ) else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let input = dir.join("data_annotated");
+    let classes = dir.join("labels.txt");
+    let o = semcell(
+        &[
+            "dataset",
+            "crops",
+            "--format",
+            "labelme",
+            "--classes",
+            classes.to_str().unwrap(),
+            input.to_str().unwrap(),
+            "crops",
+            "--size",
+            "65",
+            "--margin",
+            "0.2",
+        ],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    // 12 instances (the 2 ignore regions are not crops).
+    assert!(
+        stdout(&o).starts_with("12 crops of 65x65"),
+        "{}",
+        stdout(&o)
+    );
+    let index: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(tmp.path().join("crops/crops.json")).unwrap(),
+    )
+    .unwrap();
+    let crops = index["crops"].as_array().unwrap();
+    assert_eq!(crops.len(), 12);
+    let bottle = crops.iter().find(|c| c["class"] == "bottle").unwrap();
+    let file = bottle["file"].as_str().unwrap();
+    let mask = semcell_io::labels::palette::read_label_png(
+        &tmp.path().join("crops/SegmentationClass").join(file),
+    )
+    .unwrap();
+    assert_eq!(mask.size(), (65, 65));
+    // The bottle (class 5 in labels.txt after __ignore__ and _background_) fills a
+    // good part of its crop and nothing else is labelled.
+    let bottle_px = mask.pixels().iter().filter(|&&v| v == 5).count();
+    let other = mask
+        .pixels()
+        .iter()
+        .filter(|&&v| v != 5 && v != 0 && v != 255)
+        .count();
+    assert!(
+        bottle_px > 65 * 65 / 5 && other == 0,
+        "{bottle_px} bottle px, {other} other"
+    );
+    let o = semcell(
+        &[
+            "dataset",
+            "crops",
+            "--format",
+            "labelme",
+            input.to_str().unwrap(),
+            "c2",
+            "--size",
+            "0",
+        ],
+        tmp.path(),
+    );
+    assert_bad_input(&o, &["--size"]);
+}

@@ -25,6 +25,7 @@
 //! ```
 
 pub mod backend;
+pub mod crops;
 pub mod decode;
 mod detector;
 pub mod draw;

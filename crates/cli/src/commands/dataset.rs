@@ -25,7 +25,8 @@ Examples:
   semcell dataset check --format yolo data/          # exit code 2 when problems
   semcell dataset split --format labelme in/ out/ --parts train=0.8,valid=0.2 --seed 1
   semcell dataset merge --format yolo --to coco --out all/ a/ b/
-  semcell dataset map --format coco in/ out/ --rename Hammer=hammer --drop Hand";
+  semcell dataset map --format coco in/ out/ --rename Hammer=hammer --drop Hand
+  semcell dataset crops --format ultralytics ../shared/data/tools/rokey crops/ --size 257";
 
 /// Arguments of `semcell dataset`.
 #[derive(Debug, clap::Args)]
@@ -49,6 +50,23 @@ enum Command {
     Merge(MergeArgs),
     /// Rename, merge or drop classes.
     Map(MapArgs),
+    /// The segmenter's training set: each labelled mask cut out with a margin, resized
+    /// to the segmenter's input, as image + VOC palette mask pairs.
+    Crops(CropsArgs),
+}
+
+#[derive(Debug, clap::Args)]
+struct CropsArgs {
+    #[command(flatten)]
+    input: InputArgs,
+    /// The output folder (JPEGImages/, SegmentationClass/, class_names.txt, crops.json).
+    output: PathBuf,
+    /// Output side in pixels (the segmenter's input; DeepLabV3: 257).
+    #[arg(long, default_value_t = 257)]
+    size: u32,
+    /// Margin on each side, as a fraction of the box's width and height.
+    #[arg(long, default_value_t = 0.1)]
+    margin: f32,
 }
 
 #[derive(Debug, clap::Args)]
@@ -240,6 +258,32 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 merged.images.len(),
                 merged.classes.len(),
                 a.out.display()
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Crops(a) => {
+            if a.size == 0 || !(0.0..=10.0).contains(&a.margin) {
+                return Err(bad_input(anyhow::anyhow!(
+                    "--size must be positive and --margin in 0..=10 (got {} and {})",
+                    a.size,
+                    a.margin
+                )));
+            }
+            let set = read_clean(a.input.format, &a.input.input, a.input.classes.as_deref())?;
+            let config = semcell_perception::crops::CropConfig {
+                size: a.size,
+                margin_frac: a.margin,
+            };
+            let count = semcell_perception::crops::write_crops(&set, &config, &a.output)
+                .with_context(|| format!("writing crops to {}", a.output.display()))?;
+            println!(
+                "{} crops of {}x{} ({} objects without a mask, {} outside their image) -> {}",
+                count.crops,
+                a.size,
+                a.size,
+                count.without_mask,
+                count.outside,
+                a.output.display()
             );
             Ok(ExitCode::SUCCESS)
         }
