@@ -72,14 +72,20 @@ impl Quarter {
     }
 }
 
+/// Boxes wider or taller than this are not drawn: the walk takes `O(a + b)` steps, and
+/// such a circle is far outside any image (reading reports it first).
+pub const MAX_AXIS_PX: i64 = 1 << 20;
+
 /// Fills the ellipse inscribed in the box `[x0, y0, x1, y1]` (pixels, truncated to
-/// integers; both edges inclusive). Nothing for a box with `x1 < x0` or `y1 < y0`.
+/// integers; both edges inclusive). Nothing for a box with `x1 < x0` or `y1 < y0`, or
+/// one over [`MAX_AXIS_PX`].
 pub fn fill_ellipse(mask: &mut Mask, [x0, y0, x1, y1]: [f64; 4]) {
     let (x0, y0, x1, y1) = (x0 as i32, y0 as i32, x1 as i32, y1 as i32);
-    let (a, b) = (x1 - x0, y1 - y0);
-    if a < 0 || b < 0 {
+    let (wide, tall) = (x1 as i64 - x0 as i64, y1 as i64 - y0 as i64);
+    if wide < 0 || tall < 0 || wide > MAX_AXIS_PX || tall > MAX_AXIS_PX {
         return;
     }
+    let (a, b) = (wide as i32, tall as i32);
     let mut outer = Quarter::new(a, b);
     let Some((mut right, mut row)) = outer.next_point() else {
         return;

@@ -8,12 +8,28 @@ use serde::Serialize;
 
 use super::{LabelSet, Problems};
 
+/// The largest image (in pixels) a label file may claim: masks are painted at the
+/// image's size, and a claimed 100000 x 100000 image would need 10 GB.
+pub const MAX_IMAGE_PIXELS: u64 = 1 << 28;
+
 /// Problems only the whole set shows: an image file listed twice, the same object
-/// (class and box) twice in one image.
+/// (class and box) twice in one image; and images of no pixels or over
+/// [`MAX_IMAGE_PIXELS`].
 pub fn check_set(set: &LabelSet, problems: &mut Problems) {
     let mut first: HashMap<&std::path::Path, usize> = HashMap::new();
     for (i, image) in set.images.iter().enumerate() {
         let file = image.label_file.as_deref().unwrap_or(&image.file);
+        let pixels = image.width as u64 * image.height as u64;
+        if pixels == 0 || pixels > MAX_IMAGE_PIXELS {
+            problems.push(
+                file,
+                None,
+                format!(
+                    "image size {}x{} is empty or over {MAX_IMAGE_PIXELS} pixels",
+                    image.width, image.height
+                ),
+            );
+        }
         if let Some(&j) = first.get(image.file.as_path()) {
             problems.push(
                 file,
