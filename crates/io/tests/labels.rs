@@ -428,3 +428,94 @@ fn check_names_every_planted_error_with_file_and_line() {
         "exactly the planted errors: {problems:#?}"
     );
 }
+
+#[test]
+fn voc_and_coco_exports_read_back_and_rewrite_equal() {
+    let Some(dir) = require(
+        "data/labelling/labelme/instance_segmentation",
+        "voc_coco_read",
+    ) else {
+        return;
+    };
+    let Some(()) = require_python("pycocotools, numpy", "voc_coco_read") else {
+        return;
+    };
+    let opts = labelme_classes(&dir);
+    // VOC: labelme's class and object PNGs read as instance masks, written again.
+    let voc = read_clean(Format::Voc, &dir.join("data_dataset_voc"), &opts);
+    let instances: usize = voc
+        .images
+        .iter()
+        .map(|i| i.objects.iter().filter(|o| o.class.is_some()).count())
+        .sum();
+    assert_eq!(instances, 12);
+    let out = tempfile::tempdir().unwrap();
+    labels::write(Format::Voc, &voc, &out.path().join("voc")).unwrap();
+    for e in std::fs::read_dir(dir.join("data_dataset_voc/SegmentationClass")).unwrap() {
+        let want_path = e.unwrap().path();
+        let got_path = out
+            .path()
+            .join("voc/SegmentationClass")
+            .join(want_path.file_name().unwrap());
+        let (want, got) = (
+            read_label_png(&want_path).unwrap(),
+            read_label_png(&got_path).unwrap(),
+        );
+        assert_eq!(want, got, "{want_path:?}");
+        // Object ids are renumbered 1..n (labelme's skip the ignore region's number);
+        // each object's pixels are the same set.
+        let want_obj = read_label_png(
+            &dir.join("data_dataset_voc/SegmentationObject")
+                .join(want_path.file_name().unwrap()),
+        )
+        .unwrap();
+        let got_obj = read_label_png(
+            &out.path()
+                .join("voc/SegmentationObject")
+                .join(want_path.file_name().unwrap()),
+        )
+        .unwrap();
+        let ids = |img: &semcell_core::LabelImage| {
+            let mut v: Vec<u16> = img.pixels().to_vec();
+            v.sort_unstable();
+            v.dedup();
+            v
+        };
+        let (a, b) = (ids(&want_obj), ids(&got_obj));
+        assert_eq!(a.len(), b.len(), "{want_path:?}");
+        for (x, y) in a.iter().zip(&b) {
+            let same = want_obj
+                .pixels()
+                .iter()
+                .zip(got_obj.pixels())
+                .all(|(p, q)| (p == x) == (q == y));
+            assert!(same, "{want_path:?}: object {x} is not object {y}");
+        }
+    }
+    // COCO: labelme's annotations.json read and written again, compared by pycocotools.
+    let expected = dir.join("data_dataset_coco/annotations.json");
+    let coco = read_clean(Format::Coco, &expected, &opts);
+    labels::write(Format::Coco, &coco, &out.path().join("coco")).unwrap();
+    let script = workspace_root().join("reference/labels_coco_compare.py");
+    let report = run_ok(
+        Command::new("python3")
+            .arg(script)
+            .arg(&expected)
+            .arg(out.path().join("coco/annotations.json")),
+    );
+    let stdout = String::from_utf8(report.stdout).unwrap();
+    let report: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap()).unwrap();
+    assert_eq!(
+        (report["instances"].as_u64(), report["unmatched"].as_u64()),
+        (Some(12), Some(0)),
+        "{report}"
+    );
+    assert!(report["min_iou"].as_f64().unwrap() >= 0.999, "{report}");
+    // Boxes and areas recomputed from the polygons: boxes equal, areas within a pixel
+    // (Pillow 9.5 vs the export's Pillow 7, as above).
+    assert_eq!(report["bbox_differ"], 0, "{report}");
+    assert!(
+        report["max_area_difference"].as_f64().unwrap() <= 1.0,
+        "{report}"
+    );
+}
