@@ -461,7 +461,13 @@ fn voc_and_coco_exports_read_back_and_rewrite_equal() {
             read_label_png(&want_path).unwrap(),
             read_label_png(&got_path).unwrap(),
         );
-        assert_eq!(want, got, "{want_path:?}");
+        let wrong = want
+            .pixels()
+            .iter()
+            .zip(got.pixels())
+            .filter(|(a, b)| a != b)
+            .count();
+        assert_eq!((want.size(), wrong), (got.size(), 0), "{want_path:?}");
         // Object ids are renumbered 1..n (labelme's skip the ignore region's number);
         // each object's pixels are the same set.
         let want_obj = read_label_png(
