@@ -110,12 +110,7 @@ pub fn write(set: &LabelSet, dir: &Path) -> Result<()> {
         }
     }
     let mut text = String::from("path: .\n");
-    for split in &splits {
-        let key = match split.as_str() {
-            "valid" | "val" => "val",
-            "test" => "test",
-            _ => "train",
-        };
+    for (split, key) in split_keys(&splits).map_err(|m| IoError::invalid(dir, m))? {
         text.push_str(&format!("{key}: {split}/images\n"));
     }
     let names: Vec<String> = set.classes.iter().map(|c| yaml::quote(c)).collect();
@@ -125,4 +120,56 @@ pub fn write(set: &LabelSet, dir: &Path) -> Result<()> {
         names.join(", ")
     ));
     super::write_text(&dir.join("data.yaml"), &text)
+}
+
+/// The `data.yaml` key of each split: `train`, `val` (`valid`, `val`) and `test` by
+/// name, other names the first free key in that order; more than three splits do not
+/// fit ultralytics' file.
+fn split_keys(splits: &[String]) -> std::result::Result<Vec<(&str, &'static str)>, String> {
+    let by_name = |s: &str| match s {
+        "train" => Some("train"),
+        "valid" | "val" => Some("val"),
+        "test" => Some("test"),
+        _ => None,
+    };
+    let mut used: Vec<&'static str> = splits.iter().filter_map(|s| by_name(s)).collect();
+    let mut out = Vec::new();
+    for split in splits {
+        let key = match by_name(split) {
+            Some(k) => k,
+            None => {
+                let free = ["train", "val", "test"]
+                    .into_iter()
+                    .find(|k| !used.contains(k));
+                let k = free.ok_or_else(|| {
+                    format!(
+                        "ultralytics holds 3 splits (train, val, test); got {}",
+                        splits.join(", ")
+                    )
+                })?;
+                used.push(k);
+                k
+            }
+        };
+        out.push((split.as_str(), key));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splits_get_distinct_keys() {
+        let s = |v: &[&str]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>();
+        let keys = |v: &[&str]| {
+            split_keys(&s(v)).map(|k| k.into_iter().map(|(_, k)| k).collect::<Vec<_>>())
+        };
+        assert_eq!(keys(&["valid", "train"]).unwrap(), ["val", "train"]);
+        assert_eq!(keys(&["a", "b", "test"]).unwrap(), ["train", "val", "test"]);
+        assert!(keys(&["a", "b", "c", "d"])
+            .unwrap_err()
+            .contains("3 splits"));
+    }
 }
