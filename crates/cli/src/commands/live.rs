@@ -71,6 +71,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         image: None,
         perception: args.perception.clone(),
         config: None,
+        world_up: "auto".into(),
     };
     let perceiver = cell_args.perceiver()?;
     let mut map = if args.resume {
