@@ -13,6 +13,7 @@ import sys
 ALLOWED = {
     "semcell-core": set(),
     "semcell-io": {"semcell-core"},
+    "semcell-msgs": set(),  # pure data: types, CDR, hashes; no transport
     "semcell-map": {"semcell-core", "semcell-io"},
     "semcell-ontology": {"semcell-core", "semcell-io"},
     "semcell-perception": {"semcell-core", "semcell-io"},
@@ -26,10 +27,13 @@ ALLOWED = {
 }
 INFERENCE_HTTP = {"tract-onnx", "tract-core", "tract-hir", "ort", "ort-sys", "axum", "hyper", "tokio", "reqwest"}
 HEAVY = INFERENCE_HTTP | {"plotters"}
+# Robot middleware stacks: only the ROS node crate may pull them.
+TRANSPORTS = {"zenoh", "rustdds", "ros2-client", "tokio", "async-std"}
 # What each low crate must never pull in, even transitively.
 NO_HEAVY = {
     "semcell-core": HEAVY,
-    "semcell-io": HEAVY,
+    "semcell-io": HEAVY | TRANSPORTS,
+    "semcell-msgs": HEAVY | TRANSPORTS,
     "semcell-map": HEAVY,
     "semcell-ontology": HEAVY,
     "semcell-synth": HEAVY,
