@@ -2,7 +2,7 @@
 //!
 //! - [`types`]: a Rust struct for every message and service semcell sends or receives
 //!   (`sensor_msgs::Image`, `tf2_msgs::TFMessage`, `vision_msgs::Detection3DArray`,
-//!   `octomap_msgs::Octomap`, our `semcell_msgs::FindTool`...), one module per ROS package;
+//!   `octomap_msgs::Octomap`, our `semcell::FindTool`...), one module per ROS package;
 //! - [`cdr`]: ROS 2 plain CDR (XCDR1) encoding, bounded on malformed input;
 //! - [`Message`] / [`Service`]: each type's ROS name and REP-2011 RIHS01 type hash, computed
 //!   at build time from the `.msg`/`.srv` text under `interfaces/` (where the definitions

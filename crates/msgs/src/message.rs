@@ -3,7 +3,7 @@
 use crate::cdr::{from_cdr, to_cdr, Cdr, CdrError};
 
 /// A ROS 2 message type: its name, RIHS01 hash and CDR encoding.
-pub trait Message: Cdr + Clone + PartialEq + std::fmt::Debug + Default {
+pub trait Message: Cdr + Clone + PartialEq + std::fmt::Debug + Default + serde::Serialize {
     /// Full ROS 2 type name, `pkg/msg/Name` (`pkg/srv/Name_Request` for a service's).
     const TYPE_NAME: &'static str;
     /// REP-2011 type hash, computed from `interfaces/` at build time.
@@ -48,7 +48,7 @@ macro_rules! ros_message {
         }
     )*) => {$(
         $(#[$meta])*
-        #[derive(Debug, Clone, PartialEq, Default)]
+        #[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
         pub struct $name {
             $( $(#[$fmeta])* pub $field: $fty, )*
         }

@@ -4,7 +4,8 @@
 pub mod builtin_interfaces;
 pub mod geometry_msgs;
 pub mod octomap_msgs;
-pub mod semcell_msgs;
+/// The ROS package `semcell_msgs` (named `semcell` here so it does not shadow this crate).
+pub mod semcell;
 pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod tf2_msgs;

@@ -112,6 +112,17 @@ impl Cdr for PoseWithCovariance {
     }
 }
 
+// Written out because serde derives only arrays up to 32 long.
+impl serde::Serialize for PoseWithCovariance {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("PoseWithCovariance", 2)?;
+        st.serialize_field("pose", &self.pose)?;
+        st.serialize_field("covariance", &self.covariance[..])?;
+        st.end()
+    }
+}
+
 impl Message for PoseWithCovariance {
     const TYPE_NAME: &'static str = "geometry_msgs/msg/PoseWithCovariance";
     const TYPE_HASH: &'static str = crate::interfaces::rihs01_of(Self::TYPE_NAME);

@@ -32,6 +32,7 @@ ros_message! {
         /// Id within `ns`.
         pub id: i32,
         /// Shape (ROS field `type`).
+        #[serde(rename = "type")]
         pub type_: i32,
         /// [`Marker::ADD`], [`Marker::DELETE`] or [`Marker::DELETEALL`].
         pub action: i32,

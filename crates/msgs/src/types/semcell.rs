@@ -1,4 +1,4 @@
-//! `semcell_msgs`: the node's own services (`interfaces/semcell_msgs/srv/`).
+//! `semcell_msgs` (the ROS package): the node's own services (`interfaces/semcell_msgs/srv/`).
 
 use crate::message::{ros_message, ros_service};
 use crate::types::vision_msgs::{BoundingBox3D, Detection2DArray, Detection3DArray};
