@@ -12,7 +12,7 @@ import sys
 
 ALLOWED = {
     "semcell-core": set(),
-    "semcell-io": {"semcell-core"},
+    "semcell-io": {"semcell-core", "semcell-msgs"},
     "semcell-msgs": set(),  # pure data: types, CDR, hashes; no transport
     "semcell-map": {"semcell-core", "semcell-io"},
     "semcell-ontology": {"semcell-core", "semcell-io"},

@@ -16,7 +16,23 @@ use crate::{atomic_write, pgm, IoError, Result};
 /// 16-bit or float colour is an error rather than a silent conversion.
 pub fn read_color(path: impl AsRef<Path>) -> Result<RgbImage> {
     let path = path.as_ref();
-    match decode(path)? {
+    color_from(path, decode(path)?)
+}
+
+/// Decodes an 8-bit colour image held in memory (a PNG or JPEG file's bytes, e.g. a ROS
+/// `CompressedImage`), with [`read_color`]'s conversions; `source` names it in errors.
+pub fn decode_color_bytes(bytes: &[u8], source: &Path) -> Result<RgbImage> {
+    color_from(source, decode_bytes(bytes, source)?)
+}
+
+/// Decodes raw 16-bit depth held in memory (a 16-bit single-channel PNG file's bytes);
+/// `source` names it in errors.
+pub fn decode_depth_bytes(bytes: &[u8], source: &Path) -> Result<DepthImage> {
+    depth_from(source, decode_bytes(bytes, source)?)
+}
+
+fn color_from(path: &Path, img: DynamicImage) -> Result<RgbImage> {
+    match img {
         DynamicImage::ImageRgb8(img) => {
             let (w, h) = img.dimensions();
             let data = img
@@ -71,7 +87,11 @@ pub fn read_depth(path: impl AsRef<Path>) -> Result<DepthImage> {
     if pgm::is_pnm(path)? {
         return pgm::read_depth_pgm(path);
     }
-    match decode(path)? {
+    depth_from(path, decode(path)?)
+}
+
+fn depth_from(path: &Path, img: DynamicImage) -> Result<DepthImage> {
+    match img {
         DynamicImage::ImageLuma16(img) => {
             let (w, h) = img.dimensions();
             from_vec(path, w, h, img.into_raw())
@@ -166,6 +186,14 @@ fn reader(path: &Path) -> Result<ImageReader<BufReader<std::fs::File>>> {
 
 fn decode(path: &Path) -> Result<DynamicImage> {
     reader(path)?.decode().map_err(|e| decode_error(path, e))
+}
+
+fn decode_bytes(bytes: &[u8], source: &Path) -> Result<DynamicImage> {
+    ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| IoError::os(source, e))?
+        .decode()
+        .map_err(|e| decode_error(source, e))
 }
 
 fn decode_error(path: &Path, e: image::ImageError) -> IoError {

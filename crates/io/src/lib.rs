@@ -12,6 +12,8 @@
 //! - Point clouds: [`write_cloud`] / [`read_cloud`] pick PLY or PCD by extension
 //!   ([`write_ply`], [`write_pcd`], binary or ASCII, with colour and `label`);
 //!   [`write_cloud_to`] writes the same bytes to any `std::io::Write`.
+//! - rosbag2 MCAP: [`rosbag::BagFrames`] reads posed RGB-D frames from a bag (topics,
+//!   pairing by stamp, pose from tf or `PoseStamped`), [`rosbag::BagWriter`] records one.
 //! - Writes go through [`atomic_write`]: a temporary file in the same directory,
 //!   renamed into place, so no reader ever sees half a file; [`atomic_dir`] does the
 //!   same for a whole folder.
@@ -51,6 +53,7 @@ mod intrinsics;
 mod pcd;
 mod pgm;
 mod ply;
+pub mod rosbag;
 mod scalar;
 pub mod shared;
 mod text;
@@ -60,8 +63,8 @@ pub use cloud_file::{read_cloud, write_cloud, write_cloud_to, CloudFormat, Cloud
 pub use dataset::{associate, read_rgbd_frame, Dataset, DatasetOptions, FrameFiles, Layout};
 pub use error::{IoError, Result};
 pub use images::{
-    image_size, read_color, read_depth, read_labels, write_color_png, write_depth_png,
-    write_labels_png,
+    decode_color_bytes, decode_depth_bytes, image_size, read_color, read_depth, read_labels,
+    write_color_png, write_depth_png, write_labels_png,
 };
 pub use intrinsics::{read_intrinsics, write_intrinsics_json, IntrinsicsSource};
 pub use pcd::{decode_pcd, read_pcd, write_pcd, write_pcd_to};

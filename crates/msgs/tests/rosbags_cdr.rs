@@ -1,6 +1,6 @@
 //! Our CDR against PyPI `rosbags` (its `serialize_cdr` / `deserialize_cdr` with the Kilted
 //! typestore, our vision_msgs / octomap_msgs / semcell_msgs registered from our `.msg` and
-//! `.srv` text), through `reference/cdr_reference.py`.
+//! `.srv` text), through `reference/rosbags_cdr.py`.
 
 mod common;
 

@@ -32,6 +32,7 @@ mod threedmatch;
 mod tum;
 
 pub use tum::associate;
+pub(crate) use tum::MAX_DT_S;
 
 /// The on-disk layout of an RGB-D dataset.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

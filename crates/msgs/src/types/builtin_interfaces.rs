@@ -32,6 +32,15 @@ impl Time {
         }
     }
 
+    /// The stamp `t_s` seconds after zero, to the nearest nanosecond of its fraction
+    /// (whole seconds and fraction split first, so no precision is lost to a 10^18 ns
+    /// product).
+    pub fn from_secs_f64(t_s: f64) -> Self {
+        let sec = t_s.floor();
+        let ns = ((t_s - sec) * 1e9).round() as i64;
+        Self::from_nanos(sec as i64 * 1_000_000_000 + ns)
+    }
+
     /// Nanoseconds since zero.
     pub fn as_nanos(&self) -> i64 {
         self.sec as i64 * 1_000_000_000 + self.nanosec as i64

@@ -44,8 +44,8 @@ pub fn needs_rust_type(t: &semcell_msgs::TypeInfo) -> bool {
     !t.is_service && !t.name.ends_with("_Event") && !NO_RUST_TYPE.contains(&t.name)
 }
 
-/// Runs the reference script `crates/msgs/reference/cdr_reference.py` with `args`.
+/// Runs the reference script `reference/rosbags_cdr.py` with `args`.
 pub fn reference_script(args: &[&str]) {
-    let script = semcell_testkit::workspace_root().join("crates/msgs/reference/cdr_reference.py");
+    let script = semcell_testkit::workspace_root().join("reference/rosbags_cdr.py");
     semcell_testkit::run_ok(std::process::Command::new("python3").arg(script).args(args));
 }

@@ -8,7 +8,7 @@ values change neither the CDR layout nor the RIHS01 hash (REP-2011 hashes fields
 vision_msgs and octomap_msgs are not in the typestore: their .msg files were copied by hand
 from the upstream repositories (see interfaces/SOURCES.md), as was semcell_msgs (ours).
 
-    python3 crates/msgs/reference/export_std_msgs.py
+    python3 reference/rosbags_export_msgs.py
 """
 from pathlib import Path
 
@@ -68,7 +68,7 @@ def field_type(desc) -> str:
 
 def main() -> None:
     store = get_typestore(Stores.ROS2_KILTED)
-    root = Path(__file__).resolve().parent.parent / "interfaces"
+    root = Path(__file__).resolve().parent.parent / "crates" / "msgs" / "interfaces"
     for name in TYPES:
         consts, fields = store.fielddefs[name]
         lines = [f"{typ} {cname}={value}" for cname, typ, value in consts]

@@ -2,13 +2,13 @@
 """CDR bytes and RIHS01 hashes from PyPI `rosbags` (Kilted typestore), the reference the
 semcell-msgs tests compare against.
 
-    cdr_reference.py make OUT.json [--per-type N] [--seed S]
+    reference/rosbags_cdr.py make OUT.json [--per-type N] [--seed S]
         For every message type under crates/msgs/interfaces/ (the standard ones from the
         Kilted typestore; vision_msgs, octomap_msgs and semcell_msgs registered from our
         .msg/.srv text), N seeded random non-trivial instances: their CDR bytes
         (`serialize_cdr`, hex) and their values as JSON (as decoded back by rosbags), plus
         `hash_rihs01` of every type.
-    cdr_reference.py check IN.json OUT.json
+    reference/rosbags_cdr.py check IN.json OUT.json
         IN is a list of {"type", "cdr"} (hex) written by semcell: each is decoded by
         rosbags, serialised again, and reported with its value as JSON and whether the
         bytes came back equal.
@@ -22,7 +22,7 @@ import numpy as np
 from rosbags.interfaces import Nodetype
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-ROOT = Path(__file__).resolve().parent.parent / "interfaces"
+ROOT = Path(__file__).resolve().parent.parent / "crates" / "msgs" / "interfaces"
 DTYPES = {
     "bool": np.bool_, "byte": np.uint8, "char": np.uint8, "int8": np.int8, "uint8": np.uint8,
     "int16": np.int16, "uint16": np.uint16, "int32": np.int32, "uint32": np.uint32,
