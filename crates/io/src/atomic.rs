@@ -206,6 +206,33 @@ impl Drop for TempPath {
     }
 }
 
+/// A temporary file beside a target, for writers that stream into it over time (the
+/// rosbag2 recorder): removed on drop unless [`PendingFile::commit`] renames it into place.
+pub(crate) struct PendingFile(TempPath);
+
+impl PendingFile {
+    /// A fresh temporary name beside `target` (the file is not created).
+    pub(crate) fn new(target: &Path) -> Self {
+        Self(TempPath::new(target, "tmp", Kind::File))
+    }
+
+    /// The temporary file's path.
+    pub(crate) fn path(&self) -> &Path {
+        &self.0 .0
+    }
+
+    /// Syncs the temporary file and renames it to `target`.
+    pub(crate) fn commit(self, target: &Path) -> Result<()> {
+        let tmp = &self.0 .0;
+        File::open(tmp)
+            .and_then(|f| f.sync_all())
+            .map_err(|e| IoError::os(tmp, e))?;
+        std::fs::rename(tmp, target).map_err(|e| IoError::os(target, e))?;
+        self.0.disarm();
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -332,32 +359,5 @@ mod tests {
         assert!(root.path().join("no/such/z").is_dir());
         let err = atomic_dir("/proc/semcell-no-such/z", |_| Ok::<_, MyError>(()));
         assert!(matches!(err, Err(MyError::Io)));
-    }
-}
-
-/// A temporary file beside a target, for writers that stream into it over time (the
-/// rosbag2 recorder): removed on drop unless [`PendingFile::commit`] renames it into place.
-pub(crate) struct PendingFile(TempPath);
-
-impl PendingFile {
-    /// A fresh temporary name beside `target` (the file is not created).
-    pub(crate) fn new(target: &Path) -> Self {
-        Self(TempPath::new(target, "tmp", Kind::File))
-    }
-
-    /// The temporary file's path.
-    pub(crate) fn path(&self) -> &Path {
-        &self.0 .0
-    }
-
-    /// Syncs the temporary file and renames it to `target`.
-    pub(crate) fn commit(self, target: &Path) -> Result<()> {
-        let tmp = &self.0 .0;
-        File::open(tmp)
-            .and_then(|f| f.sync_all())
-            .map_err(|e| IoError::os(tmp, e))?;
-        std::fs::rename(tmp, target).map_err(|e| IoError::os(target, e))?;
-        self.0.disarm();
-        Ok(())
     }
 }

@@ -37,9 +37,12 @@ fn rows(msg: &ImageMsg, bpp: usize) -> Result<impl Iterator<Item = &[u8]>, Strin
     Ok(msg.data.chunks(step).take(h).map(move |r| &r[..w * bpp]))
 }
 
+/// Reads one pixel's RGB from its bytes.
+type PixelFn = fn(&[u8]) -> [u8; 3];
+
 /// The colour image of an `Image` message.
 pub fn color_from_image(msg: &ImageMsg) -> Result<RgbImage, String> {
-    let (bpp, pixel): (usize, fn(&[u8]) -> [u8; 3]) = match msg.encoding.as_str() {
+    let (bpp, pixel): (usize, PixelFn) = match msg.encoding.as_str() {
         "rgb8" => (3, |p| [p[0], p[1], p[2]]),
         "rgba8" => (4, |p| [p[0], p[1], p[2]]),
         "bgr8" => (3, |p| [p[2], p[1], p[0]]),

@@ -7,7 +7,7 @@ use std::io::Read;
 use std::path::Path;
 
 use mcap::records::Record;
-use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader};
+use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
 use crate::{IoError, Result};
 
@@ -29,7 +29,12 @@ pub fn for_each_message(
     mut visit: impl FnMut(&ChannelInfo, u64, &[u8]) -> Result<()>,
 ) -> Result<()> {
     let mut file = File::open(path).map_err(|e| IoError::os(path, e))?;
-    let mut reader = LinearReader::new();
+    let len = file.metadata().map_err(|e| IoError::os(path, e))?.len();
+    // No record is longer than the file: a garbled length is an error, not a huge buffer.
+    let limit = usize::try_from(len).unwrap_or(usize::MAX);
+    let mut reader = LinearReader::new_with_options(
+        LinearReaderOptions::default().with_record_length_limit(limit),
+    );
     let mut schemas: BTreeMap<u16, String> = BTreeMap::new();
     let mut channels: BTreeMap<u16, ChannelInfo> = BTreeMap::new();
     let bad = |e: mcap::McapError| IoError::invalid(path, format!("not a valid MCAP file: {e}"));
@@ -44,6 +49,12 @@ pub fn for_each_message(
                 let buf = reader.insert(n);
                 let read = file.read(buf).map_err(|e| IoError::os(path, e))?;
                 reader.notify_read(read);
+                if read == 0 && n > 0 {
+                    return Err(IoError::invalid(
+                        path,
+                        "not a valid MCAP file: it ends inside a record",
+                    ));
+                }
                 continue;
             }
         };
