@@ -37,7 +37,15 @@ pub fn for_each_message(
     );
     let mut schemas: BTreeMap<u16, String> = BTreeMap::new();
     let mut channels: BTreeMap<u16, ChannelInfo> = BTreeMap::new();
-    let bad = |e: mcap::McapError| IoError::invalid(path, format!("not a valid MCAP file: {e}"));
+    let bad = |e: mcap::McapError| {
+        match e {
+        mcap::McapError::UnsupportedCompression(name) => IoError::invalid(
+            path,
+            format!("MCAP chunks are compressed with {name}; semcell reads uncompressed chunks only (rosbag2's `fastwrite` storage preset writes those): convert the bag first"),
+        ),
+        other => IoError::invalid(path, format!("not a valid MCAP file: {other}")),
+    }
+    };
     loop {
         let event = match reader.next_event() {
             None => return Ok(()),
