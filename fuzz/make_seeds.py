@@ -221,4 +221,49 @@ form = (part("color", color, "frame.png") + part("depth", depth, "depth.png") +
         part("depth_scale", b"1000") + part("object", b"cup") + b"--semcellfuzz--\r\n")
 put("server_body", "multipart.bin", b"\x06" + form)
 put("server_body", "typed.bin", b"\x03application/json; charset=utf-8\0{\"frame\": {\"kind\": \"current\"}}")
+
+# --- ROS 2 CDR and rosbag2 MCAP (need PyPI rosbags; skipped without it) ------------------
+try:
+    sys.path.insert(0, str(REPO / "reference"))
+    import random as _random
+
+    import rosbags_cdr
+    from rosbags.rosbag2 import StoragePlugin, Writer
+except ImportError as e:
+    print(f"skipped ros_cdr / rosbag_mcap seeds: {e}", file=sys.stderr)
+else:
+    store, names = rosbags_cdr.load_store()
+    # The fuzz target's selector byte indexes every Rust message type sorted by name.
+    rust = sorted(n for n in names if n != "service_msgs/msg/ServiceEventInfo")
+    rng = _random.Random(9)
+    for name in ["std_msgs/msg/String", "sensor_msgs/msg/Image", "sensor_msgs/msg/CameraInfo",
+                 "tf2_msgs/msg/TFMessage", "vision_msgs/msg/Detection3DArray", "octomap_msgs/msg/Octomap",
+                 "semcell_msgs/srv/FindTool_Response", "visualization_msgs/msg/MarkerArray"]:
+        raw = bytes(store.serialize_cdr(rosbags_cdr.random_message(store, rng, name, depth=2), name))
+        put("ros_cdr", name.replace("/", "_") + ".bin", bytes([rust.index(name)]) + raw)
+    import tempfile
+    import numpy as np
+    T = store.types
+    with tempfile.TemporaryDirectory() as tmp:
+        bag = Path(tmp) / "tiny"
+        with Writer(bag, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+            h = T["std_msgs/msg/Header"](stamp=T["builtin_interfaces/msg/Time"](sec=1, nanosec=0), frame_id="cam")
+            img = lambda enc, step, data: T["sensor_msgs/msg/Image"](header=h, height=3, width=4, encoding=enc,
+                                                                     is_bigendian=0, step=step, data=np.array(data, dtype=np.uint8))
+            k = np.array([50.0, 0, 1.5, 0, 50.0, 1.0, 0, 0, 1])
+            info = T["sensor_msgs/msg/CameraInfo"](header=h, height=3, width=4, distortion_model="plumb_bob", d=np.zeros(5),
+                k=k, r=np.eye(3).reshape(-1), p=np.zeros(12), binning_x=0, binning_y=0,
+                roi=T["sensor_msgs/msg/RegionOfInterest"](x_offset=0, y_offset=0, height=0, width=0, do_rectify=False))
+            tr = T["geometry_msgs/msg/TransformStamped"](header=T["std_msgs/msg/Header"](stamp=h.stamp, frame_id="map"),
+                child_frame_id="cam", transform=T["geometry_msgs/msg/Transform"](
+                    translation=T["geometry_msgs/msg/Vector3"](x=1.0, y=0.0, z=0.0),
+                    rotation=T["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0)))
+            for topic, typ, msg in [("/c", "sensor_msgs/msg/Image", img("rgb8", 12, [7] * 36)),
+                                    ("/d", "sensor_msgs/msg/Image", img("16UC1", 8, [232, 3] * 12)),
+                                    ("/i", "sensor_msgs/msg/CameraInfo", info),
+                                    ("/tf", "tf2_msgs/msg/TFMessage", T["tf2_msgs/msg/TFMessage"](transforms=[tr]))]:
+                c = w.add_connection(topic, typ, typestore=store)
+                w.write(c, 10**9, store.serialize_cdr(msg, typ))
+        put("rosbag_mcap", "tiny.mcap", (bag / "tiny.mcap").read_bytes())
+
 print(f"seeds written to {OUT}")

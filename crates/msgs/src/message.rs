@@ -90,3 +90,68 @@ macro_rules! ros_service {
     )*};
 }
 pub(crate) use ros_service;
+
+/// Invokes `$cb! { T, ... }` with the path of every Rust message type (each message and
+/// each service's request and response), so code can dispatch on a ROS type name:
+///
+/// ```
+/// macro_rules! names { ($($t:ty),*) => { [$(<$t as semcell_msgs::Message>::TYPE_NAME),*] } }
+/// let names = semcell_msgs::with_all_messages!(names);
+/// assert!(names.contains(&"sensor_msgs/msg/Image"));
+/// ```
+#[macro_export]
+macro_rules! with_all_messages {
+    ($cb:ident) => {
+        $cb! {
+            $crate::types::builtin_interfaces::Time,
+            $crate::types::builtin_interfaces::Duration,
+            $crate::types::std_msgs::Header,
+            $crate::types::std_msgs::StringMsg,
+            $crate::types::std_msgs::ColorRGBA,
+            $crate::types::geometry_msgs::Point,
+            $crate::types::geometry_msgs::Quaternion,
+            $crate::types::geometry_msgs::Vector3,
+            $crate::types::geometry_msgs::Pose,
+            $crate::types::geometry_msgs::PoseStamped,
+            $crate::types::geometry_msgs::PoseWithCovariance,
+            $crate::types::geometry_msgs::Transform,
+            $crate::types::geometry_msgs::TransformStamped,
+            $crate::types::sensor_msgs::Image,
+            $crate::types::sensor_msgs::CompressedImage,
+            $crate::types::sensor_msgs::RegionOfInterest,
+            $crate::types::sensor_msgs::CameraInfo,
+            $crate::types::sensor_msgs::PointField,
+            $crate::types::sensor_msgs::PointCloud2,
+            $crate::types::tf2_msgs::TFMessage,
+            $crate::types::visualization_msgs::UVCoordinate,
+            $crate::types::visualization_msgs::MeshFile,
+            $crate::types::visualization_msgs::Marker,
+            $crate::types::visualization_msgs::MarkerArray,
+            $crate::types::vision_msgs::Point2D,
+            $crate::types::vision_msgs::Pose2D,
+            $crate::types::vision_msgs::BoundingBox2D,
+            $crate::types::vision_msgs::BoundingBox3D,
+            $crate::types::vision_msgs::ObjectHypothesis,
+            $crate::types::vision_msgs::ObjectHypothesisWithPose,
+            $crate::types::vision_msgs::Detection2D,
+            $crate::types::vision_msgs::Detection2DArray,
+            $crate::types::vision_msgs::Detection3D,
+            $crate::types::vision_msgs::Detection3DArray,
+            $crate::types::vision_msgs::VisionClass,
+            $crate::types::vision_msgs::LabelInfo,
+            $crate::types::octomap_msgs::Octomap,
+            $crate::types::octomap_msgs::GetOctomapRequest,
+            $crate::types::octomap_msgs::GetOctomapResponse,
+            $crate::types::semcell::FindToolRequest,
+            $crate::types::semcell::FindToolResponse,
+            $crate::types::semcell::SurveyRequest,
+            $crate::types::semcell::SurveyResponse,
+            $crate::types::semcell::ReconstructRequest,
+            $crate::types::semcell::ReconstructResponse,
+            $crate::types::semcell::SaveMapRequest,
+            $crate::types::semcell::SaveMapResponse,
+            $crate::types::semcell::LoadMapRequest,
+            $crate::types::semcell::LoadMapResponse
+        }
+    };
+}

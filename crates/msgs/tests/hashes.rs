@@ -160,10 +160,9 @@ fn hashes_equal_rosbags() {
 #[test]
 fn every_interface_type_has_a_rust_type() {
     macro_rules! names {
-        ($($t:ty),*) => {{
-            use semcell_msgs::types::*;
+        ($($t:ty),*) => {
             [$(<$t as Message>::TYPE_NAME),*]
-        }};
+        };
     }
     let rust: Vec<&str> = all_rust_types!(names).to_vec();
     for t in semcell_msgs::all_types()

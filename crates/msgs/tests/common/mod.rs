@@ -2,34 +2,11 @@
 
 #![allow(dead_code)]
 
-/// Invokes `$cb!(T, ...)` with every Rust message type (paths under
-/// `semcell_msgs::types`), so a test can dispatch on a ROS type name.
+/// Every Rust message type, for the tests' dispatch (the crate's macro).
 #[macro_export]
 macro_rules! all_rust_types {
     ($cb:ident) => {
-        $cb! {
-            builtin_interfaces::Time, builtin_interfaces::Duration,
-            std_msgs::Header, std_msgs::StringMsg, std_msgs::ColorRGBA,
-            geometry_msgs::Point, geometry_msgs::Quaternion, geometry_msgs::Vector3,
-            geometry_msgs::Pose, geometry_msgs::PoseStamped, geometry_msgs::PoseWithCovariance,
-            geometry_msgs::Transform, geometry_msgs::TransformStamped,
-            sensor_msgs::Image, sensor_msgs::CompressedImage, sensor_msgs::RegionOfInterest,
-            sensor_msgs::CameraInfo, sensor_msgs::PointField, sensor_msgs::PointCloud2,
-            tf2_msgs::TFMessage,
-            visualization_msgs::UVCoordinate, visualization_msgs::MeshFile,
-            visualization_msgs::Marker, visualization_msgs::MarkerArray,
-            vision_msgs::Point2D, vision_msgs::Pose2D, vision_msgs::BoundingBox2D,
-            vision_msgs::BoundingBox3D, vision_msgs::ObjectHypothesis,
-            vision_msgs::ObjectHypothesisWithPose, vision_msgs::Detection2D,
-            vision_msgs::Detection2DArray, vision_msgs::Detection3D, vision_msgs::Detection3DArray,
-            vision_msgs::VisionClass, vision_msgs::LabelInfo,
-            octomap_msgs::Octomap, octomap_msgs::GetOctomapRequest, octomap_msgs::GetOctomapResponse,
-            semcell::FindToolRequest, semcell::FindToolResponse,
-            semcell::SurveyRequest, semcell::SurveyResponse,
-            semcell::ReconstructRequest, semcell::ReconstructResponse,
-            semcell::SaveMapRequest, semcell::SaveMapResponse,
-            semcell::LoadMapRequest, semcell::LoadMapResponse
-        }
+        semcell_msgs::with_all_messages! { $cb }
     };
 }
 
