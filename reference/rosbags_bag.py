@@ -11,7 +11,8 @@ semcell-io bag tests.
         /tf transform world -> openni_rgb_optical_frame at its own stamp (stamps are the
         listings' decimal strings, exactly). `rosbags` (its rosbag2 Writer, version 9)
         writes colour as bgr8 Image; `mcap-ros2` (mcap_ros2.writer, uncompressed chunks)
-        writes colour as CompressedImage PNG (the file's own bytes) and adds a /tf_static.
+        writes colour as CompressedImage PNG (the file's own bytes) and adds a /tf_static;
+        `mcap-ros2-zstd` is the same with mcap's default zstd-compressed chunks.
     rosbags_bag.py dump BAG OUT.json
         Every message of BAG read with rosbags' Reader, decoded with types parsed from the
         bag's own schemas (an empty typestore: the schema text must be right), and
@@ -114,11 +115,11 @@ def write_tum(dataset, out, writer):
                 if topic not in conns:
                     conns[topic] = w.add_connection(topic, typ, typestore=store)
                 w.write(conns[topic], ns, store.serialize_cdr(msg, typ))
-    elif writer == "mcap-ros2":
+    elif writer in ("mcap-ros2", "mcap-ros2-zstd"):
         from mcap.writer import CompressionType
         from mcap_ros2.writer import Writer
         with out.open("wb") as f:
-            w = Writer(f, compression=CompressionType.NONE)
+            w = Writer(f, compression=CompressionType.ZSTD if writer.endswith("zstd") else CompressionType.NONE)
             schemas = {}
             msgs = messages(root, store, compressed=True)
             first = msgs[0][2]

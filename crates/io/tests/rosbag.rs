@@ -81,10 +81,12 @@ fn bags_from_rosbags_and_mcap_ros2_give_the_folder_frames() {
     }
     let folder = folder_frames(&dir);
     let tmp = tempfile::tempdir().unwrap();
-    // rosbags writes a bag folder `<name>/<name>.mcap`; mcap-ros2 a bare file.
-    let cases: [(&str, PathBuf, &str); 2] = [
+    // rosbags writes a bag folder `<name>/<name>.mcap`; mcap-ros2 a bare file, with
+    // uncompressed or zstd chunks.
+    let cases: [(&str, PathBuf, &str); 3] = [
         ("rosbags", tmp.path().join("a"), "world"),
         ("mcap-ros2", tmp.path().join("b.mcap"), "map"),
+        ("mcap-ros2-zstd", tmp.path().join("c.mcap"), "map"),
     ];
     for (writer, out, world) in cases {
         script(&[

@@ -311,16 +311,15 @@ fn problems_are_one_line_errors_naming_topic_and_message() {
 }
 
 #[test]
-fn zstd_chunks_are_refused_by_name() {
-    let test = "zstd_chunks_are_refused_by_name";
-    if semcell_testkit::require_python("mcap_ros2", test).is_none() {
+fn lz4_chunks_are_refused_by_name() {
+    let test = "lz4_chunks_are_refused_by_name";
+    if semcell_testkit::require_python("mcap_ros2, lz4", test).is_none() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("z.mcap");
-    // mcap-ros2-support compresses chunks with zstd by default.
     let code = format!(
-        "from mcap_ros2.writer import Writer\nw = Writer(open({:?}, 'wb'))\ns = w.register_msgdef('std_msgs/msg/String', 'string data')\nw.write_message('/c', s, {{'data': 'x' * 1000}}, log_time=1)\nw.finish()\n",
+        "from mcap.writer import CompressionType\nfrom mcap_ros2.writer import Writer\nw = Writer(open({:?}, 'wb'), compression=CompressionType.LZ4)\ns = w.register_msgdef('std_msgs/msg/String', 'string data')\nw.write_message('/c', s, {{'data': 'x' * 1000}}, log_time=1)\nw.finish()\n",
         path.to_str().unwrap()
     );
     semcell_testkit::run_ok(std::process::Command::new("python3").args(["-c", &code]));
@@ -330,7 +329,7 @@ fn zstd_chunks_are_refused_by_name() {
     };
     let err = BagFrames::open(&path, &options).unwrap_err().to_string();
     assert!(
-        err.contains("z.mcap") && err.contains("compressed with zstd"),
+        err.contains("z.mcap") && err.contains("compressed with lz4"),
         "{err}"
     );
 }
