@@ -13,7 +13,7 @@ use std::path::Path;
 
 use semcell_core::glam::{DQuat, DVec3};
 use semcell_core::{DepthImage, Image, Intrinsics, Pose, RgbImage};
-use semcell_msgs::types::geometry_msgs::{Quaternion, Transform, Vector3};
+use semcell_msgs::types::geometry_msgs::{Point, Pose as PoseMsg, Quaternion, Transform, Vector3};
 use semcell_msgs::types::sensor_msgs::{CameraInfo, CompressedImage, Image as ImageMsg};
 use semcell_msgs::types::std_msgs::Header;
 
@@ -192,15 +192,35 @@ pub fn transform_from_pose(pose: &Pose) -> Transform {
     }
 }
 
+/// `frame_from_camera` as a `geometry_msgs/Pose` (position and unit quaternion).
+pub fn pose_msg_from(pose: &Pose) -> PoseMsg {
+    let t = transform_from_pose(pose);
+    let (v, rotation) = (t.translation, t.rotation);
+    PoseMsg {
+        position: Point {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        },
+        orientation: rotation,
+    }
+}
+
 /// The translation and (normalised) rotation of a transform; `None` for a zero or
-/// non-finite quaternion.
+/// non-finite quaternion or translation.
 pub fn parts_from_transform(t: &Transform) -> Option<(DVec3, DQuat)> {
-    let r = &t.rotation;
+    let v = &t.translation;
+    parts(DVec3::new(v.x, v.y, v.z), &t.rotation)
+}
+
+/// The position and (normalised) orientation of a pose, as [`parts_from_transform`].
+pub fn parts_from_pose(p: &PoseMsg) -> Option<(DVec3, DQuat)> {
+    let v = &p.position;
+    parts(DVec3::new(v.x, v.y, v.z), &p.orientation)
+}
+
+fn parts(v: DVec3, r: &Quaternion) -> Option<(DVec3, DQuat)> {
     let q = DQuat::from_xyzw(r.x, r.y, r.z, r.w);
     let n = q.length();
-    if !(n.is_finite() && n > 1e-6) {
-        return None;
-    }
-    let v = DVec3::new(t.translation.x, t.translation.y, t.translation.z);
-    v.is_finite().then_some((v, q / n))
+    (n.is_finite() && n > 1e-6 && v.is_finite()).then(|| (v, q / n))
 }

@@ -42,7 +42,7 @@ mod write;
 
 pub use convert::{
     camera_info_from, image_from_color, image_from_depth, intrinsics_from_camera_info,
-    transform_from_pose,
+    pose_msg_from, transform_from_pose,
 };
 pub use read::BagFrames;
 pub use stream::{for_each_message, ChannelInfo};

@@ -18,7 +18,7 @@ use semcell_msgs::types::std_msgs::Header;
 use semcell_msgs::types::tf2_msgs::TFMessage;
 use semcell_msgs::Message;
 
-use super::convert::{self, parts_from_transform};
+use super::convert::{self, parts_from_pose, parts_from_transform};
 use super::stream::{for_each_message, ChannelInfo};
 use super::tf::{Series, TfBuffer};
 use super::{BagOptions, PoseSource};
@@ -110,16 +110,7 @@ impl BagFrames {
                 }
                 PoseSource::PoseStamped { topic } if ch.topic == *topic => {
                     let p = decode::<PoseStamped>(payload).map_err(ctx)?;
-                    let (pos, o) = (p.pose.position, p.pose.orientation);
-                    let tr = semcell_msgs::types::geometry_msgs::Transform {
-                        translation: semcell_msgs::types::geometry_msgs::Vector3 {
-                            x: pos.x,
-                            y: pos.y,
-                            z: pos.z,
-                        },
-                        rotation: o,
-                    };
-                    if let Some((v, q)) = parts_from_transform(&tr) {
+                    if let Some((v, q)) = parts_from_pose(&p.pose) {
                         index.poses.0.clone_from(&p.header.frame_id);
                         index.poses.1.push(stamp_s(&p.header), v, q);
                     }

@@ -8,14 +8,14 @@ use std::path::{Path, PathBuf};
 use mcap::records::{MessageHeader, Metadata};
 use semcell_core::RgbdFrame;
 use semcell_msgs::types::builtin_interfaces::Time;
-use semcell_msgs::types::geometry_msgs::{
-    Point, Pose as PoseMsg, PoseStamped, Quaternion, TransformStamped,
-};
+use semcell_msgs::types::geometry_msgs::{PoseStamped, TransformStamped};
 use semcell_msgs::types::std_msgs::Header;
 use semcell_msgs::types::tf2_msgs::TFMessage;
 use semcell_msgs::Message;
 
-use super::convert::{camera_info_from, image_from_color, image_from_depth, transform_from_pose};
+use super::convert::{
+    camera_info_from, image_from_color, image_from_depth, pose_msg_from, transform_from_pose,
+};
 use super::{BagTopics, PoseSource};
 use crate::atomic::PendingFile;
 use crate::{IoError, Result};
@@ -217,21 +217,7 @@ impl BagWriter {
                 )
             }
             PoseSource::PoseStamped { topic } => {
-                let tr = transform_from_pose(&pose);
-                let (v, r) = (tr.translation, tr.rotation);
-                let pose = PoseMsg {
-                    position: Point {
-                        x: v.x,
-                        y: v.y,
-                        z: v.z,
-                    },
-                    orientation: Quaternion {
-                        x: r.x,
-                        y: r.y,
-                        z: r.z,
-                        w: r.w,
-                    },
-                };
+                let pose = pose_msg_from(&pose);
                 self.write(
                     topic,
                     ns,
