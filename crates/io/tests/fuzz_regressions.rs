@@ -140,3 +140,33 @@ fn coco_rle_iou_with_runs_not_adding_up_to_the_size_terminates() {
     let full = Rle::from_bbox([0.0, 0.0, 3.0, 3.0], 6, 6).unwrap();
     assert_eq!(rle_iou_one(&full, &full, false), 1.0);
 }
+
+/// Fuzz target `rosbag_mcap`: a Schema record whose name length claims 1.6 GB made the
+/// MCAP parser reserve that much before finding the record too short.
+#[test]
+fn mcap_length_field_past_the_record_is_an_error_not_a_huge_allocation() {
+    fn record(opcode: u8, body: &[u8]) -> Vec<u8> {
+        let mut r = vec![opcode];
+        r.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        r.extend_from_slice(body);
+        r
+    }
+    let string = |s: &str| [&(s.len() as u32).to_le_bytes()[..], s.as_bytes()].concat();
+    let mut bytes = b"\x89MCAP0\r\n".to_vec();
+    bytes.extend(record(0x01, &[string("ros2"), string("fuzz")].concat()));
+    let mut schema = 1u16.to_le_bytes().to_vec();
+    schema.extend_from_slice(&1_601_399_072u32.to_le_bytes());
+    schema.extend_from_slice(b"sensor_msgs/msg/Image");
+    bytes.extend(record(0x03, &schema));
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("long.mcap");
+    std::fs::write(&path, &bytes).unwrap();
+    let options = semcell_io::rosbag::BagOptions::default();
+    let err = semcell_io::rosbag::BagFrames::open(&path, &options)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("long.mcap") && err.contains("record 0x03 has a length field past its end"),
+        "{err}"
+    );
+}

@@ -11,7 +11,7 @@ use std::fs::File;
 use std::io::Read;
 use std::path::Path;
 
-use mcap::records::Record;
+use mcap::records::{op, Record};
 use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
 use crate::{IoError, Result};
@@ -45,6 +45,16 @@ impl<F: FnMut(&ChannelInfo, u64, &[u8]) -> Result<()>> State<'_, F> {
     }
 
     fn record(&mut self, opcode: u8, body: &[u8]) -> Result<()> {
+        // Only the records this reader uses are parsed, and only once their length fields
+        // fit in the record (the parser sizes buffers from them before reading).
+        if ![op::SCHEMA, op::CHANNEL, op::MESSAGE, op::CHUNK].contains(&opcode) {
+            return Ok(());
+        }
+        if !lengths_fit(opcode, body) {
+            return Err(self.bad(format!(
+                "record {opcode:#04x} has a length field past its end"
+            )));
+        }
         match mcap::parse_record(opcode, body).map_err(|e| self.bad(e))? {
             Record::Schema { header, .. } => {
                 self.schemas.insert(header.id, header.name);
@@ -118,6 +128,63 @@ impl<F: FnMut(&ChannelInfo, u64, &[u8]) -> Result<()>> State<'_, F> {
         }
         Ok(())
     }
+}
+
+/// One field of a record, for [`lengths_fit`].
+#[derive(Clone, Copy)]
+enum Field {
+    /// So many fixed bytes.
+    Fixed(usize),
+    /// A `uint32` length then that many bytes (string, byte array).
+    Prefixed32,
+    /// A `uint32` byte length then string pairs, each a [`Field::Prefixed32`].
+    Map,
+    /// A `uint64` length then that many bytes.
+    Prefixed64,
+}
+
+/// True when every length-prefixed field of a Schema, Channel, Message or Chunk record
+/// (layouts from the MCAP specification) lies inside `body`.
+fn lengths_fit(opcode: u8, body: &[u8]) -> bool {
+    use Field::*;
+    let fields: &[Field] = match opcode {
+        op::SCHEMA => &[Fixed(2), Prefixed32, Prefixed32, Prefixed32],
+        op::CHANNEL => &[Fixed(4), Prefixed32, Prefixed32, Map],
+        op::MESSAGE => &[Fixed(22)],
+        op::CHUNK => &[Fixed(28), Prefixed32, Prefixed64],
+        _ => return true,
+    };
+    fn take(rest: &mut &[u8], n: u64) -> Option<()> {
+        let n = usize::try_from(n).ok().filter(|&n| n <= rest.len())?;
+        *rest = &rest[n..];
+        Some(())
+    }
+    fn prefixed(rest: &mut &[u8], width: usize) -> Option<u64> {
+        let raw = rest.get(..width)?;
+        let n = if width == 4 {
+            u32::from_le_bytes(raw.try_into().ok()?) as u64
+        } else {
+            u64::from_le_bytes(raw.try_into().ok()?)
+        };
+        *rest = &rest[width..];
+        take(&mut { *rest }, n).map(|_| n)
+    }
+    let mut rest = body;
+    fields.iter().all(|f| {
+        let ok = match *f {
+            Fixed(n) => take(&mut rest, n as u64),
+            Prefixed32 => prefixed(&mut rest, 4).and_then(|n| take(&mut rest, n)),
+            Prefixed64 => prefixed(&mut rest, 8).and_then(|n| take(&mut rest, n)),
+            Map => prefixed(&mut rest, 4).and_then(|n| {
+                let mut map = &rest[..n as usize];
+                while !map.is_empty() {
+                    prefixed(&mut map, 4).and_then(|k| take(&mut map, k))?;
+                }
+                take(&mut rest, n)
+            }),
+        };
+        ok.is_some()
+    })
 }
 
 /// Calls `visit(channel, log_time_ns, payload)` for every message of the MCAP file
