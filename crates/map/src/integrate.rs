@@ -119,13 +119,7 @@ pub fn insert_posed_cloud<P: Payload>(
     world_from_camera: &Pose,
     config: &InsertConfig,
 ) -> InsertStats {
-    let points: Vec<[f32; 3]> = cloud_camera
-        .positions
-        .iter()
-        .map(|&p| (*world_from_camera * p).as_vec3().to_array())
-        .collect();
-    let origin = world_from_camera.translation.as_vec3().to_array();
-    insert_f32(tree, &points, cloud_camera, None, origin, config)
+    insert_posed(tree, cloud_camera, None, world_from_camera, config)
 }
 
 /// [`insert_posed_cloud`] with a weight per point (the score of its label), handed to
@@ -138,13 +132,25 @@ pub fn insert_posed_cloud_weighted<P: Payload>(
     world_from_camera: &Pose,
     config: &InsertConfig,
 ) -> InsertStats {
+    let weights = (weights.len() == cloud_camera.positions.len()).then_some(weights);
+    insert_posed(tree, cloud_camera, weights, world_from_camera, config)
+}
+
+/// The points moved to the world frame in double precision, the camera centre as the
+/// sensor origin, then [`insert_f32`].
+fn insert_posed<P: Payload>(
+    tree: &mut Octree<P>,
+    cloud_camera: &PointCloud,
+    weights: Option<&[f32]>,
+    world_from_camera: &Pose,
+    config: &InsertConfig,
+) -> InsertStats {
     let points: Vec<[f32; 3]> = cloud_camera
         .positions
         .iter()
         .map(|&p| (*world_from_camera * p).as_vec3().to_array())
         .collect();
     let origin = world_from_camera.translation.as_vec3().to_array();
-    let weights = (weights.len() == points.len()).then_some(weights);
     insert_f32(tree, &points, cloud_camera, weights, origin, config)
 }
 
