@@ -15,7 +15,8 @@ ALLOWED = {
     "semcell-io": {"semcell-core"},
     "semcell-map": {"semcell-core", "semcell-io"},
     "semcell-ontology": {"semcell-core", "semcell-io"},
-    "semcell-perception": {"semcell-core", "semcell-io"},
+    "semcell-onnx": set(),  # writing ONNX graphs: prost only, no runtime
+    "semcell-perception": {"semcell-core", "semcell-io", "semcell-onnx"},
     "semcell-synth": {"semcell-core", "semcell-io", "semcell-ontology"},
     "semcell-testkit": {"semcell-io"},  # dev-only: the tests' harness
     "semcell-recon": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-synth"},
@@ -30,6 +31,7 @@ HEAVY = INFERENCE_HTTP | {"plotters"}
 NO_HEAVY = {
     "semcell-core": HEAVY,
     "semcell-io": HEAVY,
+    "semcell-onnx": HEAVY,
     "semcell-map": HEAVY,
     "semcell-ontology": HEAVY,
     "semcell-synth": HEAVY,
