@@ -9,6 +9,9 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum PerceptionError {
+    /// A Darknet `.cfg` or `.weights` file is malformed or does not fit (`import-darknet`).
+    #[error(transparent)]
+    Darknet(#[from] semcell_onnx::darknet::DarknetError),
     /// A file could not be read or written.
     #[error("{path:?}: {source}")]
     Io {

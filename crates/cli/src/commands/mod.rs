@@ -7,6 +7,7 @@ pub mod detect;
 pub mod eval;
 pub mod map;
 pub mod models;
+pub mod models_import;
 pub mod offline;
 pub mod online;
 pub mod ontology;

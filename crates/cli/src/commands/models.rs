@@ -37,6 +37,10 @@ Examples:
   # where --backend auto (the default) finds it
   semcell models fetch onnxruntime
 
+  # A Darknet network as a semcell model: models/yolo-fastest-1.1.{onnx,toml,txt}
+  semcell models import-darknet yolo-fastest-1.1.cfg yolo-fastest-1.1.weights \\
+      --names coco.names --out models
+
   # An extra models directory, searched first (also: SEMCELL_MODELS=DIR1:DIR2)
   semcell models --models ~/my-models list
 
@@ -180,6 +184,9 @@ enum Which {
         #[arg(long)]
         force: bool,
     },
+    /// Convert a Darknet network (.cfg + .weights) into an ONNX model with its spec
+    /// and labels.
+    ImportDarknet(super::models_import::ImportDarknetArgs),
 }
 
 /// Runs `semcell models`.
@@ -188,6 +195,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Which::List => list(&args.model),
         Which::Check { names } => check(&args.model, &names),
         Which::Fetch { names, force } => fetch(&args.model, &names, force),
+        Which::ImportDarknet(a) => super::models_import::run(a),
     }
 }
 

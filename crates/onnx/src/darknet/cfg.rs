@@ -112,6 +112,9 @@ pub struct Network {
     pub height: usize,
     /// Input channels.
     pub channels: usize,
+    /// `[net] letter_box=1`: images are letterboxed (centred, grey 0.5 padding), not
+    /// stretched.
+    pub letter_box: bool,
     /// `(layer, line)`.
     pub layers: Vec<(Layer, usize)>,
 }
@@ -186,6 +189,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Network, DarknetError> {
             "[net] needs width, height and channels > 0".into(),
         ));
     }
+    let letter_box = o.int("letter_box", 0)? != 0;
     let mut layers = Vec::new();
     for s in iter {
         let index = layers.len();
@@ -196,6 +200,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Network, DarknetError> {
         width,
         height,
         channels,
+        letter_box,
         layers,
     })
 }

@@ -47,14 +47,19 @@ pub(super) fn build(
                 ))),
             }
         };
-        let prev = if index == 0 {
-            (input.to_string(), (c0, h0, w0))
-        } else {
-            tensor_of(index - 1)?
+        // The previous layer's output, for the layers that read it (a route after a
+        // [yolo] head does not).
+        let previous = || {
+            if index == 0 {
+                Ok((input.to_string(), (c0, h0, w0)))
+            } else {
+                tensor_of(index - 1)
+            }
         };
         let name = format!("l{index}");
         let out = match layer {
             Layer::Conv(conv) => {
+                let prev = previous()?;
                 let chw = conv_layer(
                     &mut g,
                     conv,
@@ -83,6 +88,7 @@ pub(super) fn build(
                 stride,
                 padding,
             } => {
+                let prev = previous()?;
                 let (c, h, w) = prev.1;
                 if h + padding < *size || w + padding < *size {
                     return Err(err(format!(
@@ -164,6 +170,7 @@ pub(super) fn build(
                 from,
                 activation: act,
             } => {
+                let prev = previous()?;
                 let (t, chw) = tensor_of(*from)?;
                 if chw != prev.1 {
                     return Err(err(format!(
@@ -179,6 +186,7 @@ pub(super) fn build(
                 }
             }
             Layer::Upsample { stride, scale } => {
+                let prev = previous()?;
                 let (c, h, w) = prev.1;
                 let s = *stride as f32;
                 let scales = g.initializer_f32(&format!("{name}.scales"), &[4], &[1.0, 1.0, s, s]);
@@ -206,11 +214,15 @@ pub(super) fn build(
                     chw: (c, h * stride, w * stride),
                 }
             }
-            Layer::Dropout => Out {
-                tensor: Some(prev.0.clone()),
-                chw: prev.1,
-            },
+            Layer::Dropout => {
+                let prev = previous()?;
+                Out {
+                    tensor: Some(prev.0),
+                    chw: prev.1,
+                }
+            }
             Layer::Yolo(y) => {
+                let prev = previous()?;
                 let (c, h, w) = prev.1;
                 let expected = y.mask.len() * (5 + y.classes);
                 if c != expected {

@@ -4,7 +4,9 @@
 //!
 //! As Darknet's `get_yolo_box`: `x = (sigmoid(tx) * sxy - (sxy - 1) / 2 + gx) / grid_w`
 //! (fraction of the input), `w = exp(tw) * anchor_w / input_w`, likewise `y`, `h`;
-//! score = sigmoid(objectness) x sigmoid(best class logit).
+//! score = sigmoid(objectness) x sigmoid(best class logit). With `new_coords` (scaled
+//! YOLOv4, `yolo_layer.c`) the tensor is already logistic: `x = (tx * sxy - (sxy - 1) / 2
+//! + gx) / grid_w`, `w = 4 tw^2 * anchor_w / input_w`, score = objectness x class.
 
 use semcell_core::BBox;
 
@@ -41,6 +43,15 @@ pub(super) fn decode(
         let (nc, gh, gw) = dims(&head.output, t, head.mask.len())?;
         let plane = gh * gw;
         let d = t.data();
+        let sxy = head.scale_x_y.unwrap_or(scale_x_y);
+        let act: fn(f32) -> f32 = if head.new_coords { |v| v } else { sigmoid };
+        let size = |v: f32| {
+            if head.new_coords {
+                4.0 * v * v
+            } else {
+                v.exp()
+            }
+        };
         for (a, &m) in head.mask.iter().enumerate() {
             let [aw, ah] = *anchors.get(m).ok_or_else(|| {
                 shape_error(&head.output, t.shape(), format!("mask {m} has no anchor"))
@@ -50,20 +61,20 @@ pub(super) fn decode(
             for gy in 0..gh {
                 for gx in 0..gw {
                     let cell = gy * gw + gx;
-                    let obj = sigmoid(ch(4, cell));
+                    let obj = act(ch(4, cell));
                     if obj <= ctx.score_threshold {
                         continue; // score = obj * class <= obj
                     }
                     let (class_index, logit) = super::argmax((0..nc).map(|k| ch(5 + k, cell)));
-                    let score = obj * sigmoid(logit);
+                    let score = obj * act(logit);
                     if score <= ctx.score_threshold {
                         continue;
                     }
-                    let off = (scale_x_y - 1.0) / 2.0;
-                    let x = (sigmoid(ch(0, cell)) * scale_x_y - off + gx as f32) / gw as f32;
-                    let y = (sigmoid(ch(1, cell)) * scale_x_y - off + gy as f32) / gh as f32;
-                    let w = ch(2, cell).exp() * aw / iw;
-                    let h = ch(3, cell).exp() * ah / ih;
+                    let off = (sxy - 1.0) / 2.0;
+                    let x = (act(ch(0, cell)) * sxy - off + gx as f32) / gw as f32;
+                    let y = (act(ch(1, cell)) * sxy - off + gy as f32) / gh as f32;
+                    let w = size(ch(2, cell)) * aw / iw;
+                    let h = size(ch(3, cell)) * ah / ih;
                     out.push(Candidate {
                         bbox: BBox::from_center(x * iw, y * ih, w * iw, h * ih),
                         class_index,
@@ -114,6 +125,8 @@ mod tests {
         let heads = [DarknetHead {
             output: "yolo0".into(),
             mask: vec![1],
+            scale_x_y: None,
+            new_coords: false,
         }];
         let ctx = DecodeContext {
             input_width: 64,
@@ -136,5 +149,45 @@ mod tests {
         // score = sigmoid(5)^2.
         assert!((c[0].score - sigmoid(5.0).powi(2)).abs() < 1e-7);
         assert_eq!(class_count(&heads, &outs).unwrap(), 1);
+    }
+
+    #[test]
+    fn decodes_new_coords_box() {
+        // new_coords, scale_x_y 2: tx = 0.75 -> x = (1.5 - 0.5 + 1) / 2 = 1.0 of the
+        // input (64 px); tw = 0.5 -> w = 4 * 0.25 * 10 = 10 px; th = 1 -> h = 80 px;
+        // score = 0.9 * 0.8 with no sigmoid.
+        let mut data = vec![0.0f32; 6 * 4];
+        for (k, v) in [0.75, 0.25, 0.5, 1.0, 0.9, 0.8f32].into_iter().enumerate() {
+            data[k * 4 + 3] = v;
+        }
+        let outs = Outputs::new(vec![(
+            "yolo0".into(),
+            Tensor::new(vec![1, 6, 2, 2], data).unwrap(),
+        )]);
+        let heads = [DarknetHead {
+            output: "yolo0".into(),
+            mask: vec![1],
+            scale_x_y: Some(2.0),
+            new_coords: true,
+        }];
+        let ctx = DecodeContext {
+            input_width: 64,
+            input_height: 64,
+            score_threshold: 0.5,
+        };
+        let c = decode(&heads, &[[1.0, 1.0], [10.0, 20.0]], 1.0, &outs, &ctx).unwrap();
+        assert_eq!(c.len(), 1, "{c:?}");
+        // Tolerance 1e-4 px: f32 arithmetic on exactly representable inputs.
+        let b = c[0].bbox;
+        // y = (0.5 - 0.5 + 1) / 2 = 0.5 -> 32 px.
+        assert!(
+            (b.x0 - 59.0).abs() < 1e-4 && (b.x1 - 69.0).abs() < 1e-4,
+            "{b:?}"
+        );
+        assert!(
+            (b.y0 + 8.0).abs() < 1e-4 && (b.y1 - 72.0).abs() < 1e-4,
+            "{b:?}"
+        );
+        assert!((c[0].score - 0.72).abs() < 1e-6);
     }
 }

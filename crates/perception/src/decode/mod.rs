@@ -43,6 +43,14 @@ pub struct DarknetHead {
     pub output: String,
     /// Indices into the decoder's `anchors` (the cfg's `mask`).
     pub mask: Vec<usize>,
+    /// This head's `scale_x_y` when it differs from the decoder's (YOLOv4: 1.2, 1.1, 1.05).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale_x_y: Option<f32>,
+    /// Darknet's `new_coords=1` (scaled YOLOv4): the head's input is already logistic;
+    /// `x = (tx * sxy - (sxy - 1) / 2 + gx) / grid_w`, `w = 4 tw^2 * anchor_w`, score =
+    /// objectness x class without a sigmoid.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub new_coords: bool,
 }
 
 fn strides_8_16_32() -> Vec<u32> {
