@@ -13,9 +13,11 @@
       0.2.0, seen = 0 as uint64, then per [convolutional] layer: biases, then with
       batch_normalize scales, rolling means, rolling variances, then the kernel, as
       Darknet's parser.c load_convolutional_weights reads them). Scaled so activations
-      stay bounded: kernel ~ N(0, gain / fan_in) (gain 2 before leaky/relu/mish/swish,
-      1 otherwise), BN scale in [0.8, 1.2], mean ~ N(0, 0.05^2), variance in [0.5, 1.5],
-      bias ~ N(0, 0.05^2).
+      stay bounded: kernel ~ N(0, gain / fan_in) with gain = 1 / E[act(z)^2] for
+      z ~ N(0, 1) (so a unit second moment stays one through conv + activation),
+      BN variance in [0.5, 1.5] with scale = sqrt(variance) * U(0.9, 1.1) (the folded
+      gain is then about 1), mean ~ N(0, 0.05^2), bias ~ N(0, 0.05^2). Only the
+      shortcuts' sums grow the scale (linearly in their number).
 
 OpenCV 5 dropped the Darknet reader, so this script imports OpenCV 4.14 from its own
 folder (`$SEMCELL_OPENCV4_DIR`, default ~/.cache/semcell/opencv4; .ci/setup installs
@@ -62,6 +64,21 @@ def layer_index(v, i):
     return i + v if v < 0 else v
 
 
+def second_moment(act):
+    """E[act(z)^2] for z ~ N(0, 1), by quadrature on a fine grid."""
+    z = np.linspace(-12, 12, 200001)
+    pdf = np.exp(-z * z / 2) / np.sqrt(2 * np.pi)
+    f = {
+        "linear": z,
+        "logistic": 1 / (1 + np.exp(-z)),
+        "leaky": np.where(z > 0, z, 0.1 * z),
+        "relu": np.maximum(z, 0),
+        "mish": z * np.tanh(np.log1p(np.exp(z))),
+        "swish": z / (1 + np.exp(-z)),
+    }[act]
+    return float(np.sum(f * f * pdf) * (z[1] - z[0]))
+
+
 def write_weights(cfg, out, seed):
     rng = np.random.default_rng(seed)
     secs = sections(cfg)
@@ -78,12 +95,13 @@ def write_weights(cfg, out, seed):
             bn = int(o.get("batch_normalize", 0))
             act = o.get("activation", "linear")
             fan_in = prev // groups * size * size
-            gain = 2.0 if act in ("leaky", "relu", "mish", "swish") else 1.0
+            gain = 1.0 if act == "logistic" else 1.0 / second_moment(act)
             blobs.append(rng.normal(0, 0.05, f))
             if bn:
-                blobs.append(rng.uniform(0.8, 1.2, f))
+                var = rng.uniform(0.5, 1.5, f)
+                blobs.append(np.sqrt(var) * rng.uniform(0.9, 1.1, f))
                 blobs.append(rng.normal(0, 0.05, f))
-                blobs.append(rng.uniform(0.5, 1.5, f))
+                blobs.append(var)
             blobs.append(rng.normal(0, np.sqrt(gain / fan_in), f * fan_in))
             chans.append(f)
         elif kind == "route":
@@ -109,15 +127,16 @@ def forward(cfg, weights, input_path, out_dir):
     net.setPreferableBackend(cv2.dnn.DNN_BACKEND_OPENCV)
     net.setPreferableTarget(cv2.dnn.DNN_TARGET_CPU)
     names = list(net.getLayerNames())
-    # OpenCV names each layer of Darknet layer k `TYPE_k` (conv_k, bn_k, leaky_k, ...);
-    # the last of them is the layer's output.
+    # OpenCV's importer adds each [yolo] layer k as `permute_k` + `yolo_k`, reading
+    # the layer added just before them (conv_j, bn_j, or the activation, which it names
+    # after the next layer index, e.g. logistic_k); getLayerNames lists layers in the
+    # order they were added.
     yolo = [i for i, (kind, _) in enumerate(secs[1:]) if kind == "yolo"]
     feeds = []
     for k in yolo:
-        cands = [n for n in names if n.endswith(f"_{k - 1}")]
-        if not cands:
-            sys.exit(f"no OpenCV layer for darknet layer {k - 1}")
-        feeds.append(cands[-1])
+        if f"permute_{k}" not in names:
+            sys.exit(f"no OpenCV layer permute_{k} for the [yolo] layer {k}")
+        feeds.append(names[names.index(f"permute_{k}") - 1])
     net.setInput(blob)
     outs = net.forward(feeds)
     os.makedirs(out_dir, exist_ok=True)
