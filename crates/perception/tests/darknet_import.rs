@@ -201,3 +201,79 @@ fn random_weight_networks_match_opencv() {
         assert!(worst <= 1e-3, "{net}: {worst:e} > 1e-3 of the head's max");
     }
 }
+
+/// The imported yolo-fastest models find what the shipped ONNX conversions
+/// (`models/yolo-fastest-1.1*.toml`, converted elsewhere) find: same count, same classes,
+/// IoU >= 0.99 and score within 1e-3 per detection (tract), on the 8 photos of
+/// data/images and 5 TUM fr1/desk frames.
+#[test]
+fn imported_yolo_fastest_detects_like_shipped_onnx() {
+    let test = "imported_yolo_fastest_detects_like_shipped_onnx";
+    let (Some(dir), Some(photos), Some(tum)) = (
+        require("models/yolo-fastest", test),
+        require("data/images", test),
+        require("data/rgbd/tum_fr1_desk/rgb", test),
+    ) else {
+        return;
+    };
+    let mut images: Vec<PathBuf> = std::fs::read_dir(&photos)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "jpg"))
+        .collect();
+    let mut frames: Vec<PathBuf> = std::fs::read_dir(&tum)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    images.sort();
+    frames.sort();
+    images.extend(frames.into_iter().take(5));
+    let opts = BackendOptions {
+        kind: BackendKind::Tract,
+        threads: 2,
+    };
+    let (mut compared, mut min_iou, mut max_dscore) = (0, 1.0f32, 0.0f32);
+    for net in ["yolo-fastest-1.1", "yolo-fastest-1.1-xl"] {
+        let tmp = tempfile::tempdir().unwrap();
+        let options = DarknetImportOptions {
+            // Darknet's coco.names spells some classes the old way (sofa, tvmonitor);
+            // the shipped specs use COCO's names.
+            names: Some(workspace_root().join("models/coco80.txt")),
+            ..Default::default()
+        };
+        let cfg = dir.join(format!("{net}.cfg"));
+        let weights = dir.join(format!("{net}.weights"));
+        let report = import_darknet(&cfg, &weights, tmp.path(), &options).unwrap();
+        let ours = ModelDirs::new(vec![tmp.path().to_path_buf()])
+            .find(&report.name)
+            .unwrap();
+        let ours = semcell_perception::Detector::load(&ours, &opts).unwrap();
+        let shipped = ModelDirs::discover(&[]).find(net).unwrap();
+        let shipped = semcell_perception::Detector::load(&shipped, &opts).unwrap();
+        assert_eq!(ours.labels(), shipped.labels(), "{net}: labels");
+        for path in &images {
+            let img = semcell_io::read_color(path).unwrap();
+            let a = ours.detect(&img).unwrap().detections;
+            let b = shipped.detect(&img).unwrap().detections;
+            assert_eq!(a.len(), b.len(), "{net} {path:?}: {a:?} vs {b:?}");
+            for (x, y) in a.iter().zip(&b) {
+                let iou = x.bbox.iou(&y.bbox);
+                assert_eq!(x.class_index, y.class_index, "{net} {path:?}");
+                assert!(iou >= 0.99, "{net} {path:?}: IoU {iou} {x:?} vs {y:?}");
+                assert!(
+                    (x.score - y.score).abs() <= 1e-3,
+                    "{net} {path:?}: {x:?} vs {y:?}"
+                );
+                compared += 1;
+                min_iou = min_iou.min(iou);
+                max_dscore = max_dscore.max((x.score - y.score).abs());
+            }
+        }
+    }
+    eprintln!("{compared} detections compared: min IoU {min_iou}, max |score diff| {max_dscore:e}");
+    assert!(
+        compared >= 20,
+        "only {compared} detections on {} images",
+        images.len()
+    );
+}
