@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use super::cfg::{Activation, Conv, Layer, Network};
+use super::layers::{Activation, Conv, Layer, Network};
 use super::weights::WeightsReader;
 use super::{DarknetError, Head, ImportConfig};
 use crate::{Attr, GraphBuilder};

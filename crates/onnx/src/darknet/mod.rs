@@ -11,11 +11,13 @@
 
 mod cfg;
 mod graph;
+mod layers;
 mod weights;
 
 use std::path::{Path, PathBuf};
 
-pub use cfg::{parse, Activation, Conv, Layer, Network, Yolo};
+pub use cfg::parse;
+pub use layers::{Activation, Conv, Layer, Network, Yolo};
 pub use weights::{Header, WeightsReader};
 
 use crate::Model;
