@@ -21,30 +21,56 @@ fn imports_yolo_fastest_and_detects_with_it() {
         dir.join("yolo-fastest-1.1.cfg"),
         dir.join("yolo-fastest-1.1.weights"),
     );
-    let names = dir.join("coco.names");
+    // COCO's names (Darknet's coco.names spells some the old way), so that the
+    // results carry COCO category ids.
+    let names = semcell_testkit::workspace_root().join("models/coco80.txt");
     let o = semcell(
         &[
-            "models", "import-darknet", cfg.to_str().unwrap(), weights.to_str().unwrap(),
-            "--names", names.to_str().unwrap(), "--out", "m",
+            "models",
+            "import-darknet",
+            cfg.to_str().unwrap(),
+            weights.to_str().unwrap(),
+            "--names",
+            names.to_str().unwrap(),
+            "--out",
+            "m",
         ],
         tmp.path(),
     );
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stdout(&o).contains("imported yolo-fastest-1.1"), "{}", stdout(&o));
-    for f in ["yolo-fastest-1.1.onnx", "yolo-fastest-1.1.toml", "yolo-fastest-1.1.txt"] {
+    assert!(
+        stdout(&o).contains("imported yolo-fastest-1.1"),
+        "{}",
+        stdout(&o)
+    );
+    for f in [
+        "yolo-fastest-1.1.onnx",
+        "yolo-fastest-1.1.toml",
+        "yolo-fastest-1.1.txt",
+    ] {
         assert!(tmp.path().join("m").join(f).is_file(), "{f}");
     }
     let dog = images.join("dog.jpg");
     let o = semcell(
         &[
-            "detect", dog.to_str().unwrap(), "--models", "m", "--model", "yolo-fastest-1.1",
-            "--backend", "tract", "--out", "det", "--no-overlay",
+            "detect",
+            dog.to_str().unwrap(),
+            "--models",
+            "m",
+            "--model",
+            "yolo-fastest-1.1",
+            "--backend",
+            "tract",
+            "--out",
+            "det",
+            "--no-overlay",
         ],
         tmp.path(),
     );
     assert!(o.status.success(), "{}", stderr(&o));
     let json = std::fs::read_to_string(tmp.path().join("det/detections.json")).unwrap();
-    assert!(json.contains("\"dog\""), "{json}");
+    // dog.jpg: a dog (COCO category 18) among the detections.
+    assert!(json.contains("\"category_id\": 18"), "{json}");
 }
 
 #[test]
@@ -59,7 +85,14 @@ fn truncated_weights_are_bad_input_and_write_nothing() {
     std::fs::write(&cut, &full[..full.len() / 2]).unwrap();
     let cfg = dir.join("yolo-fastest-1.1.cfg");
     let o = semcell(
-        &["models", "import-darknet", cfg.to_str().unwrap(), "cut.weights", "--out", "m"],
+        &[
+            "models",
+            "import-darknet",
+            cfg.to_str().unwrap(),
+            "cut.weights",
+            "--out",
+            "m",
+        ],
         tmp.path(),
     );
     assert_bad_input(&o, &["cut.weights: truncated: layer"]);

@@ -7,6 +7,9 @@ use std::path::Path;
 use super::layers::{Activation, Conv, Layer, Network, Yolo};
 use super::DarknetError;
 
+/// The largest integer option accepted (2^20: far above any real network's sizes).
+const MAX_INT: usize = 1 << 20;
+
 struct Section {
     name: String,
     line: usize,
@@ -107,8 +110,18 @@ impl<F: Fn(usize, String) -> DarknetError> Opts<'_, F> {
             }),
         }
     }
+    /// A non-negative integer up to [`MAX_INT`] (so shapes and weight counts cannot
+    /// overflow).
     fn int(&self, key: &str, default: usize) -> Result<usize, DarknetError> {
-        self.parse(key, default)
+        let v = self.parse(key, default)?;
+        if v > MAX_INT {
+            let line = self.s.raw(key).map_or(self.s.line, |(_, l)| l);
+            return Err((self.err)(
+                line,
+                format!("[{}] {key}={v} is larger than {MAX_INT}", self.s.name),
+            ));
+        }
+        Ok(v)
     }
     fn list<T: std::str::FromStr>(&self, key: &str) -> Result<Option<Vec<T>>, DarknetError> {
         let Some((v, line)) = self.s.raw(key) else {

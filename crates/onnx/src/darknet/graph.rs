@@ -187,6 +187,11 @@ pub(super) fn build(
             }
             Layer::Upsample { stride, scale } => {
                 let prev = previous()?;
+                let up = |x: usize| {
+                    x.checked_mul(*stride)
+                        .filter(|&v| v <= 1 << 24)
+                        .ok_or_else(|| err(format!("upsample by {stride} of {x} is too large")))
+                };
                 let (c, h, w) = prev.1;
                 let s = *stride as f32;
                 let scales = g.initializer_f32(&format!("{name}.scales"), &[4], &[1.0, 1.0, s, s]);
@@ -211,7 +216,7 @@ pub(super) fn build(
                 }
                 Out {
                     tensor: Some(name),
-                    chw: (c, h * stride, w * stride),
+                    chw: (c, up(h)?, up(w)?),
                 }
             }
             Layer::Dropout => {
@@ -297,7 +302,14 @@ fn conv_layer(
             "kernel {size} is larger than its padded {h}x{w} input"
         )));
     }
-    let per_filter = c / groups * size * size;
+    let per_filter = (c / groups)
+        .checked_mul(size * size)
+        .filter(|n| n.checked_mul(f).is_some())
+        .ok_or_else(|| {
+            ConvError::Shape(format!(
+                "{f} filters of {c}x{size}x{size} is too many weights"
+            ))
+        })?;
     let what = |part: &str| format!("layer {index} [convolutional] {part}");
     let mut bias = weights
         .take(f, &what("biases"))

@@ -74,10 +74,9 @@ impl<'a> WeightsReader<'a> {
 
     /// The next `n` floats, for `what` (named in the error when the file is too short).
     pub fn take(&mut self, n: usize, what: &str) -> Result<Vec<f32>, DarknetError> {
-        let end = self.offset + 4 * n;
-        let b = self
-            .bytes
-            .get(self.offset..end)
+        let end = n.checked_mul(4).and_then(|b| self.offset.checked_add(b));
+        let b = end
+            .and_then(|end| self.bytes.get(self.offset..end))
             .ok_or_else(|| DarknetError::Weights {
                 path: self.path.clone(),
                 message: format!(
@@ -86,7 +85,7 @@ impl<'a> WeightsReader<'a> {
                     self.bytes.len()
                 ),
             })?;
-        self.offset = end;
+        self.offset += 4 * n;
         Ok(b.chunks_exact(4)
             .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
             .collect())
