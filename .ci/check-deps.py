@@ -16,7 +16,8 @@ ALLOWED = {
     "semcell-msgs": set(),  # pure data: types, CDR, hashes; no transport
     "semcell-map": {"semcell-core", "semcell-io"},
     "semcell-ontology": {"semcell-core", "semcell-io"},
-    "semcell-perception": {"semcell-core", "semcell-io"},
+    "semcell-onnx": set(),  # writing ONNX graphs: prost only, no runtime
+    "semcell-perception": {"semcell-core", "semcell-io", "semcell-onnx"},
     "semcell-synth": {"semcell-core", "semcell-io", "semcell-ontology"},
     "semcell-testkit": {"semcell-io"},  # dev-only: the tests' harness
     "semcell-recon": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-synth"},
@@ -35,6 +36,7 @@ NO_HEAVY = {
     "semcell-core": HEAVY,
     "semcell-io": HEAVY | TRANSPORTS,
     "semcell-msgs": HEAVY | TRANSPORTS,
+    "semcell-onnx": HEAVY | TRANSPORTS,
     "semcell-map": HEAVY,
     "semcell-ontology": HEAVY,
     "semcell-synth": HEAVY,

@@ -262,6 +262,10 @@ struct SourceStats {
     identical: usize,
 }
 
+/// One golden object to check: its description, the detection, the reference's masks
+/// by the two rules.
+type GoldenObject = (String, Detection, [Mask; 2]);
+
 /// Segments every golden object from its box, asserts IoU >= 0.99 per object and rule,
 /// and returns (after printing) the statistics per source.
 fn check_two_stage(golden: &Golden) -> BTreeMap<String, SourceStats> {
@@ -287,7 +291,7 @@ fn check_two_stage(golden: &Golden) -> BTreeMap<String, SourceStats> {
     let mut stats: BTreeMap<String, SourceStats> = BTreeMap::new();
     let mut failures = Vec::new();
     // Per image, in golden order: (description, detection, the reference's two masks).
-    let mut per_image: BTreeMap<&str, Vec<(String, Detection, [Mask; 2])>> = BTreeMap::new();
+    let mut per_image: BTreeMap<&str, Vec<GoldenObject>> = BTreeMap::new();
     for o in &golden.objects {
         let img = images
             .entry(&o.image)

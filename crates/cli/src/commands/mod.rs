@@ -9,6 +9,7 @@ pub mod eval;
 pub mod live;
 pub mod map;
 pub mod models;
+pub mod models_import;
 pub mod offline;
 pub mod online;
 pub mod ontology;
