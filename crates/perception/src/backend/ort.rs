@@ -130,7 +130,9 @@ impl OrtBackend {
         let build = || {
             Session::builder(env)
                 .map_err(|e| not_onnx(e.to_string()))?
-                .with_optimization_level(GraphOptimizationLevel::Level3)
+                // ORT_ENABLE_ALL, onnxruntime's default (`ort`'s `Level3` is only up to
+                // the layout pass: DeepLabV3 ran 1.4x slower than in Python with it).
+                .with_optimization_level(GraphOptimizationLevel::All)
                 .map_err(|e| not_onnx(e.to_string()))?
                 .with_intra_threads(threads)
                 .map_err(|e| not_onnx(e.to_string()))?

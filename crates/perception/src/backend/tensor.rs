@@ -104,6 +104,16 @@ impl Outputs {
         }
     }
 
+    /// Takes out `name`, or the first output when `name` is empty (no copy).
+    pub fn take_or_first(&mut self, name: &str) -> Option<Tensor> {
+        let i = if name.is_empty() {
+            (!self.tensors.is_empty()).then_some(0)
+        } else {
+            self.tensors.iter().position(|(n, _)| n == name)
+        }?;
+        Some(self.tensors.swap_remove(i).1)
+    }
+
     /// `(name, tensor)` pairs in the model's order.
     pub fn iter(&self) -> impl Iterator<Item = (&str, &Tensor)> {
         self.tensors.iter().map(|(n, t)| (n.as_str(), t))

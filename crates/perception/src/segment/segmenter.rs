@@ -136,9 +136,9 @@ impl Segmenter {
 
     /// Runs the model on a prepared tensor.
     pub fn run_tensor(&self, input: Tensor) -> Result<SegmenterOutput, SegmentError> {
-        let outputs = self.model.backend.run(input)?;
+        let mut outputs = self.model.backend.run(input)?;
         let t = outputs
-            .get_or_first(&self.output.output)
+            .take_or_first(&self.output.output)
             .ok_or_else(|| self.bad(format!("no output {:?}", self.output.output)))?;
         let shape = t.shape().to_vec();
         let (h, w, c) = match (self.output.layout, shape.as_slice()) {
@@ -158,7 +158,7 @@ impl Segmenter {
             )));
         }
         Ok(SegmenterOutput {
-            tensor: t.clone(),
+            tensor: t,
             width: w,
             height: h,
             classes: c,
