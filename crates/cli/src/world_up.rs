@@ -5,8 +5,8 @@
 //! motion-capture world is z-up) and for a synthetic cell (`cell.json`, z-up by
 //! construction); else, for another posed dataset (3DMatch/7-Scenes, Redwood, slambook:
 //! poses in a camera's frame), estimates it from up to 12 frames spread over the
-//! sequence (`semcell_recon::gravity`). `X,Y,Z` gives it. The choice is printed on stderr
-//! and lands in each run's config.json.
+//! sequence (`semcell_recon::gravity`). `X,Y,Z` gives it. The choice is announced (a
+//! terminal's stderr, else the `info` log) and lands in each run's config.json.
 
 use semcell_core::glam::DVec3;
 use semcell_io::{Dataset, Layout};

@@ -37,7 +37,9 @@ fn three_d_match_up_is_estimated_and_its_surfaces_found() {
     let dir = tempfile::tempdir().unwrap();
     let data = data.to_str().unwrap();
     let survey = |cell: &str, extra: &[&str]| {
+        // `-v`: the choice of up is logged at `info` when stderr is not a terminal.
         let mut args = vec![
+            "-v",
             "offline",
             "--cell",
             cell,

@@ -196,8 +196,11 @@ fn run(addr: SocketAddr, mix: &Mix, total: usize) -> Measured {
 }
 
 /// Survey and a first reconstruction (so every result exists), then [`run`]; asserts
-/// and prints. Growth is from the settled RSS at the end of the warm-up to the settled
-/// RSS at the end ([`settled`]).
+/// and prints. Growth is over the measured requests: from the settled RSS of their
+/// first three chunks to that of their last three ([`settled`]). The warm-up's end is
+/// no baseline: the engine's warm-up reconstructions swing RSS by +-10 % as their
+/// clouds and images are freed into the allocator (measured 130-145 MB from one chunk
+/// to the next), while the measured requests of a leak-free server stay flat.
 fn soak(what: &str, addr: SocketAddr, mix: &Mix, total: usize) {
     let r = http::request(addr, "POST", "/api/survey?wait=true", "", b"");
     assert_eq!(
@@ -214,7 +217,8 @@ fn soak(what: &str, addr: SocketAddr, mix: &Mix, total: usize) {
         "{what}"
     );
     let m = run(addr, mix, total);
-    let (before, after) = (settled(&m.warm_kib), settled(&m.rss_kib));
+    let first = &m.rss_kib[..m.rss_kib.len().min(3)];
+    let (before, after) = (settled(first), settled(&m.rss_kib));
     let growth = (after as f64 - before as f64) / before.max(1) as f64;
     eprintln!(
         "soak ({what}): {total} requests ({} reconstructions; {} in the warm-up) from \
