@@ -8,7 +8,7 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use anyhow::Context;
 use semcell_core::{BBox, Detection, PixelWindow, RgbImage};
@@ -22,7 +22,7 @@ use crate::exit::{bad_input, ResultExt};
 
 mod stats;
 
-use stats::{measure, print_table, rows_for, rows_with_wall, Report, Row};
+use stats::{measure, print_table, rows_for, rows_with_total, Report, Row};
 
 const EXAMPLES: &str = "\
 Examples:
@@ -264,11 +264,14 @@ fn bench_two_stage(
     let case = format!("two_stage_{}", boxes.len());
     // The crops run side by side on the segmenter's lanes: the stages are summed over
     // the crops, the total is the wall time.
-    Ok(rows_with_wall(
+    let stages: Vec<[Duration; 3]> = samples.iter().map(|s| [s[0], s[1], s[2]]).collect();
+    let walls: Vec<Duration> = samples.iter().map(|s| s[3]).collect();
+    Ok(rows_with_total(
         kind,
         &case,
         ["crop_resize", "inference", "remap"],
-        &samples,
+        &stages,
+        &walls,
     ))
 }
 

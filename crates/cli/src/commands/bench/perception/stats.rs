@@ -48,31 +48,23 @@ pub(super) fn rows_for<const N: usize>(
     stages: [&'static str; N],
     samples: &[[Duration; N]],
 ) -> Vec<Row> {
-    let mut rows: Vec<Row> = (0..N)
-        .map(|i| stats(kind, case, stages[i], samples.iter().map(|s| s[i])))
-        .collect();
-    rows.push(stats(
-        kind,
-        case,
-        "total",
-        samples.iter().map(|s| s.iter().sum()),
-    ));
-    rows
+    let totals: Vec<Duration> = samples.iter().map(|s| s.iter().sum()).collect();
+    rows_with_total(kind, case, stages, samples, &totals)
 }
 
-/// [`rows_for`] for samples whose last value is the wall time of the case: the stages
-/// are the first `N`, the total is the wall time (not their sum: the stages overlap).
-pub(super) fn rows_with_wall<const N: usize, const M: usize>(
+/// One row per stage, then a `total` row of `totals` (one per sample): their sum for
+/// stages run one after another ([`rows_for`]), the wall time when they overlap.
+pub(super) fn rows_with_total<const N: usize>(
     kind: BackendKind,
     case: &str,
     stages: [&'static str; N],
-    samples: &[[Duration; M]],
+    samples: &[[Duration; N]],
+    totals: &[Duration],
 ) -> Vec<Row> {
-    assert_eq!(M, N + 1, "one wall time after the stages");
     let mut rows: Vec<Row> = (0..N)
         .map(|i| stats(kind, case, stages[i], samples.iter().map(|s| s[i])))
         .collect();
-    rows.push(stats(kind, case, "total", samples.iter().map(|s| s[N])));
+    rows.push(stats(kind, case, "total", totals.iter().copied()));
     rows
 }
 
