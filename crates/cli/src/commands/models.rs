@@ -81,13 +81,19 @@ pub fn resolve_backend(request: BackendRequest, dirs: &ModelDirs) -> &'static Ba
     static CHOICE: OnceLock<BackendChoice> = OnceLock::new();
     CHOICE.get_or_init(|| {
         let choice = choose(request, dirs);
-        if std::io::stderr().is_terminal() {
-            eprintln!("backend: {choice}");
-        } else {
-            tracing::info!("backend: {choice}");
-        }
+        announce(&format!("backend: {choice}"));
         choice
     })
+}
+
+/// Says which default was chosen: printed on a terminal's stderr, else logged at `info`
+/// (`-v`), so piped output and one-line errors stay as they are.
+pub fn announce(line: &str) {
+    if std::io::stderr().is_terminal() {
+        eprintln!("{line}");
+    } else {
+        tracing::info!("{line}");
+    }
 }
 
 /// Arguments shared by the commands that run models.

@@ -2,7 +2,6 @@
 //! groups and helpers `semcell online` and `semcell demo` share (the cell, the frame,
 //! the perception pipeline).
 
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -137,7 +136,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 
 impl CellArgs {
     /// The stage config (`--config`, else the defaults), with up as `--world-up` says
-    /// (the choice is announced as the backend is: `models::resolve_backend`).
+    /// (the choice is announced: `models::announce`).
     pub fn stage_config(&self) -> anyhow::Result<StageConfig> {
         let (mut config, sets_up) = match &self.config {
             Some(p) => {
@@ -154,13 +153,7 @@ impl CellArgs {
         let dataset = source.as_ref().and_then(|s| s.dataset());
         if let Some(line) = crate::world_up::resolve(&self.world_up, &mut config, sets_up, dataset)?
         {
-            // As the backend is announced: on a terminal's stderr, else logged at `info`
-            // (`-v`), so piped output and one-line errors stay as they are.
-            if std::io::stderr().is_terminal() {
-                eprintln!("{line}");
-            } else {
-                tracing::info!("{line}");
-            }
+            super::models::announce(&line);
         }
         Ok(config)
     }
