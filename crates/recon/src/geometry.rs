@@ -49,6 +49,15 @@ pub fn mask_points(frame: &RgbdFrame, mask: &Mask, max_depth_m: f64) -> Vec<DVec
     points
 }
 
+/// The camera-frame points of every `stride`-th pixel of each row and column (1 = all)
+/// with valid depth under `max_depth_m`, in pixel order: [`mask_points`] of that grid.
+pub fn strided_points(frame: &RgbdFrame, stride: u32, max_depth_m: f64) -> Vec<DVec3> {
+    let (w, h) = frame.depth.size();
+    let stride = stride.max(1);
+    let sample = Mask::from_fn(w, h, |x, y| x % stride == 0 && y % stride == 0);
+    mask_points(frame, &sample, max_depth_m)
+}
+
 /// The mask's 3D statistics; `None` when no pixel of it has valid depth.
 pub fn mask_geometry(
     frame: &RgbdFrame,

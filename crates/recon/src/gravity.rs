@@ -24,6 +24,8 @@
 use semcell_core::glam::DVec3;
 use semcell_core::RgbdFrame;
 use semcell_perception::plane::{extract_planes, RansacConfig};
+
+use crate::geometry::strided_points;
 use serde::{Deserialize, Serialize};
 
 /// Where an up axis came from.
@@ -73,7 +75,7 @@ pub struct GravityConfig {
     pub frames: usize,
     /// Every `stride_px`-th pixel of each row and column is back-projected.
     pub stride_px: u32,
-    /// Depth beyond this is ignored, metres.
+    /// Depth at or beyond this is ignored, metres.
     pub max_depth_m: f64,
     /// Planes up to this far from each frame's plane count, metres (RANSAC threshold).
     pub distance_m: f64,
@@ -122,7 +124,7 @@ pub fn estimate_up(frames: &[RgbdFrame], config: &GravityConfig) -> Option<UpEst
     let n = config.frames.max(1).min(posed.len());
     for k in 0..n {
         let frame = posed[k * posed.len() / n];
-        let points = sample_points(frame, config);
+        let points = strided_points(frame, config.stride_px, config.max_depth_m);
         sampled += points.len();
         let min_inliers = ((points.len() as f64 * config.min_plane_frac) as usize).max(50);
         let ransac = RansacConfig {
@@ -194,22 +196,4 @@ fn weighted_mean(votes: &[(DVec3, f64)], keep: impl Fn(DVec3) -> bool) -> Option
         .map(|(n, w)| *n * *w)
         .sum::<DVec3>()
         .try_normalize()
-}
-
-/// Camera-frame points of every `stride_px`-th pixel with depth in `(0, max_depth_m]`.
-fn sample_points(frame: &RgbdFrame, config: &GravityConfig) -> Vec<DVec3> {
-    let k = &frame.intrinsics;
-    let step = config.stride_px.max(1) as usize;
-    let mut points = Vec::new();
-    for y in (0..frame.intrinsics.height).step_by(step) {
-        for x in (0..frame.intrinsics.width).step_by(step) {
-            if let Some(z) = frame.depth_m(x, y) {
-                let z = f64::from(z);
-                if z > 0.0 && z <= config.max_depth_m {
-                    points.push(k.unproject(x as f64, y as f64, z));
-                }
-            }
-        }
-    }
-    points
 }

@@ -30,7 +30,7 @@ use semcell_core::{Mask, RgbdFrame};
 use semcell_perception::plane::{extract_planes, Plane, RansacConfig};
 
 use crate::config::{SurfaceConfig, WorldUp};
-use crate::geometry::mask_points;
+use crate::geometry::{mask_points, strided_points};
 
 /// A work surface found in a frame.
 #[derive(Debug, Clone)]
@@ -58,10 +58,8 @@ pub fn find_surfaces(
     world_up: &WorldUp,
     max_depth_m: f64,
 ) -> Vec<Surface> {
-    let (w, h) = frame.depth.size();
     let stride = config.stride.max(1);
-    let sample = Mask::from_fn(w, h, |x, y| x % stride == 0 && y % stride == 0);
-    let points = mask_points(frame, &sample, max_depth_m);
+    let points = strided_points(frame, stride, max_depth_m);
     if points.len() < 3 {
         return Vec::new();
     }
