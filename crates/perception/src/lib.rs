@@ -43,7 +43,7 @@ pub mod segment;
 pub mod spec;
 
 pub use backend::{
-    Backend, BackendChoice, BackendKind, BackendOptions, BackendRequest, Outputs, Tensor,
+    Backend, BackendChoice, BackendKind, BackendOptions, BackendRequest, Outputs, RunWidth, Tensor,
     TensorInfo,
 };
 pub use decode::DecoderSpec;

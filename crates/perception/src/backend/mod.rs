@@ -103,6 +103,17 @@ impl BackendOptions {
     }
 }
 
+/// The threads one run may use, for a model loaded with lanes ([`load_lanes`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunWidth {
+    /// The whole budget it was loaded with: a run that nothing else runs beside (one
+    /// frame's detector, a lone crop, a full-frame segmentation).
+    Budget,
+    /// One lane's share of the budget (`threads / lanes`, at least 1), so that `lanes`
+    /// runs go at once without taking cores from each other.
+    Lane,
+}
+
 /// An ONNX model loaded into a runtime, ready to run.
 ///
 /// Implementations are `Send + Sync`; `run` takes `&self`, so one loaded model can serve
@@ -114,12 +125,17 @@ pub trait Backend: Send + Sync {
     fn input(&self) -> &TensorInfo;
     /// The model's outputs, in the model's order, with shapes where known.
     fn outputs(&self) -> &[TensorInfo];
-    /// Threads used for one inference.
+    /// Threads used for one run with the whole budget ([`RunWidth::Budget`]).
     fn threads(&self) -> usize;
     /// How many runs can go at once without waiting for each other ([`load_lanes`]).
     fn lanes(&self) -> usize;
-    /// Runs the model on `input` (shape must equal [`Backend::input`]'s).
-    fn run(&self, input: Tensor) -> Result<Outputs, PerceptionError>;
+    /// Runs the model on `input` (shape must equal [`Backend::input`]'s) with `width`'s
+    /// threads; with one lane both widths are the same run.
+    fn run_with(&self, input: Tensor, width: RunWidth) -> Result<Outputs, PerceptionError>;
+    /// [`Backend::run_with`] with the whole budget.
+    fn run(&self, input: Tensor) -> Result<Outputs, PerceptionError> {
+        self.run_with(input, RunWidth::Budget)
+    }
 }
 
 /// Loads `model_path` into the backend `options.kind`, fixing its image input
@@ -142,8 +158,10 @@ pub fn load(
 /// [`load`] for `lanes` concurrent runs sharing the budget of `options.threads`: ONNX
 /// Runtime gets one session per lane (a session serves one run at a time) with
 /// `threads / lanes` intra-op threads each (at least 1), tract one plan whose runs keep
-/// their own state, with `threads / lanes` threads a run. This is how a budget is spent on many small independent runs,
-/// such as the crops of one frame (ARCHITECTURE.md, Segmentation, "Threads").
+/// their own state, with `threads / lanes` threads a run ([`RunWidth::Lane`]); both
+/// keep one more session or plan with the whole budget for a run that goes alone
+/// ([`RunWidth::Budget`]). This is how a budget is spent on many small independent
+/// runs, such as the crops of one frame (ARCHITECTURE.md, Segmentation, "Threads").
 pub fn load_lanes(
     model_path: &Path,
     input_name: &str,

@@ -16,7 +16,9 @@ use ::ort::session::Session;
 use ::ort::value::Tensor as OrtTensor;
 
 use super::auto::{check_onnxruntime, locate_onnxruntime, ORT_DYLIB_PATH};
-use super::{check_input_shape, Backend, BackendKind, BackendOptions, Outputs, TensorInfo};
+use super::{
+    check_input_shape, Backend, BackendKind, BackendOptions, Outputs, RunWidth, TensorInfo,
+};
 use crate::{ModelDirs, PerceptionError};
 
 /// The process-wide ONNX Runtime environment (ONNX Runtime allows one per process), or
@@ -79,15 +81,19 @@ fn environment() -> Result<&'static Environment, PerceptionError> {
 }
 
 /// A model loaded into ONNX Runtime: one session per lane (`ort` runs a session from
-/// one caller at a time), so `lanes` callers run at once.
+/// one caller at a time), so `lanes` callers run at once, and with several lanes one
+/// more session with the whole budget for a run that goes alone.
 pub struct OrtBackend {
     path: PathBuf,
     sessions: Vec<Mutex<Session>>,
+    /// The whole budget's session; `None` when a lane already has it (one lane).
+    whole: Option<Mutex<Session>>,
     /// The lane the next run tries first (round robin).
     next: AtomicUsize,
     input: TensorInfo,
     outputs: Vec<TensorInfo>,
     threads: usize,
+    lane_threads: usize,
 }
 
 impl std::fmt::Debug for OrtBackend {
@@ -97,6 +103,7 @@ impl std::fmt::Debug for OrtBackend {
             .field("input", &self.input)
             .field("outputs", &self.outputs)
             .field("threads", &self.threads)
+            .field("lane_threads", &self.lane_threads)
             .field("lanes", &self.sessions.len())
             .finish()
     }
@@ -112,7 +119,8 @@ fn dims(shape: &[i64]) -> Vec<Option<usize>> {
 
 impl OrtBackend {
     /// Loads `path` into `lanes` (at least 1) ONNX Runtime sessions, sharing
-    /// `options.threads`: each gets `threads / lanes` intra-op threads, at least 1.
+    /// `options.threads`: each gets `threads / lanes` intra-op threads, at least 1; with
+    /// several lanes, one more session gets all of them ([`RunWidth::Budget`]).
     pub fn load(
         path: &Path,
         input_name: &str,
@@ -122,12 +130,13 @@ impl OrtBackend {
     ) -> Result<Self, PerceptionError> {
         let env = environment()?;
         let lanes = lanes.max(1);
-        let threads = (options.effective_threads() / lanes).max(1);
+        let threads = options.effective_threads().max(1);
+        let lane_threads = (threads / lanes).max(1);
         let not_onnx = |e: String| PerceptionError::NotOnnx {
             path: path.to_path_buf(),
             reason: e.replace('\n', " "),
         };
-        let build = || {
+        let build = |threads: usize| {
             Session::builder(env)
                 .map_err(|e| not_onnx(e.to_string()))?
                 // ORT_ENABLE_ALL, onnxruntime's default (`ort`'s `Level3` is only up to
@@ -144,7 +153,7 @@ impl OrtBackend {
                 .commit_from_file(path)
                 .map_err(|e| not_onnx(e.to_string()))
         };
-        let session = build()?;
+        let session = build(lane_threads)?;
         let names: Vec<String> = session
             .inputs()
             .iter()
@@ -182,16 +191,28 @@ impl OrtBackend {
             .collect();
         let mut sessions = vec![Mutex::new(session)];
         for _ in 1..lanes {
-            sessions.push(Mutex::new(build()?));
+            sessions.push(Mutex::new(build(lane_threads)?));
         }
-        tracing::debug!(?path, threads, lanes, "ONNX Runtime session ready");
+        let whole = match lane_threads < threads {
+            true => Some(Mutex::new(build(threads)?)),
+            false => None,
+        };
+        tracing::debug!(
+            ?path,
+            threads,
+            lane_threads,
+            lanes,
+            "ONNX Runtime session ready"
+        );
         Ok(Self {
             path: path.to_path_buf(),
             sessions,
+            whole,
             next: AtomicUsize::new(0),
             input,
             outputs,
             threads,
+            lane_threads,
         })
     }
 }
@@ -217,7 +238,7 @@ impl Backend for OrtBackend {
         self.sessions.len()
     }
 
-    fn run(&self, input: super::Tensor) -> Result<Outputs, PerceptionError> {
+    fn run_with(&self, input: super::Tensor, width: RunWidth) -> Result<Outputs, PerceptionError> {
         let fail = |message: String| PerceptionError::Inference {
             path: self.path.clone(),
             backend: "ort".into(),
@@ -225,15 +246,19 @@ impl Backend for OrtBackend {
         };
         let (shape, data) = input.into_parts();
         let value = OrtTensor::from_array((shape, data)).map_err(|e| fail(e.to_string()))?;
-        // A free lane if there is one (starting round robin), else wait for the first.
-        let n = self.sessions.len();
-        let first = self.next.fetch_add(1, Ordering::Relaxed) % n;
-        let free = (0..n).find_map(|i| self.sessions[(first + i) % n].try_lock().ok());
-        let mut session = match free {
-            Some(s) => s,
-            None => self.sessions[first]
-                .lock()
-                .map_err(|_| fail("a previous run panicked".into()))?,
+        let poisoned = |_| fail("a previous run panicked".into());
+        let mut session = match (width, &self.whole) {
+            (RunWidth::Budget, Some(whole)) => whole.lock().map_err(poisoned)?,
+            _ => {
+                // A free lane if there is one (starting round robin), else wait for the first.
+                let n = self.sessions.len();
+                let first = self.next.fetch_add(1, Ordering::Relaxed) % n;
+                let free = (0..n).find_map(|i| self.sessions[(first + i) % n].try_lock().ok());
+                match free {
+                    Some(s) => s,
+                    None => self.sessions[first].lock().map_err(poisoned)?,
+                }
+            }
         };
         let results = session
             .run(::ort::inputs![self.input.name.as_str() => value])

@@ -2,7 +2,8 @@
 //!
 //! The model's image input is fixed to the spec's shape before optimisation, so tract
 //! can fold every shape computation (`into_optimized`), then the plan is built once
-//! (`into_runnable_with_options`) with a thread pool of the requested size.
+//! (`into_runnable_with_options`) with a thread pool of the requested size (and, for a
+//! model loaded with lanes, a second plan with the whole budget).
 
 use std::path::{Path, PathBuf};
 
@@ -10,16 +11,22 @@ use tract_onnx::prelude::*;
 use tract_onnx::tract_hir::infer::Factoid;
 use tract_onnx::tract_hir::internal::DimLike;
 
-use super::{check_input_shape, Backend, BackendKind, BackendOptions, Outputs, TensorInfo};
+use super::{
+    check_input_shape, Backend, BackendKind, BackendOptions, Outputs, RunWidth, TensorInfo,
+};
 use crate::PerceptionError;
 
 /// A model loaded into tract.
 pub struct TractBackend {
     path: PathBuf,
+    /// The plan for runs in a lane (`threads / lanes` threads each).
     plan: Arc<TypedRunnableModel>,
+    /// The whole budget's plan; `None` when the lane plan already has it (one lane).
+    whole: Option<Arc<TypedRunnableModel>>,
     input: TensorInfo,
     outputs: Vec<TensorInfo>,
     threads: usize,
+    lane_threads: usize,
     lanes: usize,
 }
 
@@ -30,6 +37,7 @@ impl std::fmt::Debug for TractBackend {
             .field("input", &self.input)
             .field("outputs", &self.outputs)
             .field("threads", &self.threads)
+            .field("lane_threads", &self.lane_threads)
             .field("lanes", &self.lanes)
             .finish()
     }
@@ -44,7 +52,8 @@ impl TractBackend {
     /// Loads `path`, fixes input `input_name` (empty: the first) to `shape`, optimises.
     /// The plan runs from any number of callers at once (each run has its own state);
     /// `lanes` is how many the caller means to run at once, each with
-    /// `options.threads / lanes` threads (at least 1).
+    /// `options.threads / lanes` threads (at least 1); with several lanes a second plan
+    /// runs with all of them ([`RunWidth::Budget`]).
     pub fn load(
         path: &Path,
         input_name: &str,
@@ -128,24 +137,34 @@ impl TractBackend {
             })
             .collect();
         let lanes = lanes.max(1);
-        let threads = (options.effective_threads() / lanes).max(1);
-        let run_options = RunOptions {
-            executor: (threads > 1).then(|| multithread::Executor::multithread(threads)),
-            ..RunOptions::default()
+        let threads = options.effective_threads().max(1);
+        let lane_threads = (threads / lanes).max(1);
+        let plan_for = |typed: TypedModel, threads: usize| {
+            let run_options = RunOptions {
+                executor: (threads > 1).then(|| multithread::Executor::multithread(threads)),
+                ..RunOptions::default()
+            };
+            typed
+                .into_runnable_with_options(&run_options)
+                .map_err(infer_err)
         };
-        let plan = typed
-            .into_runnable_with_options(&run_options)
-            .map_err(infer_err)?;
-        tracing::debug!(?path, threads, "tract model ready");
+        let whole = match lane_threads < threads {
+            true => Some(plan_for(typed.clone(), threads)?),
+            false => None,
+        };
+        let plan = plan_for(typed, lane_threads)?;
+        tracing::debug!(?path, threads, lane_threads, lanes, "tract model ready");
         Ok(Self {
             path: path.to_path_buf(),
             plan,
+            whole,
             input: TensorInfo {
                 name,
                 shape: shape.iter().map(|&d| Some(d)).collect(),
             },
             outputs,
             threads,
+            lane_threads,
             lanes,
         })
     }
@@ -172,7 +191,7 @@ impl Backend for TractBackend {
         self.lanes
     }
 
-    fn run(&self, input: super::Tensor) -> Result<Outputs, PerceptionError> {
+    fn run_with(&self, input: super::Tensor, width: RunWidth) -> Result<Outputs, PerceptionError> {
         let fail = |message: String| PerceptionError::Inference {
             path: self.path.clone(),
             backend: "tract".into(),
@@ -188,8 +207,11 @@ impl Backend for TractBackend {
         let (shape, data) = input.into_parts();
         let array =
             tract_ndarray::ArrayD::from_shape_vec(shape, data).map_err(|e| fail(e.to_string()))?;
-        let results = self
-            .plan
+        let plan = match (width, &self.whole) {
+            (RunWidth::Budget, Some(whole)) => whole,
+            _ => &self.plan,
+        };
+        let results = plan
             .run(tvec!(array.into_tensor().into()))
             .map_err(|e| fail(chain(&e)))?;
         let mut named = Vec::with_capacity(results.len());

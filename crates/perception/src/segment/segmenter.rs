@@ -4,7 +4,7 @@
 use semcell_core::RgbImage;
 
 use super::{ScoreMap, SegmentError};
-use crate::backend::{BackendOptions, Tensor};
+use crate::backend::{BackendOptions, RunWidth, Tensor};
 use crate::preprocess::prepare;
 use crate::spec::{Layout, ResizeMode, SegmenterSpec, Task};
 use crate::{Model, ResolvedModel};
@@ -134,9 +134,19 @@ impl Segmenter {
         prepare(image, &self.model.spec.input).0
     }
 
-    /// Runs the model on a prepared tensor.
+    /// Runs the model on a prepared tensor with the whole thread budget.
     pub fn run_tensor(&self, input: Tensor) -> Result<SegmenterOutput, SegmentError> {
-        let mut outputs = self.model.backend.run(input)?;
+        self.run_tensor_with(input, RunWidth::Budget)
+    }
+
+    /// Runs the model on a prepared tensor with `width`'s threads (a lane's share when
+    /// crops run side by side, [`Segmenter::lanes`]).
+    pub fn run_tensor_with(
+        &self,
+        input: Tensor,
+        width: RunWidth,
+    ) -> Result<SegmenterOutput, SegmentError> {
+        let mut outputs = self.model.backend.run_with(input, width)?;
         let t = outputs
             .take_or_first(&self.output.output)
             .ok_or_else(|| self.bad(format!("no output {:?}", self.output.output)))?;

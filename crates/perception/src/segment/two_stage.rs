@@ -13,6 +13,7 @@ use super::remap::{argmax_mask, probability_mask};
 use super::{
     depth, DepthView, MaskRule, Method, ResizeMap, SegmentConfig, SegmentError, Segmenter,
 };
+use crate::backend::RunWidth;
 
 /// One detection with its mask and how the mask was made.
 #[derive(Debug, Clone)]
@@ -163,11 +164,40 @@ pub fn segment_detections(
 
 /// The segmenter's full-image masks of `jobs` (box, segmenter class), in order, each as
 /// [`segmenter_mask`] makes it. The crops run side by side on the segmenter's lanes
-/// ([`Segmenter::lanes`], one worker thread each): while one crop is in inference the
-/// next one is cropped and stretched, or the last one mapped back. Stage times are
-/// summed over the crops into `timings` (so with several lanes they add up to more
-/// than the wall time).
+/// ([`Segmenter::lanes`], one worker thread each, a lane's share of the threads): while
+/// one crop is in inference the next one is cropped and stretched, or the last one
+/// mapped back. A crop that would run alone (one job, or the last of an odd count on
+/// two lanes: `jobs % lanes == 1`) runs after them with the whole budget instead of
+/// leaving the other lanes' cores idle. Stage times are summed over the crops into
+/// `timings` (so with several lanes they add up to more than the wall time).
 pub fn segmenter_masks(
+    image: &RgbImage,
+    jobs: &[(BBox, usize)],
+    seg: &Segmenter,
+    config: &SegmentConfig,
+    timings: &mut SegmentTimings,
+) -> Result<Vec<Mask>, SegmentError> {
+    let lanes = seg.lanes();
+    let alone = usize::from(lanes > 1 && jobs.len() % lanes == 1);
+    let (side_by_side, last) = jobs.split_at(jobs.len() - alone);
+    let mut masks = masks_in_lanes(image, side_by_side, seg, config, timings)?;
+    for (bbox, class) in last {
+        masks.push(crop_mask(
+            image,
+            bbox,
+            seg,
+            *class,
+            config,
+            timings,
+            (None, RunWidth::Budget),
+        )?);
+    }
+    Ok(masks)
+}
+
+/// [`segmenter_masks`]' side-by-side part: `jobs` on `lanes.min(jobs)` workers, each
+/// crop with a lane's threads (the whole budget when one worker is all there is).
+fn masks_in_lanes(
     image: &RgbImage,
     jobs: &[(BBox, usize)],
     seg: &Segmenter,
@@ -178,7 +208,10 @@ pub fn segmenter_masks(
     if workers <= 1 {
         return jobs
             .iter()
-            .map(|(bbox, class)| segmenter_mask(image, bbox, seg, *class, config, timings))
+            .map(|(bbox, class)| {
+                let how = (None, RunWidth::Budget);
+                crop_mask(image, bbox, seg, *class, config, timings, how)
+            })
             .collect();
     }
     let next = AtomicUsize::new(0);
@@ -190,7 +223,8 @@ pub fn segmenter_masks(
             let Some((bbox, class)) = jobs.get(i) else {
                 break;
             };
-            let mask = segmenter_mask(image, bbox, seg, *class, config, &mut t);
+            let how = (None, RunWidth::Lane);
+            let mask = crop_mask(image, bbox, seg, *class, config, &mut t, how);
             let failed = mask.is_err();
             done.push((i, mask));
             if failed {
@@ -251,6 +285,20 @@ pub fn segmenter_mask_via(
     timings: &mut SegmentTimings,
     via: Option<(u32, u32)>,
 ) -> Result<Mask, SegmentError> {
+    let how = (via, RunWidth::Budget);
+    crop_mask(image, bbox, seg, class, config, timings, how)
+}
+
+/// [`segmenter_mask_via`] with the run's width: `how` = (`via`, threads).
+fn crop_mask(
+    image: &RgbImage,
+    bbox: &BBox,
+    seg: &Segmenter,
+    class: usize,
+    config: &SegmentConfig,
+    timings: &mut SegmentTimings,
+    (via, width): (Option<(u32, u32)>, RunWidth),
+) -> Result<Mask, SegmentError> {
     let (w, h) = image.size();
     let Some(window) = PixelWindow::from_box(bbox, config.margin_frac, w, h) else {
         return Ok(Mask::filled(w, h, false));
@@ -262,7 +310,7 @@ pub fn segmenter_mask_via(
         Some((vw, vh)) => seg.prepare(&crate::resize_bilinear(&crop, vw, vh)),
     };
     let t1 = Instant::now();
-    let output = seg.run_tensor(input)?;
+    let output = seg.run_tensor_with(input, width)?;
     let t2 = Instant::now();
     let scores = output.scores();
     let map = ResizeMap::new(window, scores.width() as u32, scores.height() as u32);
