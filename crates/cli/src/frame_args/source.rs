@@ -9,7 +9,8 @@ use semcell_map::cloud::CloudConfig;
 
 use crate::exit::{bad_input, ResultExt};
 
-/// Opened frame input: a dataset with a selection of frames, or one frame from files.
+/// Opened frame input: a dataset or a bag with a selection of frames, or one frame from
+/// files.
 #[derive(Debug)]
 pub struct FrameSource {
     pub(super) kind: Kind,
@@ -31,6 +32,7 @@ pub(super) enum Kind {
         intrinsics: IntrinsicsSource,
         depth_scale: f64,
     },
+    Bag(Box<super::bag::BagSelection>),
 }
 
 impl FrameSource {
@@ -38,6 +40,7 @@ impl FrameSource {
     pub fn len(&self) -> usize {
         match &self.kind {
             Kind::Dataset { indices, .. } => indices.len(),
+            Kind::Bag(b) => b.indices.len(),
             Kind::Files { .. } => 1,
         }
     }
@@ -60,6 +63,15 @@ impl FrameSource {
                     )));
                 };
                 dataset.frame(index).bad_input()
+            }
+            Kind::Bag(b) => {
+                let Some(index) = b.indices.clone().nth(i) else {
+                    return Err(bad_input(anyhow::anyhow!(
+                        "frame {i} of {} selected requested",
+                        b.indices.len()
+                    )));
+                };
+                b.frame(index)
             }
             Kind::Files {
                 color,
@@ -99,7 +111,7 @@ impl FrameSource {
     pub fn dataset(&self) -> Option<&Dataset> {
         match &self.kind {
             Kind::Dataset { dataset, .. } => Some(dataset),
-            Kind::Files { .. } => None,
+            Kind::Bag(_) | Kind::Files { .. } => None,
         }
     }
 
@@ -128,6 +140,17 @@ impl FrameSource {
                 dataset.depth_scale(),
                 dataset.intrinsics_source().describe()
             ),
+            Kind::Bag(b) => format!(
+                "{} (rosbag2 MCAP, frames {}..{} of {}, intrinsics {},{},{},{})",
+                b.bag.path().display(),
+                b.indices.start,
+                b.indices.end,
+                b.bag.len(),
+                b.bag.intrinsics().fx,
+                b.bag.intrinsics().fy,
+                b.bag.intrinsics().cx,
+                b.bag.intrinsics().cy
+            ),
             Kind::Files {
                 color,
                 depth,
@@ -147,6 +170,7 @@ impl FrameSource {
     pub fn dataset_index(&self, i: usize) -> usize {
         match &self.kind {
             Kind::Dataset { indices, .. } => indices.start + i,
+            Kind::Bag(b) => b.indices.start + i,
             Kind::Files { .. } => i,
         }
     }

@@ -8,6 +8,7 @@
 //! memory holds one chunk and the pairs not yet complete, never the whole bag.
 
 use std::collections::BTreeMap;
+use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 use semcell_core::{DepthImage, Intrinsics, Pose, RgbImage, RgbdFrame};
@@ -204,6 +205,11 @@ impl BagFrames {
         self.pairs.len()
     }
 
+    /// The bag's file.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
     /// True when there are no frames (never, for an opened bag).
     pub fn is_empty(&self) -> bool {
         self.pairs.is_empty()
@@ -226,23 +232,32 @@ impl BagFrames {
 
     /// Decodes every frame, in stamp order, calling `visit` with each; stops at the first
     /// error (a bad image is an error naming the topic and message).
-    pub fn for_each_frame(&self, mut visit: impl FnMut(RgbdFrame) -> Result<()>) -> Result<()> {
+    pub fn for_each_frame(&self, visit: impl FnMut(RgbdFrame) -> Result<()>) -> Result<()> {
+        self.for_each_frame_in(0..self.len(), visit)
+    }
+
+    /// [`BagFrames::for_each_frame`] for the frames `range` only (indices in stamp order,
+    /// clamped to [`BagFrames::len`]): one pass over the file that decodes no image
+    /// outside the range.
+    pub fn for_each_frame_in(
+        &self,
+        range: Range<usize>,
+        mut visit: impl FnMut(RgbdFrame) -> Result<()>,
+    ) -> Result<()> {
+        let range = range.start.min(self.len())..range.end.min(self.len());
         let t = &self.options.topics;
-        let by_color: BTreeMap<usize, usize> = self
-            .pairs
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (p.color, i))
-            .collect();
-        let by_depth: BTreeMap<usize, usize> = self
-            .pairs
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (p.depth, i))
-            .collect();
+        let wanted = || {
+            self.pairs
+                .iter()
+                .enumerate()
+                .skip(range.start)
+                .take(range.len())
+        };
+        let by_color: BTreeMap<usize, usize> = wanted().map(|(i, p)| (p.color, i)).collect();
+        let by_depth: BTreeMap<usize, usize> = wanted().map(|(i, p)| (p.depth, i)).collect();
         let (mut n_color, mut n_depth) = (0, 0);
         let mut pending: BTreeMap<usize, (Option<RgbImage>, Option<DepthImage>)> = BTreeMap::new();
-        let mut next = 0;
+        let mut next = range.start;
         let path = &self.path;
         for_each_message(path, |ch, _, payload| {
             let is_color = ch.topic == t.color;
@@ -275,13 +290,13 @@ impl BagFrames {
             }
             Ok(())
         })?;
-        if next < self.pairs.len() {
+        if next < range.end {
             return Err(IoError::invalid(
                 path,
                 format!(
                     "the bag changed while reading: {} of {} frames read",
-                    next,
-                    self.pairs.len()
+                    next - range.start,
+                    range.len()
                 ),
             ));
         }
