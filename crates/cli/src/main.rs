@@ -48,6 +48,8 @@ enum Command {
     Online(online::Args),
     /// Render a synthetic work cell with exact ground truth (or a sequence with events).
     Synth(synth::Args),
+    /// Save every N-th frame of any frame source into a dataset folder for labelling.
+    Capture(capture::Args),
     /// Fuse a posed sequence into the live map: instances and change detection.
     Live(live::Args),
     /// The whole story on built-in data: survey, ontology, request, answer.
@@ -79,6 +81,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         Command::Cloud(a) => cloud::run(a),
         Command::Map(a) => map::run(a),
         Command::Live(a) => live::run(a),
+        Command::Capture(a) => capture::run(a),
         Command::Detect(a) => detect::run(a),
         Command::Segment(a) => segment::run(a),
         Command::Models(a) => models::run(a),

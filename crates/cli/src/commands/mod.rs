@@ -1,6 +1,7 @@
 //! One module per subcommand; each has `Args` (clap) and `run`.
 
 pub mod bench;
+pub mod capture;
 pub mod cloud;
 pub mod dataset;
 pub mod demo;
