@@ -136,6 +136,44 @@ impl CloudConfig {
     }
 }
 
+/// Calls `visit(pixel index, point)` for every depth pixel of `frame` that
+/// [`cloud_from_rgbd`] keeps (truncation and stride of `config`), in its order, with
+/// the point in the camera frame (`config.to_world` is not applied); the pixel index
+/// is `v * width + u`. Steps 1-4 of the module docs.
+pub fn for_each_point(
+    frame: &RgbdFrame,
+    config: &CloudConfig,
+    mut visit: impl FnMut(usize, DVec3),
+) {
+    let (width, height) = frame.depth.size();
+    let k = &frame.intrinsics;
+    let stride = config.stride.max(1) as usize;
+    let scale = frame.depth_scale as f32;
+    // (u - cx) per kept column, computed once: the same double Open3D computes per pixel.
+    let du: Vec<(usize, f64)> = (0..width as usize)
+        .step_by(stride)
+        .map(|u| (u, u as f64 - k.cx))
+        .collect();
+    for v in (0..height).step_by(stride) {
+        let depth_row = frame.depth.row(v);
+        let row_start = v as usize * width as usize;
+        let dv = v as f64 - k.cy;
+        for &(u, du) in &du {
+            let raw = depth_row[u];
+            if raw == 0 || raw == u16::MAX {
+                continue;
+            }
+            let d = raw as f32 / scale;
+            // Open3D: `if (*p >= depth_trunc) *p = 0.0f;` then keeps `*p > 0`.
+            if d <= 0.0 || d as f64 >= config.max_depth_m {
+                continue;
+            }
+            let z = d as f64;
+            visit(row_start + u, DVec3::new(du * z / k.fx, dv * z / k.fy, z));
+        }
+    }
+}
+
 /// Back-projects every valid depth pixel of `frame` to a coloured point, with the
 /// pixel's label from `labels` when given (same size as the frame). The points come
 /// in pixel order (row by row), exactly as Open3D produces them; see the module docs.
@@ -166,41 +204,17 @@ pub fn cloud_from_rgbd(
             })
         }
     };
-    let k = &frame.intrinsics;
-    let stride = config.stride as usize;
-    let scale = frame.depth_scale as f32;
-    // (u - cx) per kept column, computed once: the same double Open3D computes per pixel.
-    let du: Vec<(usize, f64)> = (0..width as usize)
-        .step_by(stride)
-        .map(|u| (u, u as f64 - k.cx))
-        .collect();
-    let n_max = du.len() * (height as usize).div_ceil(stride);
+    let (w, h) = (width as usize, height as usize);
+    let n_max = w.div_ceil(config.stride as usize) * h.div_ceil(config.stride as usize);
     let mut cloud = PointCloud::with_capacity(n_max, true, labels.is_some());
-    for v in (0..height).step_by(stride) {
-        let depth_row = frame.depth.row(v);
-        let color_row = frame.color.row(v);
-        let label_row = labels.map(|l| l.row(v));
-        let dv = v as f64 - k.cy;
-        for &(u, du) in &du {
-            let raw = depth_row[u];
-            if raw == 0 || raw == u16::MAX {
-                continue;
-            }
-            let d = raw as f32 / scale;
-            // Open3D: `if (*p >= depth_trunc) *p = 0.0f;` then keeps `*p > 0`.
-            if d <= 0.0 || d as f64 >= config.max_depth_m {
-                continue;
-            }
-            let z = d as f64;
-            cloud
-                .positions
-                .push(DVec3::new(du * z / k.fx, dv * z / k.fy, z));
-            cloud.colors.push(color_row[u]);
-            if let Some(row) = label_row {
-                cloud.labels.push(row[u]);
-            }
+    let colors = frame.color.pixels();
+    for_each_point(frame, config, |i, p| {
+        cloud.positions.push(p);
+        cloud.colors.push(colors[i]);
+        if let Some(l) = labels {
+            cloud.labels.push(l.pixels()[i]);
         }
-    }
+    });
     if let Some(pose) = world_from_camera {
         cloud.transform(&pose);
     }

@@ -7,11 +7,11 @@
 //! Points are back-projected in the camera frame and posed by the frame's
 //! `world_from_camera` (the identity without one).
 
-use semcell_core::{Image, LabelImage, RgbdFrame, LABEL_NONE};
+use semcell_core::{Image, LabelImage, PointCloud, RgbdFrame, LABEL_NONE};
 use serde::{Deserialize, Serialize};
 
 use super::FusedOctree;
-use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
+use crate::cloud::{for_each_point, CloudConfig, CloudError};
 use crate::integrate::{insert_posed_cloud_weighted, InsertConfig, InsertStats};
 
 /// How labelled frames are fused.
@@ -47,8 +47,74 @@ impl Default for FusionConfig {
     }
 }
 
+/// The points one labelled frame puts into the map, in the camera frame: every kept
+/// depth pixel (truncation and stride of `config.cloud`) that is not an excluded pixel
+/// or within `exclusion_margin_px` of one, with its label (scores below `min_score`
+/// count as unlabelled) and, with `scores`, one weight per point (its score).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LabelledCloud {
+    /// The points in pixel order, camera frame, with colours and labels.
+    pub cloud: PointCloud,
+    /// One score per point (empty without scores).
+    pub weights: Vec<f32>,
+}
+
+/// The points [`integrate_labelled_frame`] inserts for `frame` (see [`LabelledCloud`]).
+pub fn labelled_cloud(
+    frame: &RgbdFrame,
+    labels: &LabelImage,
+    scores: Option<&Image<f32>>,
+    config: &FusionConfig,
+) -> Result<LabelledCloud, CloudError> {
+    config.cloud.validate()?;
+    let (w, h) = frame.depth.size();
+    if labels.size() != (w, h) {
+        return Err(CloudError::LabelSize {
+            frame: frame.name.clone(),
+            label_width: labels.width(),
+            label_height: labels.height(),
+            width: w,
+            height: h,
+        });
+    }
+    let excluded = exclusion_mask(labels, &config.excluded_classes, config.exclusion_margin_px);
+    let excluded = excluded.pixels();
+    let scores = scores.filter(|s| s.size() == (w, h)).map(|s| s.pixels());
+    let (labels, colors) = (labels.pixels(), frame.color.pixels());
+    let n_max = (w as usize).div_ceil(config.cloud.stride.max(1) as usize)
+        * (h as usize).div_ceil(config.cloud.stride.max(1) as usize);
+    let mut cloud = PointCloud::with_capacity(n_max, true, true);
+    let mut weights = Vec::with_capacity(if scores.is_some() { n_max } else { 0 });
+    // One pass over the kept pixels (excluded ones have no point, as if their depth
+    // were 0): position, colour, the label (unlabelled below `min_score`) and the
+    // score, quantised to 1 / 65534 (the resolution of the first implementation,
+    // which carried scores as a second 16-bit label image).
+    for_each_point(frame, &config.cloud, |i, p| {
+        if excluded[i] {
+            return;
+        }
+        cloud.positions.push(p);
+        cloud.colors.push(colors[i]);
+        match scores {
+            Some(s) => {
+                let v = s[i];
+                cloud.labels.push(if v >= config.min_score {
+                    labels[i]
+                } else {
+                    LABEL_NONE
+                });
+                weights.push((v.clamp(0.0, 1.0) * 65534.0).round() as u16 as f32 / 65534.0);
+            }
+            None => cloud.labels.push(labels[i]),
+        }
+    });
+    Ok(LabelledCloud { cloud, weights })
+}
+
 /// Fuses `frame` with its per-pixel `labels` ([`LABEL_NONE`] = no label) and `scores`
-/// (in `[0, 1]`; `None` = 1 everywhere) into `tree`.
+/// (in `[0, 1]`; `None` = 1 everywhere) into `tree`: the points of [`labelled_cloud`],
+/// posed by the frame's `world_from_camera`, OctoMap ray casting for occupancy and
+/// each point's label and score as its hit cell's observation.
 pub fn integrate_labelled_frame(
     tree: &mut FusedOctree,
     frame: &RgbdFrame,
@@ -56,42 +122,7 @@ pub fn integrate_labelled_frame(
     scores: Option<&Image<f32>>,
     config: &FusionConfig,
 ) -> Result<InsertStats, CloudError> {
-    let camera = CloudConfig {
-        to_world: false,
-        ..config.cloud
-    };
-    let (w, h) = frame.depth.size();
-    let mut kept = frame.clone();
-    let excluded = exclusion_mask(labels, &config.excluded_classes, config.exclusion_margin_px);
-    for (d, &x) in kept.depth.pixels_mut().iter_mut().zip(excluded.pixels()) {
-        if x {
-            *d = 0;
-        }
-    }
-    let gated = match scores {
-        Some(s) if s.size() == (w, h) => Image::from_fn(w, h, |x, y| {
-            if s.get(x, y) >= config.min_score {
-                labels.get(x, y)
-            } else {
-                LABEL_NONE
-            }
-        }),
-        _ => labels.clone(),
-    };
-    let cloud = cloud_from_rgbd(&kept, Some(&gated), &camera)?;
-    // The scores reach the points through a second back-projection of the same pixels
-    // (same order), scores quantised to 1 / 65534.
-    let weights: Vec<f32> = match scores {
-        Some(s) if s.size() == (w, h) => {
-            let q = s.map(|v| (v.clamp(0.0, 1.0) * 65534.0).round() as u16);
-            cloud_from_rgbd(&kept, Some(&q), &camera)?
-                .labels
-                .iter()
-                .map(|&v| v as f32 / 65534.0)
-                .collect()
-        }
-        _ => Vec::new(),
-    };
+    let LabelledCloud { cloud, weights } = labelled_cloud(frame, labels, scores, config)?;
     let pose = frame.world_from_camera.unwrap_or_default();
     Ok(insert_posed_cloud_weighted(
         tree,
@@ -102,8 +133,9 @@ pub fn integrate_labelled_frame(
     ))
 }
 
-/// Pixels of `classes` grown by `margin` pixels (a square neighbourhood).
-pub(crate) fn exclusion_mask(labels: &LabelImage, classes: &[u16], margin: u32) -> Image<bool> {
+/// Pixels of `classes` grown by `margin` pixels (a square neighbourhood): the pixels
+/// the fusion drops.
+pub fn exclusion_mask(labels: &LabelImage, classes: &[u16], margin: u32) -> Image<bool> {
     let (w, h) = labels.size();
     let hit = labels.map(|l| l != LABEL_NONE && classes.contains(&l));
     if margin == 0 || !hit.pixels().iter().any(|&b| b) {

@@ -145,13 +145,18 @@ impl KeyCoder {
     /// (OctoMap `coordToKeyChecked(double, key)`). NaN maps to `None`.
     #[inline]
     pub fn axis_key_checked(&self, c: f64) -> Option<u16> {
-        let scaled = (self.resolution_factor * c).floor();
-        // Range check on the float first: `as i32` saturates, which would wrap huge
-        // values into range.
+        let scaled = self.resolution_factor * c;
+        // Range check on the float first (`floor(v) >= -m` iff `v >= -m`, `floor(v) < m`
+        // iff `v < m` for the integer m; NaN fails both): `as i32` saturates, which
+        // would wrap huge values into range.
         if !(scaled >= -(TREE_MAX_VAL as f64) && scaled < TREE_MAX_VAL as f64) {
             return None;
         }
-        Some((scaled as i32 + TREE_MAX_VAL as i32) as u16)
+        // floor without the libm call (x86-64's baseline has no rounding instruction):
+        // truncation toward zero, one less for negative non-integers; exact here.
+        let t = scaled as i32;
+        let floor = t - i32::from((t as f64) > scaled);
+        Some((floor + TREE_MAX_VAL as i32) as u16)
     }
 
     /// The key of the cell containing `p`, `None` outside the tree.

@@ -65,15 +65,30 @@ pub(crate) fn for_each_ray_lane_key(
     coder: &KeyCoder,
     origin: [f32; 3],
     end: [f32; 3],
-    mut visit: impl FnMut(u64),
+    visit: impl FnMut(u64),
 ) -> bool {
     let (Some(key_origin), Some(key_end)) =
         (coder.key_checked_f32(origin), coder.key_checked_f32(end))
     else {
         return false;
     };
+    lane_keys_between(coder, origin, key_origin, end, key_end, visit);
+    true
+}
+
+/// [`for_each_ray_lane_key`] with the keys of `origin` and `end` already computed (an
+/// integrator keys the sensor origin once per scan and each end point once).
+#[inline]
+pub(crate) fn lane_keys_between(
+    coder: &KeyCoder,
+    origin: [f32; 3],
+    key_origin: OcTreeKey,
+    end: [f32; 3],
+    key_end: OcTreeKey,
+    mut visit: impl FnMut(u64),
+) {
     if key_origin == key_end {
-        return true;
+        return;
     }
     visit(LaneKey::new(key_origin).0);
 
@@ -141,7 +156,6 @@ pub(crate) fn for_each_ray_lane_key(
         }
         visit(current);
     }
-    true
 }
 
 #[cfg(test)]
