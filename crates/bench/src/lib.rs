@@ -3,6 +3,8 @@
 //!
 //! - [`trials`]: timing trials of the online stage (the design's Figures 5.7-5.9), in
 //!   three perception configurations, with per-stage times, summaries and figures.
+//! - [`fusion`]: fusion speed of posed sequences (the live map's integrate path,
+//!   occupancy alone, the whole live step) for peers on the same input.
 //! - [`sweep`]: the segmenter at input sizes 64-512 on COCO boxes (the design's
 //!   Table 5.2): PA/mPA/mIoU/fwIoU and time per size.
 //!
@@ -13,5 +15,6 @@
 //! assert_eq!(s.n, 4);
 //! ```
 
+pub mod fusion;
 pub mod sweep;
 pub mod trials;

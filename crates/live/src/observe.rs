@@ -36,15 +36,16 @@ pub struct FramePerception {
     pub observations: Vec<Observation>,
 }
 
-/// Paints the objects into label and score images (interning class names into
-/// `classes`) and back-projects the instance-class ones.
-pub fn prepare(
+/// The class id and score per pixel of `frame` from its perceived `objects` (class
+/// names interned into `classes`): objects painted by ascending score, so the
+/// higher-scored one is on top where masks overlap; [`LABEL_NONE`] and 0 elsewhere.
+/// Objects whose mask is not the frame's size are skipped. These are the images the
+/// live map fuses ([`semcell_map::fusion::integrate_labelled_frame`]).
+pub fn paint_labels(
     frame: &RgbdFrame,
     objects: &[SegmentedObject],
     classes: &mut ClassTable,
-    tree: &FusedOctree,
-    config: &LiveConfig,
-) -> FramePerception {
+) -> (LabelImage, Image<f32>) {
     let (w, h) = frame.depth.size();
     let mut labels = LabelImage::filled(w, h, LABEL_NONE);
     let mut scores = Image::filled(w, h, 0.0f32);
@@ -62,6 +63,20 @@ pub fn prepare(
             }
         }
     }
+    (labels, scores)
+}
+
+/// Paints the objects into label and score images ([`paint_labels`]) and
+/// back-projects the instance-class ones.
+pub fn prepare(
+    frame: &RgbdFrame,
+    objects: &[SegmentedObject],
+    classes: &mut ClassTable,
+    tree: &FusedOctree,
+    config: &LiveConfig,
+) -> FramePerception {
+    let (w, h) = frame.depth.size();
+    let (labels, scores) = paint_labels(frame, objects, classes);
     let pose = frame.world_from_camera.unwrap_or_default();
     let k = &frame.intrinsics;
     let coder = *tree.coder();

@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use clap::Subcommand;
 
 pub mod cloud;
+pub mod fusion;
 pub mod octree;
 pub mod perception;
 pub mod trials;
@@ -22,6 +23,8 @@ pub struct Args {
 enum Which {
     /// RGB-D to point cloud and voxel downsampling on a real 640x480 frame.
     Cloud(cloud::Args),
+    /// Fusion of a posed sequence into the live map, 1-5 cm, one thread and N.
+    Fusion(fusion::Args),
     /// Octree insertion with and without ray casting on a real 640x480 frame.
     Octree(octree::Args),
     /// Per-stage perception latency (tract and ort), two-stage vs raw.
@@ -34,6 +37,7 @@ enum Which {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     match args.which {
         Which::Cloud(a) => cloud::run(a),
+        Which::Fusion(a) => fusion::run(a),
         Which::Octree(a) => octree::run(a),
         Which::Perception(a) => perception::run(a),
         Which::Trials(a) => trials::run(a),
