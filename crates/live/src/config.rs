@@ -5,6 +5,8 @@ use semcell_map::cloud::CloudConfig;
 use semcell_map::fusion::FusionConfig;
 use serde::{Deserialize, Serialize};
 
+use crate::gate::GateConfig;
+
 /// Everything that decides how frames become a map and instances.
 ///
 /// # Units
@@ -43,6 +45,9 @@ pub struct LiveConfig {
     /// Two instances of one class whose leaves overlap by at least this fraction of
     /// the smaller are merged.
     pub merge_overlap: f64,
+    /// Where perception runs ([`crate::gate`]): changed regions, requested objects,
+    /// keyframes.
+    pub gate: GateConfig,
 }
 
 impl Default for LiveConfig {
@@ -80,6 +85,7 @@ impl Default for LiveConfig {
             surface_tolerance_m: 0.02,
             moved_window_frames: 200,
             merge_overlap: 0.3,
+            gate: GateConfig::default(),
         }
     }
 }
@@ -105,6 +111,6 @@ impl LiveConfig {
                 self.surface_tolerance_m
             ));
         }
-        Ok(())
+        self.gate.validate()
     }
 }

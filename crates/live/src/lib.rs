@@ -10,6 +10,9 @@
 //!   and last seen, observation count, [`InstanceState`];
 //! - [`LiveMap::save`] / [`LiveMap::load`]: the map, the instances and a summary in a
 //!   folder, written atomically; loading gives back the same map bit for bit;
+//! - [`LiveMap::step`]: one frame with perception only where it is needed ([`gate`]:
+//!   the map rendered into the view, changed regions, requested objects, keyframes),
+//!   with its [`FrameCost`];
 //! - [`run`]: the loop over a frame source with a perceiver, saving every N frames.
 //!
 //! # Coordinate system
@@ -24,19 +27,24 @@
 
 mod change;
 mod config;
+pub mod gate;
 mod instance;
 mod live_map;
 mod observe;
 mod persist;
 mod project;
 mod run;
+mod step;
 
 pub use config::LiveConfig;
+pub use gate::GateConfig;
 pub use instance::{Instance, InstanceState, OrientedBox};
 pub use live_map::{FrameReport, LiveMap};
+pub use observe::paint_labels;
 pub use persist::{LIVE_FORMAT, LIVE_VERSION};
 pub use project::DepthVotes;
-pub use run::{run, RunOptions, RunSummary};
+pub use run::{run, PathCost, RunOptions, RunSummary};
+pub use step::{FrameCost, GatePlan, PerceptionPath};
 
 use std::path::PathBuf;
 

@@ -94,6 +94,35 @@ pub fn projected_mask(
     mask
 }
 
+/// The box of the pixels `cells`' centres project to in `frame` (any depth, in view),
+/// grown by `margin_px` and clipped to the image; `None` when none is in view.
+pub fn cells_box(
+    frame: &RgbdFrame,
+    coder: &KeyCoder,
+    cells: &[OcTreeKey],
+    margin_px: u32,
+) -> Option<semcell_core::BBox> {
+    let (w, h) = frame.depth.size();
+    let mut b: Option<(u32, u32, u32, u32)> = None;
+    for &key in cells {
+        let Some((_, u, v)) = pixel_of(frame, DVec3::from_array(coder.center(key)), 0.0) else {
+            continue;
+        };
+        b = Some(match b {
+            None => (u, v, u, v),
+            Some((x0, y0, x1, y1)) => (x0.min(u), y0.min(v), x1.max(u), y1.max(v)),
+        });
+    }
+    let (x0, y0, x1, y1) = b?;
+    let m = margin_px as f32;
+    Some(semcell_core::BBox::new(
+        (x0 as f32 - m).max(0.0),
+        (y0 as f32 - m).max(0.0),
+        ((x1 + 1) as f32 + m).min(w as f32),
+        ((y1 + 1) as f32 + m).min(h as f32),
+    ))
+}
+
 /// Overlap of two masks as a fraction of the smaller (0 when either is empty).
 pub fn overlap(a: &Mask, b: &Mask) -> f64 {
     let (mut both, mut na, mut nb) = (0usize, 0usize, 0usize);

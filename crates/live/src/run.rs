@@ -1,5 +1,6 @@
-//! The live loop: frames from a source, perception on each, fusion, and the map saved
-//! every N frames and at the end.
+//! The live loop: frames from a source, gated perception on each ([`LiveMap::step`]),
+//! fusion, and the map saved every N frames and at the end; the cost of every frame and
+//! the mean cost per perception path.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -8,6 +9,7 @@ use semcell_core::RgbdFrame;
 use semcell_recon::Perceiver;
 use serde::Serialize;
 
+use super::step::{FrameCost, PerceptionPath};
 use super::{LiveError, LiveMap};
 
 /// How [`run`] runs.
@@ -15,10 +17,43 @@ use super::{LiveError, LiveMap};
 pub struct RunOptions {
     /// Classes asked of the perceiver; empty = all it knows.
     pub classes: Vec<String>,
+    /// Classes whose regions in the map are always perceived: the requested objects
+    /// and the static objects they live on (from the ontology).
+    pub requested: Vec<String>,
     /// Save every this many frames (0 = only at the end).
     pub save_every: usize,
     /// Where to save; `None` = nowhere.
     pub out_dir: Option<PathBuf>,
+}
+
+/// The frames of one perception path and their mean cost.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct PathCost {
+    /// Frames that took the path.
+    pub frames: usize,
+    /// Mean time per frame, milliseconds (gate, perception and fusion).
+    pub ms_per_frame: f64,
+    /// Mean perception time per frame, milliseconds.
+    pub perception_ms_per_frame: f64,
+    /// Mean fraction of the frame's pixels perceived.
+    pub perceived_fraction: f64,
+}
+
+impl PathCost {
+    fn of(costs: &[FrameCost], path: PerceptionPath) -> Self {
+        let c: Vec<&FrameCost> = costs.iter().filter(|c| c.path == path).collect();
+        let n = c.len().max(1) as f64;
+        Self {
+            frames: c.len(),
+            ms_per_frame: c.iter().map(|c| c.total_ms).sum::<f64>() / n,
+            perception_ms_per_frame: c.iter().map(|c| c.perception_ms).sum::<f64>() / n,
+            perceived_fraction: c
+                .iter()
+                .map(|c| c.perceived_px as f64 / c.frame_px.max(1) as f64)
+                .sum::<f64>()
+                / n,
+        }
+    }
 }
 
 /// What a run did.
@@ -32,10 +67,21 @@ pub struct RunSummary {
     pub perception_ms_per_frame: f64,
     /// Saves written.
     pub saves: usize,
+    /// Frames perceived whole (keyframes).
+    pub keyframes: PathCost,
+    /// Frames perceived in regions only.
+    pub regions: PathCost,
+    /// Frames with no perception (nothing changed): geometry only.
+    pub geometry_only: PathCost,
+    /// Mean cost of a geometry-only frame over that of a keyframe (`None` without
+    /// both): the issue asks at most 0.2.
+    pub unchanged_over_full: Option<f64>,
+    /// Every frame's path and cost.
+    pub costs: Vec<FrameCost>,
 }
 
-/// Processes `frames` into `map`, perceiving each with `perceiver`; `progress(done)`
-/// after each frame.
+/// Processes `frames` into `map`, perceiving each with `perceiver` where the gate says
+/// ([`LiveMap::step`]); `progress(done)` after each frame.
 pub fn run(
     map: &mut LiveMap,
     frames: impl IntoIterator<Item = Result<RgbdFrame, LiveError>>,
@@ -49,14 +95,11 @@ pub fn run(
         options.classes.clone()
     };
     let start = Instant::now();
-    let mut perception_s = 0.0;
     let mut summary = RunSummary::default();
     for frame in frames {
         let frame = frame?;
-        let t = Instant::now();
-        let perception = perceiver.perceive(&frame, &classes, None)?;
-        perception_s += t.elapsed().as_secs_f64();
-        map.process(&frame, &perception.objects)?;
+        let (_, cost) = map.step(&frame, perceiver, &classes, &options.requested)?;
+        summary.costs.push(cost);
         summary.frames += 1;
         progress(summary.frames);
         if let Some(dir) = &options.out_dir {
@@ -72,7 +115,20 @@ pub fn run(
     }
     let n = summary.frames.max(1) as f64;
     summary.ms_per_frame = start.elapsed().as_secs_f64() * 1e3 / n;
-    summary.perception_ms_per_frame = perception_s * 1e3 / n;
-    tracing::info!(?summary, "live run done");
+    summary.perception_ms_per_frame =
+        summary.costs.iter().map(|c| c.perception_ms).sum::<f64>() / n;
+    summary.keyframes = PathCost::of(&summary.costs, PerceptionPath::Keyframe);
+    summary.regions = PathCost::of(&summary.costs, PerceptionPath::Regions);
+    summary.geometry_only = PathCost::of(&summary.costs, PerceptionPath::GeometryOnly);
+    summary.unchanged_over_full = (summary.keyframes.frames > 0
+        && summary.geometry_only.frames > 0)
+        .then(|| summary.geometry_only.ms_per_frame / summary.keyframes.ms_per_frame);
+    tracing::info!(
+        frames = summary.frames,
+        keyframes = summary.keyframes.frames,
+        regions = summary.regions.frames,
+        geometry_only = summary.geometry_only.frames,
+        "live run done"
+    );
     Ok(summary)
 }

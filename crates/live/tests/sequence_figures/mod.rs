@@ -6,7 +6,7 @@
 
 use semcell_core::glam::DVec3;
 use semcell_core::Aabb;
-use semcell_live::{InstanceState, LiveConfig, LiveMap};
+use semcell_live::{FrameCost, InstanceState, LiveConfig, LiveMap};
 use semcell_recon::Perceiver;
 use semcell_synth::{EventKind, Sequence};
 
@@ -53,9 +53,20 @@ pub struct Figures {
     pub person_leaves: usize,
 }
 
-/// Runs the live map over `seq` with `perceiver` and measures the figures.
+/// Runs the live map over `seq` with `perceiver` on every whole frame and measures the
+/// figures.
 pub fn run_sequence(seq: &Sequence, perceiver: &dyn Perceiver) -> Figures {
+    run_with(seq, perceiver, false).0
+}
+
+/// [`run_sequence`] with gated perception ([`LiveMap::step`]): also each frame's cost.
+pub fn run_sequence_gated(seq: &Sequence, perceiver: &dyn Perceiver) -> (Figures, Vec<FrameCost>) {
+    run_with(seq, perceiver, true)
+}
+
+fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures, Vec<FrameCost>) {
     let seed = seq.config.cell.seed;
+    let mut costs = Vec::new();
     let labels = perceiver.labels();
     let mut map = LiveMap::new(LiveConfig::default()).unwrap();
     let n = seq.cell.frames.len();
@@ -78,11 +89,15 @@ pub fn run_sequence(seq: &Sequence, perceiver: &dyn Perceiver) -> Figures {
     let mut moved_id = None;
     let mut hidden_id = None;
     for (f, sf) in seq.cell.frames.iter().enumerate() {
-        let objects = perceiver
-            .perceive(&sf.frame, &labels, None)
-            .unwrap()
-            .objects;
-        map.process(&sf.frame, &objects).unwrap();
+        if gated {
+            costs.push(map.step(&sf.frame, perceiver, &labels, &[]).unwrap().1);
+        } else {
+            let objects = perceiver
+                .perceive(&sf.frame, &labels, None)
+                .unwrap()
+                .objects;
+            map.process(&sf.frame, &objects).unwrap();
+        }
         let truth = &seq.truth[f];
         for (k, &id) in steady.iter().enumerate() {
             let t = truth.get(id).unwrap();
@@ -230,6 +245,6 @@ pub fn run_sequence(seq: &Sequence, perceiver: &dyn Perceiver) -> Figures {
             })
         })
         .count();
-    eprintln!("seed {seed}: {fig:?}");
-    fig
+    eprintln!("seed {seed} (gated: {gated}): {fig:?}");
+    (fig, costs)
 }

@@ -8,6 +8,7 @@
 //!   images into the tree: OctoMap ray casting for occupancy, class evidence only in
 //!   the cells that hold measured points (the surface), pixels of excluded classes
 //!   (people) dropped before anything is integrated;
+//! - [`render_expected`]: the map seen from a new view (expected depth and labels);
 //! - [`save`] / [`load`]: the exact, versioned map file (bit-for-bit round trip);
 //! - [`export`]: the OctoMap-readable `.bt` and label-coloured `.ot` with its sidecar.
 //!
@@ -30,10 +31,14 @@
 mod evidence;
 pub mod export;
 mod integrate;
+mod render;
 mod store;
 
 pub use evidence::{ClassEvidence, CLAMP, FLOOR, TOP_K};
-pub use integrate::{integrate_labelled_frame, FusionConfig};
+pub use integrate::{
+    exclusion_mask, integrate_labelled_frame, labelled_cloud, FusionConfig, LabelledCloud,
+};
+pub use render::{render_expected, ExpectedView};
 pub use store::{decode, encode, load, save, FusionError, MAP_FORMAT_VERSION, MAP_MAGIC};
 
 use semcell_core::LABEL_NONE;

@@ -1,0 +1,180 @@
+//! One frame of the live loop with gated perception ([`crate::gate`]): decide where to
+//! perceive, perceive there only, fuse, and record which path ran and what it cost.
+
+use std::time::Instant;
+
+use semcell_core::{BBox, RgbdFrame};
+use semcell_map::octree::OcTreeKey;
+use semcell_recon::Perceiver;
+use serde::Serialize;
+
+use super::gate::{changes, covered_px, grid_box, merge_boxes, regions};
+use super::instance::InstanceState;
+use super::live_map::{FrameReport, LiveMap};
+use super::project::cells_box;
+use super::LiveError;
+
+/// Which perception a frame got.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PerceptionPath {
+    /// The whole frame (a keyframe, or the first frame).
+    Keyframe,
+    /// Only the changed, requested and tentative regions.
+    Regions,
+    /// Nothing changed: geometry only, no perception.
+    GeometryOnly,
+}
+
+/// What one frame cost and where it was perceived.
+#[derive(Debug, Clone, Serialize)]
+pub struct FrameCost {
+    /// Frame index in the map.
+    pub frame: usize,
+    /// The path that ran.
+    pub path: PerceptionPath,
+    /// Pixels handed to the perceiver.
+    pub perceived_px: usize,
+    /// Pixels of the frame.
+    pub frame_px: usize,
+    /// Regions perceived (0 on keyframes and geometry-only frames).
+    pub regions: usize,
+    /// Grid samples whose depth disagreed with the map (Eq. L.1, before cleanup).
+    pub changed_samples: usize,
+    /// Grid samples with a measured depth.
+    pub measured_samples: usize,
+    /// Rendering the map and finding the regions, milliseconds.
+    pub gate_ms: f64,
+    /// Perception, milliseconds.
+    pub perception_ms: f64,
+    /// Fusion, instances and change tests ([`LiveMap::process`]), milliseconds.
+    pub fusion_ms: f64,
+    /// All of it, milliseconds.
+    pub total_ms: f64,
+}
+
+/// Where one frame is to be perceived.
+#[derive(Debug, Clone)]
+pub struct GatePlan {
+    /// The path.
+    pub path: PerceptionPath,
+    /// The regions (empty unless [`PerceptionPath::Regions`]).
+    pub regions: Vec<BBox>,
+    /// Changed samples before the cleanup.
+    pub changed_samples: usize,
+    /// Samples with a measured depth.
+    pub measured_samples: usize,
+}
+
+impl LiveMap {
+    /// Where to perceive `frame`: the whole frame on keyframes; else the changed
+    /// regions, the regions where the map shows a class of `requested` (the requested
+    /// objects and the static objects they live on), and the tentative instances in
+    /// view; nothing when all three are empty.
+    pub fn plan(&self, frame: &RgbdFrame, requested: &[String]) -> GatePlan {
+        let gate = &self.config.gate;
+        let full = GatePlan {
+            path: PerceptionPath::Keyframe,
+            regions: Vec::new(),
+            changed_samples: 0,
+            measured_samples: 0,
+        };
+        if self.frames % gate.keyframe_every as usize == 0 || self.tree.is_empty() {
+            return full;
+        }
+        let c = changes(
+            &self.tree,
+            frame,
+            gate,
+            self.config.fusion.cloud.max_depth_m,
+        );
+        let (w, h) = frame.depth.size();
+        let mut boxes = c.boxes.clone();
+        // The requested objects' regions, from the map's labels in this view.
+        let ids: Vec<u16> = requested
+            .iter()
+            .filter_map(|name| self.classes.id(name))
+            .collect();
+        if !ids.is_empty() {
+            let mask: Vec<bool> = c.view.labels.iter().map(|l| ids.contains(l)).collect();
+            let (gw, gh) = (c.view.width as usize, c.view.height as usize);
+            for (i0, j0, i1, j1) in regions(&mask, gw, gh, 1) {
+                boxes.push(grid_box(i0, j0, i1, j1, gate.stride, gate.margin_px, w, h));
+            }
+        }
+        // Tentative instances, until they are confirmed.
+        let coder = *self.tree.coder();
+        for inst in self
+            .instances
+            .iter()
+            .filter(|i| i.state == InstanceState::Tentative)
+        {
+            let cells: Vec<OcTreeKey> = inst
+                .leaves
+                .iter()
+                .map(|&(m, _)| OcTreeKey::from_morton(m))
+                .collect();
+            if let Some(b) = cells_box(frame, &coder, &cells, gate.margin_px) {
+                boxes.push(b);
+            }
+        }
+        let boxes = merge_boxes(boxes);
+        GatePlan {
+            path: if boxes.is_empty() {
+                PerceptionPath::GeometryOnly
+            } else {
+                PerceptionPath::Regions
+            },
+            regions: boxes,
+            changed_samples: c.changed_raw,
+            measured_samples: c.measured,
+        }
+    }
+
+    /// One frame with gated perception: [`LiveMap::plan`], `perceiver` on the plan's
+    /// regions (all of `classes`), then [`LiveMap::process`].
+    pub fn step(
+        &mut self,
+        frame: &RgbdFrame,
+        perceiver: &dyn Perceiver,
+        classes: &[String],
+        requested: &[String],
+    ) -> Result<(FrameReport, FrameCost), LiveError> {
+        let t0 = Instant::now();
+        let index = self.frames;
+        let plan = self.plan(frame, requested);
+        let gate_ms = t0.elapsed().as_secs_f64() * 1e3;
+        let (w, h) = frame.depth.size();
+        let t1 = Instant::now();
+        let (objects, perceived_px) = match plan.path {
+            PerceptionPath::Keyframe => {
+                let p = perceiver.perceive(frame, classes, None)?;
+                (p.objects, (w * h) as usize)
+            }
+            PerceptionPath::Regions => {
+                let p = perceiver.perceive(frame, classes, Some(&plan.regions))?;
+                (p.objects, covered_px(&plan.regions, w, h))
+            }
+            PerceptionPath::GeometryOnly => (Vec::new(), 0),
+        };
+        let perception_ms = t1.elapsed().as_secs_f64() * 1e3;
+        let t2 = Instant::now();
+        let report = self.process(frame, &objects)?;
+        let fusion_ms = t2.elapsed().as_secs_f64() * 1e3;
+        let cost = FrameCost {
+            frame: index,
+            path: plan.path,
+            perceived_px,
+            frame_px: (w * h) as usize,
+            regions: plan.regions.len(),
+            changed_samples: plan.changed_samples,
+            measured_samples: plan.measured_samples,
+            gate_ms,
+            perception_ms,
+            fusion_ms,
+            total_ms: t0.elapsed().as_secs_f64() * 1e3,
+        };
+        tracing::debug!(?cost, "live frame cost");
+        Ok((report, cost))
+    }
+}

@@ -1,0 +1,91 @@
+//! Perception only where it is needed, on synthetic sequences with oracle perception:
+//! with the gate on, the issue's change-detection figures still hold (the same checks
+//! as `live_sequence.rs`), and on the static stretch before the first event only a
+//! small part of each non-key frame is perceived.
+
+mod sequence_figures;
+
+use semcell_live::PerceptionPath;
+use semcell_recon::OraclePerceiver;
+use semcell_synth::{EventKind, Sequence, SequenceConfig};
+use sequence_figures::{run_sequence_gated, RES};
+
+fn check(seed: u64) {
+    let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
+    let (fig, costs) = run_sequence_gated(&seq, &OraclePerceiver::from_cell(&seq.cell));
+    let f = format!("seed {seed}, gated: {fig:?}");
+    // The checks of live_sequence.rs, tolerances and reasons there.
+    assert!(fig.steady_tools >= 4, "most steady tools are seen: {f}");
+    assert_eq!(
+        fig.steady_one_instance, fig.steady_tools,
+        "one instance each: {f}"
+    );
+    assert_eq!(fig.id_switches, 0, "{f}");
+    assert!(fig.worst_centroid_error_m <= 1.25 * RES, "{f}");
+    assert!(fig.removed_absent_after.is_some_and(|n| n <= 5), "{f}");
+    assert!(fig.removed_gone_fraction >= 0.95, "{f}");
+    assert!(fig.removed_free_fraction.is_none_or(|x| x >= 0.95), "{f}");
+    assert!(fig.moved_reported && fig.moved_error_m <= 1.25 * RES, "{f}");
+    assert!(fig.added_confirmed_after.is_some_and(|n| n <= 8), "{f}");
+    assert!(fig.occluded_frames >= 60 && fig.occluded_kept, "{f}");
+    assert_eq!(fig.person_instances, 0, "{f}");
+    assert_eq!(fig.person_leaves, 0, "{f}");
+
+    // The static stretch: after the first lap's warm-up (the map has seen the cell:
+    // frame 20) and before the first scripted event, keyframes aside.
+    let first_event = [
+        EventKind::Removed,
+        EventKind::Moved,
+        EventKind::Added,
+        EventKind::Occluded,
+        EventKind::Person,
+    ]
+    .into_iter()
+    .map(|k| seq.event(k).unwrap().frame)
+    .min()
+    .unwrap();
+    let stretch: Vec<_> = costs
+        .iter()
+        .filter(|c| (20..first_event).contains(&c.frame) && c.path != PerceptionPath::Keyframe)
+        .collect();
+    assert!(
+        stretch.len() >= 5,
+        "a static stretch of {} frames",
+        stretch.len()
+    );
+    let fraction = stretch
+        .iter()
+        .map(|c| c.perceived_px as f64 / c.frame_px as f64)
+        .sum::<f64>()
+        / stretch.len() as f64;
+    let keyframes = costs
+        .iter()
+        .filter(|c| c.path == PerceptionPath::Keyframe)
+        .count();
+    let geometry = costs
+        .iter()
+        .filter(|c| c.path == PerceptionPath::GeometryOnly)
+        .count();
+    eprintln!(
+        "seed {seed}: frames 20..{first_event} perceive {:.1} % of the pixels on average; \
+         {keyframes} keyframes, {geometry} geometry-only frames of {}",
+        100.0 * fraction,
+        costs.len()
+    );
+    // A small fraction: the camera moves on a lap, so newly seen space is perceived.
+    assert!(
+        fraction <= 0.25,
+        "seed {seed}: {:.3} of the pixels perceived",
+        fraction
+    );
+}
+
+#[test]
+fn seed_1_gated() {
+    check(1);
+}
+
+#[test]
+fn seed_2_gated() {
+    check(2);
+}
