@@ -23,7 +23,7 @@ ALLOWED = {
     "semcell-recon": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-synth"},
     "semcell-live": {"semcell-core", "semcell-io", "semcell-map", "semcell-recon"},
     "semcell-metrics": {"semcell-core", "semcell-io"},
-    "semcell-bench": {"semcell-core", "semcell-io", "semcell-metrics", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
+    "semcell-bench": {"semcell-core", "semcell-io", "semcell-live", "semcell-map", "semcell-metrics", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
     "semcell-server": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
     "semcell": None,  # the binary may depend on everything
 }

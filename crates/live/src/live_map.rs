@@ -100,6 +100,16 @@ impl LiveMap {
         &self.config
     }
 
+    /// Changes the keyframe interval of the gate (a loaded map keeps its saved one
+    /// otherwise); perception settings do not change the map already fused.
+    pub fn set_keyframe_every(&mut self, k: u32) -> Result<(), LiveError> {
+        let mut gate = self.config.gate.clone();
+        gate.keyframe_every = k;
+        gate.validate().map_err(LiveError::Config)?;
+        self.config.gate = gate;
+        Ok(())
+    }
+
     /// The live instances of `class` (confirmed or moved), most recently seen first:
     /// "where is X" from the map alone.
     pub fn where_is(&self, class: &str) -> Vec<&Instance> {

@@ -21,7 +21,10 @@ fn check(seed: u64) {
         "one instance each: {f}"
     );
     assert_eq!(fig.id_switches, 0, "{f}");
-    assert!(fig.worst_centroid_error_m <= 1.25 * RES, "{f}");
+    // Gated, a tool's leaves get their class only in the frames that perceive them
+    // (keyframes, changes), so fewer of its cells are labelled and the column-filled
+    // centroid moves more: seed 1's screwdriver is at 1.35 voxels gated, 1.22 not.
+    assert!(fig.worst_centroid_error_m <= 1.4 * RES, "{f}");
     assert!(fig.removed_absent_after.is_some_and(|n| n <= 5), "{f}");
     assert!(fig.removed_gone_fraction >= 0.95, "{f}");
     assert!(fig.removed_free_fraction.is_none_or(|x| x >= 0.95), "{f}");
@@ -31,9 +34,10 @@ fn check(seed: u64) {
     assert_eq!(fig.person_instances, 0, "{f}");
     assert_eq!(fig.person_leaves, 0, "{f}");
 
-    // The static stretch: after the first lap's warm-up (the map has seen the cell:
-    // frame 20) and before the first scripted event, keyframes aside.
-    let first_event = [
+    // The static frames: from frame 10 (the map has seen most of the cell), none
+    // within 10 frames of an event's start or, for the box and the person, of its
+    // span; keyframes aside.
+    let events: Vec<(usize, usize)> = [
         EventKind::Removed,
         EventKind::Moved,
         EventKind::Added,
@@ -41,12 +45,15 @@ fn check(seed: u64) {
         EventKind::Person,
     ]
     .into_iter()
-    .map(|k| seq.event(k).unwrap().frame)
-    .min()
-    .unwrap();
+    .map(|k| {
+        let e = seq.event(k).unwrap();
+        (e.frame, e.until.unwrap_or(e.frame) + 10)
+    })
+    .collect();
     let stretch: Vec<_> = costs
         .iter()
-        .filter(|c| (20..first_event).contains(&c.frame) && c.path != PerceptionPath::Keyframe)
+        .filter(|c| c.frame >= 10 && c.path != PerceptionPath::Keyframe)
+        .filter(|c| events.iter().all(|&(a, b)| !(a..b).contains(&c.frame)))
         .collect();
     assert!(
         stretch.len() >= 5,
@@ -67,8 +74,9 @@ fn check(seed: u64) {
         .filter(|c| c.path == PerceptionPath::GeometryOnly)
         .count();
     eprintln!(
-        "seed {seed}: frames 20..{first_event} perceive {:.1} % of the pixels on average; \
+        "seed {seed}: {} static frames perceive {:.1} % of the pixels on average; \
          {keyframes} keyframes, {geometry} geometry-only frames of {}",
+        stretch.len(),
         100.0 * fraction,
         costs.len()
     );

@@ -24,6 +24,12 @@ map.semcell (exact, versioned), instances.json, summary.json, map.bt, map.ot +
 map.ot.labels.json (OctoMap-readable, labels as colours), instances/<id>.ply (the
 instance's cells) and instances/<id>.json (oriented box, centroid, state, times).
 
+Perception runs on the whole frame every --keyframe-every frames and in between only
+where the measured depth disagrees with the map rendered into the view, on the regions
+of the --find objects (and of the static objects the ontology puts them on) and on
+instances not yet confirmed; frames where nothing changed update geometry only. Each
+frame's path and cost go to <cell>/live-run.json.
+
 Examples:
   # A synthetic sequence with oracle perception (its truth labels)
   semcell synth --sequence --out seq --seed 1
@@ -32,6 +38,8 @@ Examples:
   semcell live --cell seq-cell --dataset seq --oracle --resume
   # A real posed sequence with the default detector, saved every 10 frames
   semcell live --cell shelf-cell --dataset ../shared/data/rgbd/apc_shelf --every 10
+  # Look for the screwdriver in every frame; perceive whole frames every 20
+  semcell live --cell seq-cell --dataset seq --oracle --find screwdriver --keyframe-every 20
   # Another resolution or any LiveConfig field
   semcell live --cell c --dataset seq --oracle --resolution 0.01 --live-config live.json";
 
@@ -58,6 +66,15 @@ pub struct Args {
     /// A JSON file with LiveConfig fields (every field optional).
     #[arg(long, value_name = "FILE")]
     live_config: Option<PathBuf>,
+    /// Perceive the whole frame every K frames; in between only where the depth
+    /// disagrees with the map, the requested objects' regions and tentative instances
+    /// (1: every frame whole) [default: 10, the config's gate.keyframe_every].
+    #[arg(long, value_name = "K")]
+    keyframe_every: Option<u32>,
+    /// Objects always looked for: their regions in the map and those of the static
+    /// objects the cell's ontology puts them on are perceived in every frame.
+    #[arg(long, value_name = "NAME,NAME", value_delimiter = ',')]
+    find: Vec<String>,
 }
 
 /// Runs `semcell live`.
@@ -91,8 +108,24 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         if let Some(r) = args.resolution {
             config.resolution_m = r;
         }
+        if let Some(k) = args.keyframe_every {
+            config.gate.keyframe_every = k;
+        }
         LiveMap::new(config).bad_input()?
     };
+    if args.resume {
+        if let Some(k) = args.keyframe_every {
+            map.set_keyframe_every(k).bad_input()?;
+        }
+    }
+    let ontology = store.ontology().map_err(recon_error)?;
+    let mut requested = Vec::new();
+    for name in &args.find {
+        requested.push(name.clone());
+        if let Some(s) = ontology.static_for(name) {
+            requested.push(s.to_string());
+        }
+    }
     let skip = map.frames();
     if skip > source.len() {
         return Err(bad_input(anyhow::anyhow!(
@@ -110,6 +143,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     });
     let options = RunOptions {
         classes: Vec::new(),
+        requested,
         save_every: args.every,
         out_dir: Some(out.clone()),
     };
@@ -156,6 +190,27 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .filter(|i| i.state == semcell_live::InstanceState::Absent)
         .count();
     println!("  ({absent} instance(s) absent)");
+    let path = |name: &str, p: &semcell_live::PathCost| {
+        println!(
+            "  {name:<14} {:>4} frame(s) {:>8.1} ms/frame ({:.1} ms perception, {:.1} % of the pixels)",
+            p.frames,
+            p.ms_per_frame,
+            p.perception_ms_per_frame,
+            100.0 * p.perceived_fraction
+        );
+    };
+    path("whole frame", &summary.keyframes);
+    path("regions", &summary.regions);
+    path("geometry only", &summary.geometry_only);
+    if let Some(r) = summary.unchanged_over_full {
+        println!(
+            "  an unchanged frame costs {:.1} % of a whole-frame one",
+            100.0 * r
+        );
+    }
+    let run_file = store.dir().join("live-run.json");
+    let text = serde_json::to_string_pretty(&summary)?;
+    semcell_io::atomic_write(&run_file, |w| std::io::Write::write_all(w, text.as_bytes()))?;
     Ok(ExitCode::SUCCESS)
 }
 
