@@ -1,33 +1,37 @@
-//! Perception only where it is needed: the map's expected depth and labels are
-//! rendered into each new view ([`semcell_map::fusion::render_expected`]); the regions
-//! whose measured depth disagrees with it are the changed ones, and perception runs on
-//! them, on the regions of the requested objects (where the map holds them or the
-//! static objects they live on, by the ontology) and on the tentative instances not yet
-//! confirmed; every `keyframe_every` frames on the whole frame. The rest of the frame
-//! only updates geometry.
+//! Perception only where it is needed: each new view is compared with the map, and the
+//! regions where the measured depth finds no surface in the map are the changed ones;
+//! perception runs on them, on the regions of the requested objects (where the map,
+//! rendered into the view by [`semcell_map::fusion::render_expected`], shows them or
+//! the static objects they live on, by the ontology) and on the tentative instances not
+//! yet confirmed; every `keyframe_every` frames on the whole frame. The rest of the
+//! frame only updates geometry.
 //!
 //! Per grid sample (one every `stride` pixels) with a measured depth `d` (valid, nearer
-//! than the fusion's truncation) and expected depth `e`:
+//! than the fusion's truncation):
 //!
-//! - Eq. L.1: changed when nothing is expected there (`e` unknown: space the map has
-//!   not seen occupied in that direction) or `|d - e| > tau(d)`, with
-//!   `tau(d) = tolerance_m + (sqrt(3) / 2) r + 3 sigma(d)`: a margin, half the diagonal
-//!   of a leaf of size `r` (the rendered depth is a leaf centre's), and three standard
-//!   deviations of a structured-light sensor's axial noise,
-//!   `sigma(d) = 0.0012 + 0.0019 (d - 0.4)^2` m (Nguyen, Izadi, Lovell, "Modeling
-//!   Kinect Sensor Noise for Improved 3D Reconstruction and Tracking", 3DIMPVT 2012,
-//!   Eq. 2).
+//! - Eq. L.1: unchanged when the map holds an occupied leaf on the sample's ray within
+//!   `tau(d)` of the measured depth (camera z in `[d - tau, d + tau]`, looked up every
+//!   half leaf, nearest to `d` first), changed otherwise (free or unknown space there:
+//!   something new, or something gone that uncovers unseen space), with
+//!   `tau(d) = tolerance_m + 3 sigma(d)`: a margin and three standard deviations of a
+//!   structured-light sensor's axial noise, `sigma(d) = 0.0012 + 0.0019 (d - 0.4)^2` m
+//!   (Nguyen, Izadi, Lovell, "Modeling Kinect Sensor Noise for Improved 3D
+//!   Reconstruction and Tracking", 3DIMPVT 2012, Eq. 2). The noise is axial, so the
+//!   search runs along the ray; a surface seen at a grazing angle still meets the ray
+//!   there. (Comparing with the rendered depth instead flagged a third of the samples
+//!   of real apc_shelf frames right after fusing them: on grazing surfaces the nearest
+//!   splatted leaf lies up to 0.3 m in front of the measurement.)
 //!
 //! The changed samples are cleaned by a morphological opening (3x3 erosion, then 3x3
-//! dilation: lone samples, rendering seams, go), grouped into 8-connected regions;
-//! regions of fewer than `min_region_samples` samples are dropped, and the boxes of the
-//! rest (grown by `margin_px`) are merged while they overlap.
+//! dilation: lone samples go), grouped into 8-connected regions; regions of fewer than
+//! `min_region_samples` samples are dropped, and the boxes of the rest (grown by
+//! `margin_px`) are merged while they overlap.
 //!
 //! # Coordinate system
 //! Boxes in full-image pixels, `[x0, x1) x [y0, y1)`.
 
 use semcell_core::{BBox, RgbdFrame};
-use semcell_map::fusion::{render_expected, ExpectedView, FusedOctree};
+use semcell_map::fusion::FusedOctree;
 use serde::{Deserialize, Serialize};
 
 /// How perception is gated.
@@ -45,6 +49,9 @@ pub struct GateConfig {
     pub min_region_samples: usize,
     /// Regions are grown by this many pixels on each side.
     pub margin_px: u32,
+    /// When the regions cover more than this fraction of the frame, the whole frame is
+    /// perceived instead (the perceiver runs once per region).
+    pub max_region_fraction: f64,
 }
 
 impl Default for GateConfig {
@@ -55,6 +62,7 @@ impl Default for GateConfig {
             tolerance_m: 0.02,
             min_region_samples: 6,
             margin_px: 12,
+            max_region_fraction: 0.5,
         }
     }
 }
@@ -75,17 +83,44 @@ impl GateConfig {
     }
 }
 
-/// Eq. L.1's tolerance at measured depth `d_m` for leaves of `resolution_m`.
-pub fn tolerance_m(config: &GateConfig, resolution_m: f64, d_m: f64) -> f64 {
+/// Eq. L.1's tolerance at measured depth `d_m`.
+pub fn tolerance_m(config: &GateConfig, d_m: f64) -> f64 {
     let sigma = 0.0012 + 0.0019 * (d_m - 0.4).powi(2);
-    config.tolerance_m + 0.5 * 3f64.sqrt() * resolution_m + 3.0 * sigma
+    config.tolerance_m + 3.0 * sigma
+}
+
+/// Eq. L.1 for one sample: an occupied leaf of `tree` on the ray of pixel `(u, v)`
+/// within `tau_m` of depth `d_m`.
+fn surface_near(
+    tree: &FusedOctree,
+    frame: &RgbdFrame,
+    u: u32,
+    v: u32,
+    d_m: f64,
+    tau_m: f64,
+) -> bool {
+    let pose = frame.world_from_camera.unwrap_or_default();
+    let k = &frame.intrinsics;
+    let (coder, params) = (tree.coder(), tree.params());
+    let half_leaf = 0.5 * tree.resolution();
+    let steps = (tau_m / half_leaf).ceil() as i64;
+    // d, then outwards: d + h, d - h, d + 2h, ...
+    (0..=2 * steps).any(|i| {
+        let offset = if i % 2 == 1 { (i + 1) / 2 } else { -(i / 2) };
+        let z = (d_m + offset as f64 * half_leaf).clamp(d_m - tau_m, d_m + tau_m);
+        let p = pose * k.unproject(u as f64, v as f64, z);
+        coder
+            .key_checked(p.to_array())
+            .and_then(|key| tree.search_key(key))
+            .is_some_and(|(leaf, _)| params.is_occupied(leaf.log_odds))
+    })
 }
 
 /// The comparison of one frame with the map.
 #[derive(Debug, Clone)]
 pub struct Changes {
-    /// The rendered map.
-    pub view: ExpectedView,
+    /// Grid columns and rows.
+    pub grid: (u32, u32),
     /// Per grid sample: changed after the cleanup.
     pub changed: Vec<bool>,
     /// Samples with a measured depth.
@@ -104,16 +139,15 @@ pub fn changes(
     config: &GateConfig,
     max_depth_m: f64,
 ) -> Changes {
-    let pose = frame.world_from_camera.unwrap_or_default();
-    let view = render_expected(tree, &frame.intrinsics, &pose, config.stride, max_depth_m);
-    let (gw, gh) = (view.width as usize, view.height as usize);
     let s = config.stride;
-    let res = tree.resolution();
+    let (w, h) = frame.depth.size();
+    let (gw, gh) = (w.div_ceil(s) as usize, h.div_ceil(s) as usize);
     let mut raw = vec![false; gw * gh];
     let mut measured = 0;
     for j in 0..gh {
         for i in 0..gw {
-            let Some(d) = frame.depth_m(i as u32 * s, j as u32 * s) else {
+            let (u, v) = (i as u32 * s, j as u32 * s);
+            let Some(d) = frame.depth_m(u, v) else {
                 continue;
             };
             let d = d as f64;
@@ -121,15 +155,12 @@ pub fn changes(
                 continue;
             }
             measured += 1;
-            raw[j * gw + i] = match view.depth_at(i as u32, j as u32) {
-                None => true,
-                Some(e) => (d - e as f64).abs() > tolerance_m(config, res, d),
-            };
+            raw[j * gw + i] =
+                tree.is_empty() || !surface_near(tree, frame, u, v, d, tolerance_m(config, d));
         }
     }
     let changed_raw = raw.iter().filter(|&&c| c).count();
     let changed = dilate(&erode(&raw, gw, gh), gw, gh);
-    let (w, h) = frame.depth.size();
     let boxes = merge_boxes(
         regions(&changed, gw, gh, config.min_region_samples)
             .into_iter()
@@ -137,7 +168,7 @@ pub fn changes(
             .collect(),
     );
     Changes {
-        view,
+        grid: (gw as u32, gh as u32),
         changed,
         measured,
         changed_raw,
@@ -303,9 +334,8 @@ mod tests {
     #[test]
     fn tolerance_worked_by_hand() {
         let c = GateConfig::default();
-        // d = 1 m, r = 2 cm: 0.02 + 0.866 * 0.02 + 3 * (0.0012 + 0.0019 * 0.36)
-        // = 0.02 + 0.017321 + 0.005652 = 0.042973.
-        assert!((tolerance_m(&c, 0.02, 1.0) - 0.042973).abs() < 1e-6);
+        // d = 1 m: 0.02 + 3 * (0.0012 + 0.0019 * 0.36) = 0.02 + 0.005652.
+        assert!((tolerance_m(&c, 1.0) - 0.025652).abs() < 1e-9);
     }
 
     #[test]

@@ -67,8 +67,8 @@ pub struct RunSummary {
     pub perception_ms_per_frame: f64,
     /// Saves written.
     pub saves: usize,
-    /// Frames perceived whole (keyframes).
-    pub keyframes: PathCost,
+    /// Frames perceived whole (keyframes, or most of the frame changed).
+    pub whole: PathCost,
     /// Frames perceived in regions only.
     pub regions: PathCost,
     /// Frames with no perception (nothing changed): geometry only.
@@ -117,15 +117,14 @@ pub fn run(
     summary.ms_per_frame = start.elapsed().as_secs_f64() * 1e3 / n;
     summary.perception_ms_per_frame =
         summary.costs.iter().map(|c| c.perception_ms).sum::<f64>() / n;
-    summary.keyframes = PathCost::of(&summary.costs, PerceptionPath::Keyframe);
+    summary.whole = PathCost::of(&summary.costs, PerceptionPath::Whole);
     summary.regions = PathCost::of(&summary.costs, PerceptionPath::Regions);
     summary.geometry_only = PathCost::of(&summary.costs, PerceptionPath::GeometryOnly);
-    summary.unchanged_over_full = (summary.keyframes.frames > 0
-        && summary.geometry_only.frames > 0)
-        .then(|| summary.geometry_only.ms_per_frame / summary.keyframes.ms_per_frame);
+    summary.unchanged_over_full = (summary.whole.frames > 0 && summary.geometry_only.frames > 0)
+        .then(|| summary.geometry_only.ms_per_frame / summary.whole.ms_per_frame);
     tracing::info!(
         frames = summary.frames,
-        keyframes = summary.keyframes.frames,
+        whole = summary.whole.frames,
         regions = summary.regions.frames,
         geometry_only = summary.geometry_only.frames,
         "live run done"

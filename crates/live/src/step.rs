@@ -4,6 +4,7 @@
 use std::time::Instant;
 
 use semcell_core::{BBox, RgbdFrame};
+use semcell_map::fusion::render_expected;
 use semcell_map::octree::OcTreeKey;
 use semcell_recon::Perceiver;
 use serde::Serialize;
@@ -18,8 +19,9 @@ use super::LiveError;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PerceptionPath {
-    /// The whole frame (a keyframe, or the first frame).
-    Keyframe,
+    /// The whole frame: a keyframe, the first frame, or regions that would cover more
+    /// than `gate.max_region_fraction` of it (one pass over the frame is cheaper then).
+    Whole,
     /// Only the changed, requested and tentative regions.
     Regions,
     /// Nothing changed: geometry only, no perception.
@@ -74,7 +76,7 @@ impl LiveMap {
     pub fn plan(&self, frame: &RgbdFrame, requested: &[String]) -> GatePlan {
         let gate = &self.config.gate;
         let full = GatePlan {
-            path: PerceptionPath::Keyframe,
+            path: PerceptionPath::Whole,
             regions: Vec::new(),
             changed_samples: 0,
             measured_samples: 0,
@@ -96,8 +98,16 @@ impl LiveMap {
             .filter_map(|name| self.classes.id(name))
             .collect();
         if !ids.is_empty() {
-            let mask: Vec<bool> = c.view.labels.iter().map(|l| ids.contains(l)).collect();
-            let (gw, gh) = (c.view.width as usize, c.view.height as usize);
+            let pose = frame.world_from_camera.unwrap_or_default();
+            let view = render_expected(
+                &self.tree,
+                &frame.intrinsics,
+                &pose,
+                gate.stride,
+                self.config.fusion.cloud.max_depth_m,
+            );
+            let mask: Vec<bool> = view.labels.iter().map(|l| ids.contains(l)).collect();
+            let (gw, gh) = (view.width as usize, view.height as usize);
             for (i0, j0, i1, j1) in regions(&mask, gw, gh, 1) {
                 boxes.push(grid_box(i0, j0, i1, j1, gate.stride, gate.margin_px, w, h));
             }
@@ -119,6 +129,14 @@ impl LiveMap {
             }
         }
         let boxes = merge_boxes(boxes);
+        let covered = covered_px(&boxes, w, h) as f64 / (w as f64 * h as f64).max(1.0);
+        if covered > gate.max_region_fraction {
+            return GatePlan {
+                changed_samples: c.changed_raw,
+                measured_samples: c.measured,
+                ..full
+            };
+        }
         GatePlan {
             path: if boxes.is_empty() {
                 PerceptionPath::GeometryOnly
@@ -147,7 +165,7 @@ impl LiveMap {
         let (w, h) = frame.depth.size();
         let t1 = Instant::now();
         let (objects, perceived_px) = match plan.path {
-            PerceptionPath::Keyframe => {
+            PerceptionPath::Whole => {
                 let p = perceiver.perceive(frame, classes, None)?;
                 (p.objects, (w * h) as usize)
             }

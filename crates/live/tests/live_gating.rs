@@ -5,7 +5,7 @@
 
 mod sequence_figures;
 
-use semcell_live::PerceptionPath;
+use semcell_live::{LiveConfig, PerceptionPath};
 use semcell_recon::OraclePerceiver;
 use semcell_synth::{EventKind, Sequence, SequenceConfig};
 use sequence_figures::{run_sequence_gated, RES};
@@ -50,9 +50,10 @@ fn check(seed: u64) {
         (e.frame, e.until.unwrap_or(e.frame) + 10)
     })
     .collect();
+    let every = LiveConfig::default().gate.keyframe_every as usize;
     let stretch: Vec<_> = costs
         .iter()
-        .filter(|c| c.frame >= 10 && c.path != PerceptionPath::Keyframe)
+        .filter(|c| c.frame >= 10 && c.frame % every != 0)
         .filter(|c| events.iter().all(|&(a, b)| !(a..b).contains(&c.frame)))
         .collect();
     assert!(
@@ -67,7 +68,7 @@ fn check(seed: u64) {
         / stretch.len() as f64;
     let keyframes = costs
         .iter()
-        .filter(|c| c.path == PerceptionPath::Keyframe)
+        .filter(|c| c.path == PerceptionPath::Whole)
         .count();
     let geometry = costs
         .iter()

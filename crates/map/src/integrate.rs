@@ -232,7 +232,12 @@ fn insert_f32<P: Payload>(
     };
     let parts: Vec<ScanPart> = ends
         .par_chunks(chunk)
-        .map(|part| scan_part(&scan, part))
+        // One cache per worker job, not per chunk: what it holds only saves pushes, the
+        // free set after sorting is the same.
+        .map_init(
+            || vec![u64::MAX; if config.ray_casting { RECENT } else { 0 }],
+            |recent, part| scan_part(&scan, part, recent),
+        )
         .collect();
 
     let mut free: Vec<u64> = Vec::with_capacity(parts.iter().map(|p| p.free.len()).sum());
@@ -400,15 +405,15 @@ struct ScanPart {
 /// Entries of the per-worker cache of recently collected free cells.
 const RECENT: usize = 1 << 16;
 
-/// Traces the rays to `ends`.
-fn scan_part(scan: &ScanSettings<'_>, ends: &[[f32; 3]]) -> ScanPart {
+/// Traces the rays to `ends`, filtering repeated free cells through `recent` (a
+/// direct-mapped cache of [`RECENT`] lane keys).
+fn scan_part(scan: &ScanSettings<'_>, ends: &[[f32; 3]], recent: &mut [u64]) -> ScanPart {
     let (coder, origin) = (scan.coder, scan.origin);
     let mut part = ScanPart {
         free: Vec::new(),
         hits: Vec::with_capacity(ends.len()),
         rejected: 0,
     };
-    let mut recent = vec![u64::MAX; if scan.ray_casting { RECENT } else { 0 }];
     for &p in ends {
         let d = [p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]];
         // OctoMap: (p - origin).norm(), a float sum of float squares, in double.

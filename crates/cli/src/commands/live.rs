@@ -191,6 +191,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .count();
     println!("  ({absent} instance(s) absent)");
     let path = |name: &str, p: &semcell_live::PathCost| {
+        if p.frames == 0 {
+            return;
+        }
         println!(
             "  {name:<14} {:>4} frame(s) {:>8.1} ms/frame ({:.1} ms perception, {:.1} % of the pixels)",
             p.frames,
@@ -199,7 +202,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             100.0 * p.perceived_fraction
         );
     };
-    path("whole frame", &summary.keyframes);
+    path("whole frame", &summary.whole);
     path("regions", &summary.regions);
     path("geometry only", &summary.geometry_only);
     if let Some(r) = summary.unchanged_over_full {

@@ -204,11 +204,13 @@ mod tests {
         // Pixel (50, 50) = grid (25, 25): the leaf centre depth, exactly (f32).
         assert_eq!(view.depth_at(25, 25), Some(2.025));
         assert_eq!(view.label_at(25, 25), 7);
-        // The wall spans x in [-0.5, 0.5) m at 2.025 m: u = 50 +- 100 * 0.5 / 2.025 =
-        // 50 +- 24.7 px, so pixel 20 (grid 10) is on it and pixel 10 (grid 5) is not.
-        assert!(view.depth_at(10, 25).is_some());
-        assert_eq!(view.depth_at(5, 25), None);
-        assert_eq!(view.label_at(5, 25), LABEL_NONE);
+        // The leftmost leaf's centre, x = -0.475 m at 2.025 m, projects to
+        // u = 50 - 100 * 0.475 / 2.025 = 26.54 and is drawn 100 * 0.025 / 2.025 =
+        // 1.23 px to each side: from 25.31, so pixel 26 (grid 13) is drawn, pixel 24
+        // (grid 12) is not.
+        assert!(view.depth_at(13, 25).is_some());
+        assert_eq!(view.depth_at(12, 25), None);
+        assert_eq!(view.label_at(12, 25), LABEL_NONE);
         // Beyond the depth range, nothing is drawn.
         let far = render_expected(&tree, &k, &Pose::IDENTITY, 2, 1.5);
         assert!(far.depth_m.iter().all(|&d| d == 0.0));
