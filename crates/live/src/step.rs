@@ -81,7 +81,7 @@ impl LiveMap {
             changed_samples: 0,
             measured_samples: 0,
         };
-        if self.frames % gate.keyframe_every as usize == 0 || self.tree.is_empty() {
+        if self.frames.is_multiple_of(gate.keyframe_every as usize) || self.tree.is_empty() {
             return full;
         }
         let c = changes(

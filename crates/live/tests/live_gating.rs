@@ -53,7 +53,7 @@ fn check(seed: u64) {
     let every = LiveConfig::default().gate.keyframe_every as usize;
     let stretch: Vec<_> = costs
         .iter()
-        .filter(|c| c.frame >= 10 && c.frame % every != 0)
+        .filter(|c| c.frame >= 10 && !c.frame.is_multiple_of(every))
         .filter(|c| events.iter().all(|&(a, b)| !(a..b).contains(&c.frame)))
         .collect();
     assert!(

@@ -88,7 +88,7 @@ pub fn export(
     });
     let text =
         serde_json::to_string_pretty(&meta).map_err(|e| FusionBenchError::Config(e.to_string()))?;
-    Ok(write(dir, "meta.json", text.as_bytes())?)
+    write(dir, "meta.json", text.as_bytes())
 }
 
 /// The frame's depth with the pixels the fusion drops for people set to 0.

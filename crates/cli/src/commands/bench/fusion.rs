@@ -104,7 +104,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .iter()
         .map(|c| parse_case(c))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    if args.repeats == 0 || args.stride == 0 || !(args.max_range > 0.0) {
+    if args.repeats == 0 || args.stride == 0 || args.max_range.is_nan() || args.max_range <= 0.0 {
         return Err(bad_input(anyhow::anyhow!(
             "--repeats and --stride must be at least 1 and --max-range positive"
         )));
@@ -135,13 +135,18 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             );
         }
     }
-    let mut bench = FusionBench::default();
-    bench.resolutions_m = args.resolutions.clone();
-    if !args.fusion_threads.is_empty() {
-        bench.threads = args.fusion_threads.clone();
-    }
-    bench.warmup = args.warmup;
-    bench.repeats = args.repeats;
+    let defaults = FusionBench::default();
+    let mut bench = FusionBench {
+        resolutions_m: args.resolutions.clone(),
+        threads: if args.fusion_threads.is_empty() {
+            defaults.threads.clone()
+        } else {
+            args.fusion_threads.clone()
+        },
+        warmup: args.warmup,
+        repeats: args.repeats,
+        ..defaults
+    };
     bench.fusion.cloud.stride = args.stride;
     bench.fusion.insert.max_range_m = Some(args.max_range);
     if let Some(m) = args.frames.max_depth {
