@@ -27,9 +27,12 @@ use semcell_core::{PointCloud, Pose};
 use serde::{Deserialize, Serialize};
 
 use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
-use crate::octree::ray::{lane_keys_between, LaneKey};
-use crate::octree::{Hit, KeyCoder, OcTreeKey, Octree, Payload};
+use crate::octree::ray::LaneKey;
+use crate::octree::{Hit, OcTreeKey, Octree, Payload};
 use crate::voxel::voxel_down_sample;
+use scan::{scan_part, CellIndex, ScanPart, ScanSettings, NO_CELL, OUTSIDE, RECENT};
+
+mod scan;
 use semcell_core::{LabelImage, RgbdFrame};
 
 /// How a cloud is inserted.
@@ -317,55 +320,6 @@ fn count_free_only(free: &[u64], occ: &[(u64, u32)]) -> usize {
     free.len() - both
 }
 
-/// Flag of a point's cell code when the point lies beyond the maximum range (its cell
-/// is not made occupied by it, but takes its attributes when another point makes it).
-const OUTSIDE: u64 = 1 << 63;
-/// "No cell": the point is outside the tree. Has [`OUTSIDE`] set.
-const NO_CELL: u64 = u64::MAX;
-
-/// Sorted distinct cell codes to their positions: open addressing, linear probing, at
-/// most half full (a lookup per point instead of a binary search).
-struct CellIndex {
-    slots: Vec<(u64, u32)>,
-    mask: usize,
-}
-
-impl CellIndex {
-    fn new(cells: &[u64]) -> Self {
-        let size = (2 * cells.len()).next_power_of_two().max(16);
-        let mut slots = vec![(NO_CELL, 0u32); size];
-        let mask = size - 1;
-        for (i, &c) in cells.iter().enumerate() {
-            let mut s = Self::slot(c, mask);
-            while slots[s].0 != NO_CELL {
-                s = (s + 1) & mask;
-            }
-            slots[s] = (c, i as u32);
-        }
-        Self { slots, mask }
-    }
-
-    #[inline]
-    fn slot(code: u64, mask: usize) -> usize {
-        (code.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) as usize & mask
-    }
-
-    #[inline]
-    fn get(&self, code: u64) -> Option<usize> {
-        let mut s = Self::slot(code, self.mask);
-        loop {
-            let (c, i) = self.slots[s];
-            if c == code {
-                return Some(i as usize);
-            }
-            if c == NO_CELL {
-                return None;
-            }
-            s = (s + 1) & self.mask;
-        }
-    }
-}
-
 /// Adds point `i`'s colour, label and weight to `hit`.
 #[inline]
 fn add_attributes<H: Hit>(
@@ -380,89 +334,4 @@ fn add_attributes<H: Hit>(
         Some(w) => hit.add_weighted_point(color, label, w[i]),
         None => hit.add_point(color, label),
     }
-}
-
-/// What every worker of a scan shares.
-struct ScanSettings<'a> {
-    coder: &'a KeyCoder,
-    origin: [f32; 3],
-    /// The origin's key, `None` outside the tree (then no ray is cast).
-    key_origin: Option<OcTreeKey>,
-    max_range: Option<f64>,
-    ray_casting: bool,
-    /// Record one code per point (beyond the range flagged, none = [`NO_CELL`]) for
-    /// the attribute pass; else only the codes of the points within range.
-    keep_outside: bool,
-}
-
-/// One worker's share of a scan.
-struct ScanPart {
-    free: Vec<u64>,
-    hits: Vec<u64>,
-    rejected: usize,
-}
-
-/// Entries of the per-worker cache of recently collected free cells.
-const RECENT: usize = 1 << 16;
-
-/// Traces the rays to `ends`, filtering repeated free cells through `recent` (a
-/// direct-mapped cache of [`RECENT`] lane keys).
-fn scan_part(scan: &ScanSettings<'_>, ends: &[[f32; 3]], recent: &mut [u64]) -> ScanPart {
-    let (coder, origin) = (scan.coder, scan.origin);
-    let mut part = ScanPart {
-        free: Vec::new(),
-        hits: Vec::with_capacity(ends.len()),
-        rejected: 0,
-    };
-    for &p in ends {
-        let d = [p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]];
-        // OctoMap: (p - origin).norm(), a float sum of float squares, in double.
-        let norm = ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) as f64).sqrt();
-        let within = scan.max_range.is_none_or(|r| norm <= r);
-        let (end, key_end) = if within {
-            match coder.key_checked_f32(p) {
-                Some(k) => {
-                    part.hits.push(k.morton());
-                    (p, Some(k))
-                }
-                None => {
-                    if scan.keep_outside {
-                        part.hits.push(NO_CELL);
-                    }
-                    part.rejected += 1;
-                    continue;
-                }
-            }
-        } else {
-            if scan.keep_outside {
-                part.hits.push(
-                    coder
-                        .key_checked_f32(p)
-                        .map_or(NO_CELL, |k| k.morton() | OUTSIDE),
-                );
-            }
-            // OctoMap: origin + (p - origin).normalized() * (float) maxrange.
-            let r = scan.max_range.unwrap_or(f64::INFINITY) as f32;
-            let len = norm as f32;
-            let end = [0, 1, 2].map(|a| origin[a] + (d[a] / len) * r);
-            (end, coder.key_checked_f32(end))
-        };
-        if !scan.ray_casting {
-            continue;
-        }
-        let (Some(key_origin), Some(key_end)) = (scan.key_origin, key_end) else {
-            part.rejected += usize::from(!within);
-            continue;
-        };
-        // Lane keys are cheap to hash; Morton codes are computed for the survivors.
-        let free = &mut part.free;
-        lane_keys_between(coder, origin, key_origin, end, key_end, |packed| {
-            let slot = &mut recent[(packed.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 48) as usize];
-            if *slot != packed {
-                *slot = packed;
-                free.push(packed);
-            }
-        });
-    }
-    part
 }
