@@ -62,6 +62,30 @@ fn live_over_a_synthetic_sequence_resumes_exactly() {
         "{summary}"
     );
     assert!(dir.join("one/live/map.ot.labels.json").is_file());
+    // The gated run's per-frame costs.
+    let run = read_json(&dir.join("one/live-run.json"));
+    assert_eq!(run["costs"].as_array().unwrap().len(), 36);
+    assert_eq!(
+        run["costs"][0]["path"], "whole",
+        "the first frame is perceived whole"
+    );
+
+    // "Where is X" from the saved map alone, under 10 ms (the bound).
+    let instances = read_json(&dir.join("one/live/instances.json"));
+    let class = instances["instances"]
+        .as_array()
+        .and_then(|a| a.iter().find(|i| i["state"] == "confirmed"))
+        .map(|i| i["class"].as_str().unwrap().to_string())
+        .expect("a confirmed instance");
+    let asked = semcell(&["live", "--cell", "one", "--where", &class], dir);
+    let text = String::from_utf8_lossy(&asked.stdout);
+    assert!(asked.status.success() && text.contains(&class), "{text}");
+    let ms: f64 = text
+        .rsplit("answered from the map in ")
+        .next()
+        .and_then(|t| t.trim().trim_end_matches("ms").trim().parse().ok())
+        .expect("the query's time");
+    assert!(ms < 10.0, "{ms} ms");
 
     let half = semcell(
         &[

@@ -40,6 +40,8 @@ Examples:
   semcell live --cell shelf-cell --dataset ../shared/data/rgbd/apc_shelf --every 10
   # Look for the screwdriver in every frame; perceive whole frames every 20
   semcell live --cell seq-cell --dataset seq --oracle --find screwdriver --keyframe-every 20
+  # Where is the bottle? From the saved map alone
+  semcell live --cell shelf-cell --where bottle
   # Another resolution or any LiveConfig field
   semcell live --cell c --dataset seq --oracle --resolution 0.01 --live-config live.json";
 
@@ -75,10 +77,17 @@ pub struct Args {
     /// objects the cell's ontology puts them on are perceived in every frame.
     #[arg(long, value_name = "NAME,NAME", value_delimiter = ',')]
     find: Vec<String>,
+    /// Answer "where is NAME" from the saved live map (no frames, no perception):
+    /// its live instances, most recently seen first, and the query's time.
+    #[arg(long = "where", value_name = "NAME")]
+    where_is: Option<String>,
 }
 
 /// Runs `semcell live`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if let Some(name) = &args.where_is {
+        return where_is(&args.cell.join("live"), name);
+    }
     let store = CellStore::open_or_create(&args.cell).map_err(recon_error)?;
     let out = store.dir().join("live");
     let source = args.frames.open()?;
@@ -214,6 +223,30 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let run_file = store.dir().join("live-run.json");
     let text = serde_json::to_string_pretty(&summary)?;
     semcell_io::atomic_write(&run_file, |w| std::io::Write::write_all(w, text.as_bytes()))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `--where NAME`: the saved map's live instances of `NAME`, timed.
+fn where_is(dir: &std::path::Path, name: &str) -> anyhow::Result<ExitCode> {
+    let map = LiveMap::load(dir).bad_input()?;
+    let t = std::time::Instant::now();
+    let found = map.where_is(name);
+    let ms = t.elapsed().as_secs_f64() * 1e3;
+    if found.is_empty() {
+        println!("no live {name:?} in {} ({ms:.3} ms)", dir.display());
+    }
+    for i in &found {
+        let c = i.centroid_world;
+        let at = i
+            .last_seen_s
+            .map(|s| format!(" (t = {s:.3} s)"))
+            .unwrap_or_default();
+        println!(
+            "#{} {} at ({:.3}, {:.3}, {:.3}) m, {:?}, last seen frame {}{at}",
+            i.id, i.class, c.x, c.y, c.z, i.state, i.last_seen_frame
+        );
+    }
+    println!("answered from the map in {ms:.3} ms");
     Ok(ExitCode::SUCCESS)
 }
 
