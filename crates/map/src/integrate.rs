@@ -27,9 +27,12 @@ use semcell_core::{PointCloud, Pose};
 use serde::{Deserialize, Serialize};
 
 use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
-use crate::octree::ray::{for_each_ray_lane_key, LaneKey};
-use crate::octree::{Hit, KeyCoder, OcTreeKey, Octree, Payload};
+use crate::octree::ray::LaneKey;
+use crate::octree::{Hit, OcTreeKey, Octree, Payload};
 use crate::voxel::voxel_down_sample;
+use scan::{scan_part, CellIndex, ScanPart, ScanSettings, NO_CELL, OUTSIDE, RECENT};
+
+mod scan;
 use semcell_core::{LabelImage, RgbdFrame};
 
 /// How a cloud is inserted.
@@ -217,35 +220,67 @@ fn insert_f32<P: Payload>(
     };
 
     let chunk = (ends.len() / (4 * rayon::current_num_threads().max(1))).max(1024);
+    let with_attrs = std::mem::size_of::<P::Hit>() > 0 && (colors.is_some() || labels.is_some());
+    // Without `discretize` the ends are the points: each keeps its index, so the hit
+    // cells' attributes come from one sort instead of a lookup per point.
+    let point_ends = !(config.discretize && config.ray_casting);
+    let key_origin = coder.key_checked_f32(origin);
+    let scan = ScanSettings {
+        coder: &coder,
+        origin,
+        key_origin,
+        max_range,
+        ray_casting: config.ray_casting,
+        keep_outside: with_attrs && point_ends,
+    };
     let parts: Vec<ScanPart> = ends
         .par_chunks(chunk)
-        .map(|c| scan_part(&coder, c, origin, max_range, config.ray_casting))
+        // One cache per worker job, not per chunk: what it holds only saves pushes, the
+        // free set after sorting is the same.
+        .map_init(
+            || vec![u64::MAX; if config.ray_casting { RECENT } else { 0 }],
+            |recent, part| scan_part(&scan, part, recent),
+        )
         .collect();
 
-    // Occupied cells, sorted by Morton code, each with the attributes of every
-    // original point in it (with `discretize` too).
     let mut free: Vec<u64> = Vec::with_capacity(parts.iter().map(|p| p.free.len()).sum());
-    let mut cells: Vec<u64> = Vec::new();
+    let mut codes: Vec<u64> = Vec::with_capacity(parts.iter().map(|p| p.hits.len()).sum());
     for part in parts {
         rejected += part.rejected;
         free.extend(part.free);
-        cells.extend(part.hit_keys.iter().map(|k| k.morton()));
+        codes.extend(part.hits);
     }
+    // Occupied cells, sorted by Morton code, each with the attributes of every
+    // original point in it (with `discretize` too). Neighbouring pixels mostly share
+    // a cell: dropping repeats in a row first shortens the sort.
+    let mut cells: Vec<u64> = codes
+        .iter()
+        .copied()
+        .filter(|&c| c & OUTSIDE == 0)
+        .collect();
+    cells.dedup();
     cells.par_sort_unstable();
     cells.dedup();
     let mut hits: Vec<P::Hit> = vec![P::Hit::default(); cells.len()];
     // Occupancy-only payloads keep no attributes: skip the pass.
-    if std::mem::size_of::<P::Hit>() > 0 && (colors.is_some() || labels.is_some()) {
+    if with_attrs && point_ends {
+        // `codes` has one entry per point: its cell (flagged beyond the range) or none.
+        let index = CellIndex::new(&cells);
+        for (i, &c) in codes.iter().enumerate() {
+            if c == NO_CELL {
+                continue;
+            }
+            if let Some(k) = index.get(c & !OUTSIDE) {
+                add_attributes(&mut hits[k], i, colors, labels, weights);
+            }
+        }
+    } else if with_attrs {
         for (i, p) in points.iter().enumerate() {
             let Some(k) = coder.key_checked_f32(*p) else {
                 continue;
             };
             if let Ok(c) = cells.binary_search(&k.morton()) {
-                let (color, label) = (colors.map(|c| c[i]), labels.map(|l| l[i]));
-                match weights {
-                    Some(w) => hits[c].add_weighted_point(color, label, w[i]),
-                    None => hits[c].add_point(color, label),
-                }
+                add_attributes(&mut hits[c], i, colors, labels, weights);
             }
         }
     }
@@ -285,64 +320,18 @@ fn count_free_only(free: &[u64], occ: &[(u64, u32)]) -> usize {
     free.len() - both
 }
 
-/// One worker's share of a scan.
-struct ScanPart {
-    free: Vec<u64>,
-    hit_keys: Vec<OcTreeKey>,
-    rejected: usize,
-}
-
-/// Entries of the per-worker cache of recently collected free cells.
-const RECENT: usize = 1 << 16;
-
-fn scan_part(
-    coder: &KeyCoder,
-    ends: &[[f32; 3]],
-    origin: [f32; 3],
-    max_range: Option<f64>,
-    ray_casting: bool,
-) -> ScanPart {
-    let mut part = ScanPart {
-        free: Vec::new(),
-        hit_keys: Vec::new(),
-        rejected: 0,
-    };
-    let mut recent = vec![u64::MAX; RECENT];
-    for &p in ends {
-        let d = [p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]];
-        // OctoMap: (p - origin).norm(), a float sum of float squares, in double.
-        let norm = ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) as f64).sqrt();
-        let within = max_range.is_none_or(|r| norm <= r);
-        let end = if within {
-            match coder.key_checked_f32(p) {
-                Some(k) => part.hit_keys.push(k),
-                None => {
-                    part.rejected += 1;
-                    continue;
-                }
-            }
-            p
-        } else {
-            // OctoMap: origin + (p - origin).normalized() * (float) maxrange.
-            let r = max_range.unwrap_or(f64::INFINITY) as f32;
-            let len = norm as f32;
-            [0, 1, 2].map(|a| origin[a] + (d[a] / len) * r)
-        };
-        if !ray_casting {
-            continue;
-        }
-        // Lane keys are cheap to hash; Morton codes are computed for the survivors.
-        let free = &mut part.free;
-        let ok = for_each_ray_lane_key(coder, origin, end, |packed| {
-            let slot = &mut recent[(packed.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 48) as usize];
-            if *slot != packed {
-                *slot = packed;
-                free.push(packed);
-            }
-        });
-        if !ok {
-            part.rejected += usize::from(!within);
-        }
+/// Adds point `i`'s colour, label and weight to `hit`.
+#[inline]
+fn add_attributes<H: Hit>(
+    hit: &mut H,
+    i: usize,
+    colors: Option<&[[u8; 3]]>,
+    labels: Option<&[u16]>,
+    weights: Option<&[f32]>,
+) {
+    let (color, label) = (colors.map(|c| c[i]), labels.map(|l| l[i]));
+    match weights {
+        Some(w) => hit.add_weighted_point(color, label, w[i]),
+        None => hit.add_point(color, label),
     }
-    part
 }

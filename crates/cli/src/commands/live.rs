@@ -24,6 +24,12 @@ map.semcell (exact, versioned), instances.json, summary.json, map.bt, map.ot +
 map.ot.labels.json (OctoMap-readable, labels as colours), instances/<id>.ply (the
 instance's cells) and instances/<id>.json (oriented box, centroid, state, times).
 
+Perception runs on the whole frame every --keyframe-every frames and in between only
+where the measured depth disagrees with the map rendered into the view, on the regions
+of the --find objects (and of the static objects the ontology puts them on) and on
+instances not yet confirmed; frames where nothing changed update geometry only. Each
+frame's path and cost go to <cell>/live-run.json.
+
 Examples:
   # A synthetic sequence with oracle perception (its truth labels)
   semcell synth --sequence --out seq --seed 1
@@ -32,6 +38,10 @@ Examples:
   semcell live --cell seq-cell --dataset seq --oracle --resume
   # A real posed sequence with the default detector, saved every 10 frames
   semcell live --cell shelf-cell --dataset ../shared/data/rgbd/apc_shelf --every 10
+  # Look for the screwdriver in every frame; perceive whole frames every 20
+  semcell live --cell seq-cell --dataset seq --oracle --find screwdriver --keyframe-every 20
+  # Where is the bottle? From the saved map alone
+  semcell live --cell shelf-cell --where bottle
   # Another resolution or any LiveConfig field
   semcell live --cell c --dataset seq --oracle --resolution 0.01 --live-config live.json";
 
@@ -58,10 +68,26 @@ pub struct Args {
     /// A JSON file with LiveConfig fields (every field optional).
     #[arg(long, value_name = "FILE")]
     live_config: Option<PathBuf>,
+    /// Perceive the whole frame every K frames; in between only where the depth
+    /// disagrees with the map, the requested objects' regions and tentative instances
+    /// (1: every frame whole) [default: 10, the config's gate.keyframe_every].
+    #[arg(long, value_name = "K")]
+    keyframe_every: Option<u32>,
+    /// Objects always looked for: their regions in the map and those of the static
+    /// objects the cell's ontology puts them on are perceived in every frame.
+    #[arg(long, value_name = "NAME,NAME", value_delimiter = ',')]
+    find: Vec<String>,
+    /// Answer "where is NAME" from the saved live map (no frames, no perception):
+    /// its live instances, most recently seen first, and the query's time.
+    #[arg(long = "where", value_name = "NAME")]
+    where_is: Option<String>,
 }
 
 /// Runs `semcell live`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if let Some(name) = &args.where_is {
+        return where_is(&args.cell.join("live"), name);
+    }
     let store = CellStore::open_or_create(&args.cell).map_err(recon_error)?;
     let out = store.dir().join("live");
     let source = args.frames.open()?;
@@ -91,8 +117,24 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         if let Some(r) = args.resolution {
             config.resolution_m = r;
         }
+        if let Some(k) = args.keyframe_every {
+            config.gate.keyframe_every = k;
+        }
         LiveMap::new(config).bad_input()?
     };
+    if args.resume {
+        if let Some(k) = args.keyframe_every {
+            map.set_keyframe_every(k).bad_input()?;
+        }
+    }
+    let ontology = store.ontology().map_err(recon_error)?;
+    let mut requested = Vec::new();
+    for name in &args.find {
+        requested.push(name.clone());
+        if let Some(s) = ontology.static_for(name) {
+            requested.push(s.to_string());
+        }
+    }
     let skip = map.frames();
     if skip > source.len() {
         return Err(bad_input(anyhow::anyhow!(
@@ -110,6 +152,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     });
     let options = RunOptions {
         classes: Vec::new(),
+        requested,
         save_every: args.every,
         out_dir: Some(out.clone()),
     };
@@ -156,6 +199,54 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .filter(|i| i.state == semcell_live::InstanceState::Absent)
         .count();
     println!("  ({absent} instance(s) absent)");
+    let path = |name: &str, p: &semcell_live::PathCost| {
+        if p.frames == 0 {
+            return;
+        }
+        println!(
+            "  {name:<14} {:>4} frame(s) {:>8.1} ms/frame ({:.1} ms perception, {:.1} % of the pixels)",
+            p.frames,
+            p.ms_per_frame,
+            p.perception_ms_per_frame,
+            100.0 * p.perceived_fraction
+        );
+    };
+    path("whole frame", &summary.whole);
+    path("regions", &summary.regions);
+    path("geometry only", &summary.geometry_only);
+    if let Some(r) = summary.unchanged_over_full {
+        println!(
+            "  an unchanged frame costs {:.1} % of a whole-frame one",
+            100.0 * r
+        );
+    }
+    let run_file = store.dir().join("live-run.json");
+    let text = serde_json::to_string_pretty(&summary)?;
+    semcell_io::atomic_write(&run_file, |w| std::io::Write::write_all(w, text.as_bytes()))?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `--where NAME`: the saved map's live instances of `NAME`, timed.
+fn where_is(dir: &std::path::Path, name: &str) -> anyhow::Result<ExitCode> {
+    let map = LiveMap::load(dir).bad_input()?;
+    let t = std::time::Instant::now();
+    let found = map.where_is(name);
+    let ms = t.elapsed().as_secs_f64() * 1e3;
+    if found.is_empty() {
+        println!("no live {name:?} in {} ({ms:.3} ms)", dir.display());
+    }
+    for i in &found {
+        let c = i.centroid_world;
+        let at = i
+            .last_seen_s
+            .map(|s| format!(" (t = {s:.3} s)"))
+            .unwrap_or_default();
+        println!(
+            "#{} {} at ({:.3}, {:.3}, {:.3}) m, {:?}, last seen frame {}{at}",
+            i.id, i.class, c.x, c.y, c.z, i.state, i.last_seen_frame
+        );
+    }
+    println!("answered from the map in {ms:.3} ms");
     Ok(ExitCode::SUCCESS)
 }
 

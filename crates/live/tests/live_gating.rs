@@ -1,0 +1,100 @@
+//! Perception only where it is needed, on synthetic sequences with oracle perception:
+//! with the gate on, the issue's change-detection figures still hold (the same checks
+//! as `live_sequence.rs`), and on the static stretch before the first event only a
+//! small part of each non-key frame is perceived.
+
+mod sequence_figures;
+
+use semcell_live::{LiveConfig, PerceptionPath};
+use semcell_recon::OraclePerceiver;
+use semcell_synth::{EventKind, Sequence, SequenceConfig};
+use sequence_figures::{run_sequence_gated, RES};
+
+fn check(seed: u64) {
+    let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
+    let (fig, costs) = run_sequence_gated(&seq, &OraclePerceiver::from_cell(&seq.cell));
+    let f = format!("seed {seed}, gated: {fig:?}");
+    // The checks of live_sequence.rs, tolerances and reasons there.
+    assert!(fig.steady_tools >= 4, "most steady tools are seen: {f}");
+    assert_eq!(
+        fig.steady_one_instance, fig.steady_tools,
+        "one instance each: {f}"
+    );
+    assert_eq!(fig.id_switches, 0, "{f}");
+    // Gated, a tool's leaves get their class only in the frames that perceive them
+    // (keyframes, changes), so fewer of its cells are labelled and the column-filled
+    // centroid moves more: seed 1's screwdriver is at 1.35 voxels gated, 1.22 not.
+    assert!(fig.worst_centroid_error_m <= 1.4 * RES, "{f}");
+    assert!(fig.removed_absent_after.is_some_and(|n| n <= 5), "{f}");
+    assert!(fig.removed_gone_fraction >= 0.95, "{f}");
+    assert!(fig.removed_free_fraction.is_none_or(|x| x >= 0.95), "{f}");
+    assert!(fig.moved_reported && fig.moved_error_m <= 1.25 * RES, "{f}");
+    assert!(fig.added_confirmed_after.is_some_and(|n| n <= 8), "{f}");
+    assert!(fig.occluded_frames >= 60 && fig.occluded_kept, "{f}");
+    assert_eq!(fig.person_instances, 0, "{f}");
+    assert_eq!(fig.person_leaves, 0, "{f}");
+
+    // The static frames: from frame 10 (the map has seen most of the cell), none
+    // within 10 frames of an event's start or, for the box and the person, of its
+    // span; keyframes aside.
+    let events: Vec<(usize, usize)> = [
+        EventKind::Removed,
+        EventKind::Moved,
+        EventKind::Added,
+        EventKind::Occluded,
+        EventKind::Person,
+    ]
+    .into_iter()
+    .map(|k| {
+        let e = seq.event(k).unwrap();
+        (e.frame, e.until.unwrap_or(e.frame) + 10)
+    })
+    .collect();
+    let every = LiveConfig::default().gate.keyframe_every as usize;
+    let stretch: Vec<_> = costs
+        .iter()
+        .filter(|c| c.frame >= 10 && !c.frame.is_multiple_of(every))
+        .filter(|c| events.iter().all(|&(a, b)| !(a..b).contains(&c.frame)))
+        .collect();
+    assert!(
+        stretch.len() >= 5,
+        "a static stretch of {} frames",
+        stretch.len()
+    );
+    let fraction = stretch
+        .iter()
+        .map(|c| c.perceived_px as f64 / c.frame_px as f64)
+        .sum::<f64>()
+        / stretch.len() as f64;
+    let keyframes = costs
+        .iter()
+        .filter(|c| c.path == PerceptionPath::Whole)
+        .count();
+    let geometry = costs
+        .iter()
+        .filter(|c| c.path == PerceptionPath::GeometryOnly)
+        .count();
+    eprintln!(
+        "seed {seed}: {} static frames perceive {:.1} % of the pixels on average; \
+         {keyframes} keyframes, {geometry} geometry-only frames of {}",
+        stretch.len(),
+        100.0 * fraction,
+        costs.len()
+    );
+    // A small fraction: the camera moves on a lap, so newly seen space is perceived.
+    assert!(
+        fraction <= 0.25,
+        "seed {seed}: {:.3} of the pixels perceived",
+        fraction
+    );
+}
+
+#[test]
+fn seed_1_gated() {
+    check(1);
+}
+
+#[test]
+fn seed_2_gated() {
+    check(2);
+}
