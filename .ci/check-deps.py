@@ -25,6 +25,7 @@ ALLOWED = {
     "semcell-metrics": {"semcell-core", "semcell-io"},
     "semcell-bench": {"semcell-core", "semcell-io", "semcell-metrics", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
     "semcell-server": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
+    "semcell-ros": {"semcell-core", "semcell-io", "semcell-map", "semcell-msgs", "semcell-recon"},  # the ROS 2 node over zenoh
     "semcell": None,  # the binary may depend on everything
 }
 INFERENCE_HTTP = {"tract-onnx", "tract-core", "tract-hir", "ort", "ort-sys", "axum", "hyper", "tokio", "reqwest"}
@@ -43,7 +44,14 @@ NO_HEAVY = {
     "semcell-testkit": HEAVY,
     "semcell-metrics": INFERENCE_HTTP,  # plots are its job, inference is not
     "semcell-live": {"axum", "hyper", "tokio", "reqwest", "plotters"},  # inference comes through recon
+    "semcell-ros": {"axum", "hyper", "reqwest", "plotters", "burn", "candle-core"},  # no HTTP server, no training
 }
+# Zenoh (and any other robot middleware) lives in semcell-ros alone: every other crate but
+# the binary on top must not pull it, even transitively.
+MIDDLEWARE = {"zenoh", "zenoh-ext", "rustdds", "ros2-client"}
+for _crate in ALLOWED:
+    if _crate not in ("semcell-ros", "semcell"):
+        NO_HEAVY[_crate] = NO_HEAVY.get(_crate, set()) | MIDDLEWARE
 
 
 def main() -> int:

@@ -60,6 +60,8 @@ enum Command {
     Bench(bench::Args),
     /// Serve the HTTP API and the web GUI.
     Serve(serve::Args),
+    /// A ROS 2 node over Zenoh (rmw_zenoh): camera topics in; cloud, markers, services out.
+    Ros(ros::Args),
 }
 
 fn main() -> ExitCode {
@@ -91,6 +93,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         Command::Dataset(a) => dataset::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Serve(a) => serve::run(a),
+        Command::Ros(a) => ros::run(a),
     }
 }
 

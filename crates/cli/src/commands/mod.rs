@@ -13,6 +13,7 @@ pub mod models_import;
 pub mod offline;
 pub mod online;
 pub mod ontology;
+pub mod ros;
 pub mod segment;
 pub mod serve;
 pub mod synth;

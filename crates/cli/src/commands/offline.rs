@@ -174,9 +174,24 @@ impl CellArgs {
 
     /// The perceiver: the oracle for `--oracle`, else the models (loaded once).
     pub fn perceiver(&self) -> anyhow::Result<Arc<dyn Perceiver>> {
-        let p = &self.perception;
+        self.perception.perceiver(self.frames.dataset.as_deref())
+    }
+
+    /// An engine over the cell with the perceiver for both stages.
+    pub fn engine(&self) -> anyhow::Result<Engine> {
+        let perceiver = self.perceiver()?;
+        let config = self.stage_config()?;
+        Engine::open(&self.cell, perceiver.clone(), perceiver, config).map_err(recon_error)
+    }
+}
+
+impl PerceptionArgs {
+    /// The perceiver: the oracle of the synthetic cell `dataset` for `--oracle`, else
+    /// the models (loaded once).
+    pub fn perceiver(&self, dataset: Option<&Path>) -> anyhow::Result<Arc<dyn Perceiver>> {
+        let p = self;
         if p.oracle {
-            let Some(dir) = &self.frames.dataset else {
+            let Some(dir) = dataset else {
                 return Err(bad_input(anyhow::anyhow!(
                     "--oracle needs --dataset DIR, a cell written by `semcell synth`"
                 )));
@@ -195,13 +210,6 @@ impl CellArgs {
         .map_err(recon_error)
         .context("loading the perception models")?;
         Ok(Arc::new(loaded.perceiver))
-    }
-
-    /// An engine over the cell with the perceiver for both stages.
-    pub fn engine(&self) -> anyhow::Result<Engine> {
-        let perceiver = self.perceiver()?;
-        let config = self.stage_config()?;
-        Engine::open(&self.cell, perceiver.clone(), perceiver, config).map_err(recon_error)
     }
 }
 

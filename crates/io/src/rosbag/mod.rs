@@ -41,12 +41,13 @@ mod tf;
 mod write;
 
 pub use convert::{
-    camera_info_from, image_from_color, image_from_depth, intrinsics_from_camera_info,
-    pose_msg_from, transform_from_pose,
+    camera_info_from, color_from_compressed, color_from_image, depth_from_compressed,
+    depth_from_image, image_from_color, image_from_depth, intrinsics_from_camera_info,
+    parts_from_pose, parts_from_transform, pose_msg_from, transform_from_pose,
 };
 pub use read::BagFrames;
 pub use stream::{for_each_message, ChannelInfo};
-pub use tf::TfBuffer;
+pub use tf::{Series, TfBuffer};
 pub use write::BagWriter;
 
 use semcell_core::Intrinsics;

@@ -1,0 +1,200 @@
+//! `semcell ros`: the engine as a ROS 2 node over Zenoh (rmw_zenoh's wire format).
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+use anyhow::Context;
+use semcell_recon::Engine;
+use semcell_ros::app::{AppConfig, Topics};
+use semcell_ros::config::{domain_id_from_env, summary, ZenohOptions};
+use semcell_ros::frames::PairingConfig;
+use semcell_ros::names::NodeName;
+use semcell_ros::RosError;
+
+use super::offline::{recon_error, PerceptionArgs};
+use crate::exit::{bad_input, ResultExt};
+
+const HELP: &str = "\
+A ROS 2 node over Zenoh with rmw_zenoh's wire format: ROS 2 nodes on rmw_zenoh_cpp (through
+the router `ros2 run rmw_zenoh_cpp rmw_zenohd`, tcp/localhost:7447) see its topics and
+services. It pairs colour, depth, CameraInfo and PoseStamped messages by stamp into
+frames; the services run the engine on the latest frame, one job at a time (a second
+request while one runs is answered at once with success false, \"busy\"):
+  semcell/find_tool    semcell_msgs/srv/FindTool    find a tool (the online stage for it)
+  semcell/survey       semcell_msgs/srv/Survey      survey the static objects
+  semcell/reconstruct  semcell_msgs/srv/Reconstruct every tool of the ontology
+  semcell/octomap_binary octomap_msgs/srv/GetOctomap the last result's octree
+and each result is published: semcell/semantic_cloud (PointCloud2: x y z rgb label
+instance), semcell/markers (MarkerArray), semcell/detections_3d and _2d, and latched
+semcell/label_info (LabelInfo) and semcell/octomap_binary (Octomap).
+
+The Zenoh session: mode client, connect tcp/localhost:7447, multicast scouting off;
+ZENOH_SESSION_CONFIG_URI replaces this with a Zenoh config file, ZENOH_CONFIG_OVERRIDE
+('key=value;...') changes keys, --connect replaces the endpoints. ROS_DOMAIN_ID is the
+domain (0). The effective settings are printed at start.
+
+Examples:
+  # The cell surveyed and its ontology set as for `semcell online`, a RealSense on rmw_zenoh
+  semcell ontology set keyboard --on surface --task typing --cell desk-cell
+  semcell ros --cell desk-cell
+  # Other camera topics (ROS-style remapping) and a pose topic from a localiser
+  semcell ros --cell desk-cell -r /camera/camera/color/image_raw:=/rgb/image \\
+      -r /camera/camera/aligned_depth_to_color/image_raw:=/depth/image \\
+      -r /camera/camera/color/camera_info:=/rgb/camera_info -r /camera/pose:=/localiser/pose
+  # From ROS 2
+  ros2 service call /semcell/find_tool semcell_msgs/srv/FindTool \"{tool_name: keyboard}\"
+  # A router elsewhere, or a peer listening on a port
+  semcell ros --cell desk-cell --connect tcp/127.0.0.1:7448";
+
+/// Arguments of `semcell ros`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = HELP, verbatim_doc_comment)]
+pub struct Args {
+    /// The cell store directory (its ontology, survey and results).
+    #[arg(long, value_name = "DIR")]
+    pub cell: PathBuf,
+    /// Stage config (JSON: {"offline": {...}, "online": {...}}; every field optional).
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Zenoh endpoints to connect to, instead of the config's (repeatable).
+    #[arg(long, value_name = "ENDPOINT")]
+    pub connect: Vec<String>,
+    /// Node name.
+    #[arg(long, default_value = "semcell")]
+    pub node_name: String,
+    /// Node namespace (relative names resolve in it).
+    #[arg(long, default_value = "/")]
+    pub namespace: String,
+    /// Remap a topic or service name, `FROM:=TO` (repeatable); FROM is a default name as
+    /// `--help` lists them.
+    #[arg(short = 'r', long = "remap", value_name = "FROM:=TO")]
+    pub remaps: Vec<String>,
+    /// Also take colour from this `CompressedImage` (JPEG/PNG) topic.
+    #[arg(long, value_name = "TOPIC")]
+    pub color_compressed: Option<String>,
+    /// Frames without a pose: no pose topic (results in the camera frame).
+    #[arg(long)]
+    pub no_pose: bool,
+    /// Colour/depth/pose stamps pair when closer than this, seconds.
+    #[arg(long, default_value_t = 0.02)]
+    pub max_dt_s: f64,
+    /// Units per metre of 16UC1 depth (REP-118: millimetres).
+    #[arg(long, default_value_t = 1000.0)]
+    pub depth_scale: f64,
+    /// The frame posed results are published in.
+    #[arg(long, default_value = "map")]
+    pub map_frame: String,
+    /// Stop after this many seconds (tests, bounded runs) [default: run until killed].
+    #[arg(long, value_name = "SECS")]
+    pub exit_after_secs: Option<f64>,
+    #[command(flatten)]
+    pub perception: PerceptionArgs,
+}
+
+/// Runs `semcell ros`.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    if !(args.max_dt_s > 0.0 && args.depth_scale > 0.0) {
+        return Err(anyhow::anyhow!("--max-dt-s and --depth-scale must be positive")).bad_input();
+    }
+    let topics = remapped(Topics::default(), &args)?;
+    let zenoh = ZenohOptions::from_env(args.connect.clone()).build().map_err(ros_error)?;
+    let domain_id = domain_id_from_env().map_err(ros_error)?;
+    eprintln!("semcell: zenoh: {}", summary(&zenoh));
+    let stages = match &args.config {
+        Some(p) => semcell_recon::config::StageConfig::from_file(p).bad_input()?,
+        None => Default::default(),
+    };
+    let perceiver = args.perception.perceiver(None)?;
+    eprintln!("semcell: perception: {}", perceiver.describe());
+    let engine = Engine::open(&args.cell, perceiver.clone(), perceiver, stages)
+        .map_err(recon_error)
+        .with_context(|| format!("opening cell {:?}", args.cell))?;
+    let config = AppConfig {
+        node: NodeName {
+            domain_id,
+            namespace: args.namespace.clone(),
+            name: args.node_name.clone(),
+            enclave: "/".into(),
+        },
+        zenoh,
+        topics,
+        pairing: PairingConfig {
+            max_dt_s: args.max_dt_s,
+            depth_scale: args.depth_scale,
+            require_pose: !args.no_pose,
+            ..Default::default()
+        },
+        map_frame: args.map_frame.clone(),
+        log_every: Duration::from_secs(5),
+    };
+    let stop = Arc::new(AtomicBool::new(false));
+    if let Some(secs) = args.exit_after_secs {
+        let stop = stop.clone();
+        std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_secs_f64(secs.max(0.0)));
+            stop.store(true, Ordering::Relaxed);
+        });
+    }
+    semcell_ros::app::run(config, Arc::new(engine), &stop, |node| {
+        for key in node.token_keys() {
+            eprintln!("semcell: liveliness {key}");
+        }
+        eprintln!("semcell: node {} ready", node.qualify(&node.name().name));
+    })
+    .map_err(ros_error)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The topics with `--remap`, `--color-compressed` and `--no-pose` applied.
+fn remapped(mut t: Topics, args: &Args) -> anyhow::Result<Topics> {
+    t.color_compressed = args.color_compressed.clone();
+    if args.no_pose {
+        t.pose = None;
+    }
+    for r in &args.remaps {
+        let Some((from, to)) = r.split_once(":=").filter(|(f, t)| !f.is_empty() && !t.is_empty())
+        else {
+            return Err(bad_input(anyhow::anyhow!("--remap {r:?}: expected FROM:=TO")));
+        };
+        let mut hits = 0;
+        let mut names: Vec<&mut String> = vec![
+            &mut t.color,
+            &mut t.depth,
+            &mut t.camera_info,
+            &mut t.cloud,
+            &mut t.markers,
+            &mut t.detections_3d,
+            &mut t.detections_2d,
+            &mut t.label_info,
+            &mut t.octomap,
+            &mut t.find_tool,
+            &mut t.survey,
+            &mut t.reconstruct,
+            &mut t.get_octomap,
+        ];
+        names.extend(t.pose.as_mut());
+        for n in names {
+            if n.trim_start_matches('/') == from.trim_start_matches('/') {
+                *n = to.to_string();
+                hits += 1;
+            }
+        }
+        if hits == 0 {
+            return Err(bad_input(anyhow::anyhow!(
+                "--remap {r:?}: {from:?} is none of the node's topic or service names (see --help)"
+            )));
+        }
+    }
+    Ok(t)
+}
+
+fn ros_error(e: RosError) -> anyhow::Error {
+    if e.is_bad_input() {
+        bad_input(e)
+    } else {
+        anyhow::Error::new(e)
+    }
+}

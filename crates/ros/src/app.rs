@@ -1,0 +1,193 @@
+//! `semcell ros`: the engine as a ROS 2 node.
+//!
+//! Subscriptions feed the [`Assembler`]; the services run the engine on the latest frame
+//! (one job at a time, as the HTTP server: a survey, reconstruction or find requested
+//! while one runs is answered at once with `success: false`, "busy"); each online result
+//! is published as the semantic cloud, markers and detections, and, latched, the label
+//! names and the octomap. Defaults of every name are in [`Topics::default`]; relative
+//! names resolve in the node's namespace.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use semcell_msgs::types::geometry_msgs::PoseStamped;
+use semcell_msgs::types::octomap_msgs::Octomap;
+use semcell_msgs::types::sensor_msgs::{CameraInfo, CompressedImage, Image, PointCloud2};
+use semcell_msgs::types::vision_msgs::{Detection2DArray, Detection3DArray, LabelInfo};
+use semcell_msgs::types::visualization_msgs::MarkerArray;
+use semcell_recon::Engine;
+
+use crate::frames::{Assembler, PairingConfig};
+use crate::names::{NodeName, Qos};
+use crate::node::{Node, Publisher, Subscription};
+use crate::RosError;
+
+mod jobs;
+mod services;
+
+/// Topic and service names (remappable from the command line).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Topics {
+    /// Colour `sensor_msgs/Image` (rgb8, bgr8, ...).
+    pub color: String,
+    /// Colour `sensor_msgs/CompressedImage` (JPEG/PNG); `None`: not subscribed.
+    pub color_compressed: Option<String>,
+    /// Depth `sensor_msgs/Image` (16UC1 mm, 32FC1 m), registered to colour.
+    pub depth: String,
+    /// The colour camera's `CameraInfo`.
+    pub camera_info: String,
+    /// `geometry_msgs/PoseStamped` holding `world_from_camera`; `None`: frames unposed.
+    pub pose: Option<String>,
+    /// Published: the semantic `PointCloud2`.
+    pub cloud: String,
+    /// Published: `visualization_msgs/MarkerArray`.
+    pub markers: String,
+    /// Published: `vision_msgs/Detection3DArray`.
+    pub detections_3d: String,
+    /// Published: `vision_msgs/Detection2DArray`.
+    pub detections_2d: String,
+    /// Published, latched: `vision_msgs/LabelInfo`.
+    pub label_info: String,
+    /// Published, latched: `octomap_msgs/Octomap`.
+    pub octomap: String,
+    /// Service `semcell_msgs/FindTool`.
+    pub find_tool: String,
+    /// Service `semcell_msgs/Survey`.
+    pub survey: String,
+    /// Service `semcell_msgs/Reconstruct`.
+    pub reconstruct: String,
+    /// Service `octomap_msgs/GetOctomap`.
+    pub get_octomap: String,
+}
+
+impl Default for Topics {
+    /// The RealSense ROS 2 wrapper's topics (`realsense2_camera`, `align_depth` on,
+    /// as `semcell_io::rosbag::BagTopics`) and `~`-style outputs under `semcell/`.
+    fn default() -> Self {
+        Self {
+            color: "/camera/camera/color/image_raw".into(),
+            color_compressed: None,
+            depth: "/camera/camera/aligned_depth_to_color/image_raw".into(),
+            camera_info: "/camera/camera/color/camera_info".into(),
+            pose: Some("/camera/pose".into()),
+            cloud: "semcell/semantic_cloud".into(),
+            markers: "semcell/markers".into(),
+            detections_3d: "semcell/detections_3d".into(),
+            detections_2d: "semcell/detections_2d".into(),
+            label_info: "semcell/label_info".into(),
+            octomap: "semcell/octomap_binary".into(),
+            find_tool: "semcell/find_tool".into(),
+            survey: "semcell/survey".into(),
+            reconstruct: "semcell/reconstruct".into(),
+            get_octomap: "semcell/octomap_binary".into(),
+        }
+    }
+}
+
+/// Everything the node needs besides the engine.
+#[derive(Debug, Clone)]
+pub struct AppConfig {
+    /// Node name, namespace, domain.
+    pub node: NodeName,
+    /// The session's configuration ([`crate::config::ZenohOptions::build`]).
+    pub zenoh: zenoh::Config,
+    /// Names.
+    pub topics: Topics,
+    /// Pairing of colour, depth and pose.
+    pub pairing: PairingConfig,
+    /// The frame posed results are published in (`map`).
+    pub map_frame: String,
+    /// At most one log line per problem per this period.
+    pub log_every: Duration,
+}
+
+/// The outputs' publishers.
+pub(crate) struct Outputs {
+    pub cloud: Publisher<PointCloud2>,
+    pub markers: Publisher<MarkerArray>,
+    pub detections_3d: Publisher<Detection3DArray>,
+    pub detections_2d: Publisher<Detection2DArray>,
+    pub label_info: Publisher<LabelInfo>,
+    pub octomap: Publisher<Octomap>,
+}
+
+/// The running node's state shared by its threads.
+pub(crate) struct Shared {
+    pub engine: Arc<Engine>,
+    pub frames: Arc<Mutex<Assembler>>,
+    pub outputs: Outputs,
+    pub busy: AtomicBool,
+    pub last: Mutex<Option<Arc<jobs::Result>>>,
+    pub map_frame: String,
+}
+
+/// Runs the node until `stop` is set; `on_ready` gets the node once every entity is
+/// declared (its liveliness keys, for the log).
+pub fn run(
+    config: AppConfig,
+    engine: Arc<Engine>,
+    stop: &AtomicBool,
+    on_ready: impl FnOnce(&Node),
+) -> Result<(), RosError> {
+    let node = Node::open(config.zenoh.clone(), config.node.clone())?;
+    let t = &config.topics;
+    let frames = Arc::new(Mutex::new(Assembler::new(config.pairing.clone(), config.log_every)));
+    let _subscriptions = subscribe(&node, t, &frames)?;
+    let outputs = Outputs {
+        cloud: node.publisher(&t.cloud, Qos::reliable(5))?,
+        markers: node.publisher(&t.markers, Qos::reliable(5))?,
+        detections_3d: node.publisher(&t.detections_3d, Qos::reliable(5))?,
+        detections_2d: node.publisher(&t.detections_2d, Qos::reliable(5))?,
+        label_info: node.publisher(&t.label_info, Qos::latched(1))?,
+        octomap: node.publisher(&t.octomap, Qos::latched(1))?,
+    };
+    let shared = Arc::new(Shared {
+        engine,
+        frames,
+        outputs,
+        busy: AtomicBool::new(false),
+        last: Mutex::new(None),
+        map_frame: config.map_frame.clone(),
+    });
+    let servers = services::Servers::declare(&node, t)?;
+    on_ready(&node);
+    services::serve(servers, &shared, stop);
+    let f = shared.frames.lock().unwrap_or_else(|e| e.into_inner());
+    tracing::info!(frames = f.frames_made(), dropped = ?f.dropped(), "semcell ros stopped");
+    Ok(())
+}
+
+/// Subscribes the frame topics; the callbacks decode and hand each message to the
+/// assembler (malformed CDR is dropped and counted there).
+fn subscribe(
+    node: &Node,
+    t: &Topics,
+    frames: &Arc<Mutex<Assembler>>,
+) -> Result<Vec<Subscription>, RosError> {
+    let qos = Qos::reliable(10);
+    let mut subs = Vec::new();
+    macro_rules! sub {
+        ($topic:expr, $ty:ty, $what:literal, $method:ident) => {{
+            let f = frames.clone();
+            let topic: String = $topic.to_string();
+            subs.push(node.subscribe::<$ty, _>(&topic, qos, move |msg, _| {
+                let mut a = f.lock().unwrap_or_else(|e| e.into_inner());
+                match msg {
+                    Ok(m) => a.$method(&m),
+                    Err(e) => a.reject(concat!("malformed ", $what), || format!("{topic}: {e}")),
+                }
+            })?);
+        }};
+    }
+    sub!(t.color, Image, "colour image", on_color);
+    if let Some(c) = &t.color_compressed {
+        sub!(c, CompressedImage, "compressed image", on_compressed_color);
+    }
+    sub!(t.depth, Image, "depth image", on_depth);
+    sub!(t.camera_info, CameraInfo, "camera info", on_camera_info);
+    if let Some(p) = &t.pose {
+        sub!(p, PoseStamped, "pose", on_pose);
+    }
+    Ok(subs)
+}

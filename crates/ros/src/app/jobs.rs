@@ -1,0 +1,159 @@
+//! The engine's jobs on the latest frame, and the publication of their results.
+
+use std::sync::atomic::Ordering;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use semcell_core::RgbdFrame;
+use semcell_msgs::types::builtin_interfaces::Time;
+use semcell_msgs::types::std_msgs::Header;
+use semcell_recon::scene::OnlineOutput;
+use semcell_recon::OnlineRequest;
+
+use super::Shared;
+use crate::outputs;
+
+/// An online result with the frame it was computed on.
+pub(crate) struct Result {
+    /// The frame.
+    pub frame: RgbdFrame,
+    /// The engine's output.
+    pub output: OnlineOutput,
+}
+
+impl Result {
+    /// True when the frame had a pose: 3D outputs are in the map frame.
+    pub fn posed(&self) -> bool {
+        self.frame.world_from_camera.is_some()
+    }
+}
+
+/// Holds the node's one job slot; released when dropped.
+pub(crate) struct JobSlot(Arc<Shared>);
+
+impl JobSlot {
+    /// The slot, or `None` when a job runs ("busy").
+    pub fn take(shared: &Arc<Shared>) -> Option<Self> {
+        shared
+            .busy
+            .compare_exchange(false, true, Ordering::AcqRel, Ordering::Acquire)
+            .is_ok()
+            .then(|| Self(shared.clone()))
+    }
+}
+
+impl Drop for JobSlot {
+    fn drop(&mut self) {
+        self.0.busy.store(false, Ordering::Release);
+    }
+}
+
+/// The message of a refused job.
+pub(crate) const BUSY: &str = "busy: another survey, reconstruction or find is running; try again when it is done";
+
+/// The latest frame and when it was made.
+pub(crate) fn latest_frame(shared: &Shared) -> std::result::Result<(RgbdFrame, Instant), String> {
+    let frames = shared.frames.lock().unwrap_or_else(|e| e.into_inner());
+    match frames.latest() {
+        Some((f, at)) => Ok((f.clone(), at)),
+        None => {
+            let (c, d, p) = frames.queued();
+            Err(format!(
+                "no frame yet: nothing paired from the colour, depth, camera info and pose topics \
+                 ({c} colour, {d} depth, {p} poses waiting; dropped: {:?})",
+                frames.dropped()
+            ))
+        }
+    }
+}
+
+/// Surveys the latest frame; returns frames and static objects.
+pub(crate) fn survey(shared: &Shared) -> std::result::Result<(u32, u32), String> {
+    let (frame, _) = latest_frame(shared)?;
+    let input = serde_json::json!({"ros": frame.name});
+    let run = shared
+        .engine
+        .survey(&frame, input, &|_, _| {})
+        .map_err(|e| e.to_string())?;
+    let n = run.output.survey.objects.len() as u32;
+    tracing::info!(frame = %frame.name, objects = n, dir = %run.dir.display(), "survey done");
+    Ok((1, n))
+}
+
+/// Reconstructs the latest frame for `object` (every ontology object: `None`),
+/// publishes the result and returns it with the time from the frame's arrival to the
+/// cloud's publication.
+pub(crate) fn reconstruct(
+    shared: &Shared,
+    object: Option<String>,
+) -> std::result::Result<(Arc<Result>, Duration), String> {
+    let (frame, arrived) = latest_frame(shared)?;
+    let request = OnlineRequest {
+        object,
+        fallback: false,
+    };
+    let input = serde_json::json!({"ros": frame.name});
+    let run = shared
+        .engine
+        .reconstruct(&frame, &request, input, &|_, _| {})
+        .map_err(|e| e.to_string())?;
+    let result = Arc::new(Result {
+        frame,
+        output: run.output,
+    });
+    publish(shared, &result)?;
+    let latency = arrived.elapsed();
+    tracing::info!(
+        frame = %result.frame.name,
+        latency_ms = latency.as_secs_f64() * 1e3,
+        dir = %run.dir.display(),
+        "reconstruction published"
+    );
+    *shared.last.lock().unwrap_or_else(|e| e.into_inner()) = Some(result.clone());
+    Ok((result, latency))
+}
+
+/// The header of an output: the frame's stamp, the map frame when posed, else the
+/// camera's frame id (the frame name's part before `@`).
+pub(crate) fn header(shared: &Shared, frame: &RgbdFrame, in_map: bool) -> Header {
+    let t = frame.timestamp.unwrap_or(0.0).max(0.0);
+    let frame_id = if in_map {
+        shared.map_frame.clone()
+    } else {
+        frame.name.split('@').next().unwrap_or_default().to_string()
+    };
+    Header {
+        stamp: Time {
+            sec: t.floor() as i32,
+            nanosec: ((t - t.floor()) * 1e9).round().min(999_999_999.0) as u32,
+        },
+        frame_id,
+    }
+}
+
+/// Publishes a result's cloud, markers, detections, label names and octomap.
+fn publish(shared: &Shared, r: &Result) -> std::result::Result<(), String> {
+    let posed = r.posed();
+    let config = &shared.engine.config().online;
+    let (map, camera) = (header(shared, &r.frame, posed), header(shared, &r.frame, false));
+    let o = &shared.outputs;
+    let failed = |e: crate::RosError| e.to_string();
+    o.label_info
+        .publish(&outputs::label_info(&r.output, camera.clone()))
+        .map_err(failed)?;
+    let cloud = outputs::point_cloud(&r.frame, &r.output, config, map.clone())?;
+    o.cloud.publish(&cloud).map_err(failed)?;
+    o.detections_3d
+        .publish(&outputs::detections_3d(&r.output, posed, map.clone()))
+        .map_err(failed)?;
+    o.detections_2d
+        .publish(&outputs::detections_2d(&r.output, camera.clone()))
+        .map_err(failed)?;
+    o.markers
+        .publish(&outputs::markers(&r.output, posed, map))
+        .map_err(failed)?;
+    o.octomap
+        .publish(&outputs::octomap(&r.output, camera)?)
+        .map_err(failed)?;
+    Ok(())
+}
