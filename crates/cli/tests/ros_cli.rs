@@ -40,7 +40,9 @@ fn socket_inodes(pid: u32) -> Vec<String> {
     dir.filter_map(|e| std::fs::read_link(e.ok()?.path()).ok())
         .filter_map(|l| {
             let s = l.to_string_lossy().into_owned();
-            s.strip_prefix("socket:[")?.strip_suffix(']').map(String::from)
+            s.strip_prefix("socket:[")?
+                .strip_suffix(']')
+                .map(String::from)
         })
         .collect()
 }
@@ -53,7 +55,8 @@ fn sockets_of(pid: u32, table: &str, inodes: &[String]) -> Vec<(String, String)>
         .skip(1)
         .filter_map(|l| {
             let f: Vec<&str> = l.split_whitespace().collect();
-            (f.len() > 9 && inodes.iter().any(|i| i == f[9])).then(|| (f[1].to_string(), f[2].to_string()))
+            (f.len() > 9 && inodes.iter().any(|i| i == f[9]))
+                .then(|| (f[1].to_string(), f[2].to_string()))
         })
         .collect()
 }
@@ -64,7 +67,10 @@ fn loopback(addr: &str) -> bool {
     let host = addr.split(':').next().unwrap_or_default();
     match host.len() {
         8 => host.ends_with("7F"),
-        32 => host == "00000000000000000000000001000000" || (host.starts_with("0000000000000000FFFF0000") && host.ends_with("7F")),
+        32 => {
+            host == "00000000000000000000000001000000"
+                || (host.starts_with("0000000000000000FFFF0000") && host.ends_with("7F"))
+        }
         _ => false,
     }
 }
@@ -77,7 +83,12 @@ fn interop_with_an_rmw_zenoh_style_peer() {
     let root = semcell_testkit::workspace_root();
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    let o = semcell(&["ontology", "set", "keyboard", "--on", "surface", "--task", "typing", "--cell", "cell"], d);
+    let o = semcell(
+        &[
+            "ontology", "set", "keyboard", "--on", "surface", "--task", "typing", "--cell", "cell",
+        ],
+        d,
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let port = free_port();
     let result = d.join("peer.json");
@@ -100,18 +111,40 @@ fn interop_with_an_rmw_zenoh_style_peer() {
             break;
         }
     }
-    let config_line = peer_log.iter().find(|l| l.starts_with("peer: zenoh config")).cloned().unwrap_or_default();
+    let config_line = peer_log
+        .iter()
+        .find(|l| l.starts_with("peer: zenoh config"))
+        .cloned()
+        .unwrap_or_default();
     assert!(
-        config_line.contains(&format!("listen=[\"tcp/127.0.0.1:{port}\"]")) && config_line.contains("multicast=false"),
+        config_line.contains(&format!("listen=[\"tcp/127.0.0.1:{port}\"]"))
+            && config_line.contains("multicast=false"),
         "the peer listens on loopback only, multicast off: {peer_log:?}"
     );
     let log = d.join("semcell.log");
     let node = semcell_cmd()
         .current_dir(d)
-        .args(["-v", "ros", "--cell", "cell", "--connect", &format!("tcp/127.0.0.1:{port}")])
+        .args([
+            "-v",
+            "ros",
+            "--cell",
+            "cell",
+            "--connect",
+            &format!("tcp/127.0.0.1:{port}"),
+        ])
         .args(["--depth-scale", "5000", "--exit-after-secs", "170"])
-        .args(["-r", "/camera/camera/color/image_raw:=/rgb", "-r", "/camera/camera/aligned_depth_to_color/image_raw:=/depth"])
-        .args(["-r", "/camera/camera/color/camera_info:=/rgb/camera_info", "-r", "/camera/pose:=/pose"])
+        .args([
+            "-r",
+            "/camera/camera/color/image_raw:=/rgb",
+            "-r",
+            "/camera/camera/aligned_depth_to_color/image_raw:=/depth",
+        ])
+        .args([
+            "-r",
+            "/camera/camera/color/camera_info:=/rgb/camera_info",
+            "-r",
+            "/camera/pose:=/pose",
+        ])
         .env_remove("ZENOH_SESSION_CONFIG_URI")
         .env_remove("ZENOH_CONFIG_OVERRIDE")
         .env_remove("ROS_DOMAIN_ID")
@@ -129,40 +162,79 @@ fn interop_with_an_rmw_zenoh_style_peer() {
     let status = peer.0.wait().unwrap();
     let pid = node.0.id();
     let inodes = socket_inodes(pid);
-    let tcp: Vec<_> = ["tcp", "tcp6"].iter().flat_map(|t| sockets_of(pid, t, &inodes)).collect();
-    let udp: Vec<_> = ["udp", "udp6"].iter().flat_map(|t| sockets_of(pid, t, &inodes)).collect();
+    let tcp: Vec<_> = ["tcp", "tcp6"]
+        .iter()
+        .flat_map(|t| sockets_of(pid, t, &inodes))
+        .collect();
+    let udp: Vec<_> = ["udp", "udp6"]
+        .iter()
+        .flat_map(|t| sockets_of(pid, t, &inodes))
+        .collect();
     drop(node);
     let semcell_log = std::fs::read_to_string(&log).unwrap_or_default();
-    eprintln!("--- semcell ros log ({:.1} s) ---\n{semcell_log}", started.elapsed().as_secs_f64());
-    let report: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&result).unwrap_or_default())
-        .unwrap_or(serde_json::Value::Null);
+    eprintln!(
+        "--- semcell ros log ({:.1} s) ---\n{semcell_log}",
+        started.elapsed().as_secs_f64()
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&result).unwrap_or_default())
+            .unwrap_or(serde_json::Value::Null);
     let failed: Vec<_> = report["checks"]
         .as_array()
         .into_iter()
         .flatten()
         .filter(|c| c["ok"] != true)
         .collect();
-    assert!(status.success() && failed.is_empty(), "peer failed ({status}): {failed:#?}");
-    assert!(report["checks"].as_array().is_some_and(|c| c.len() >= 25), "{report}");
+    assert!(
+        status.success() && failed.is_empty(),
+        "peer failed ({status}): {failed:#?}"
+    );
+    assert!(
+        report["checks"].as_array().is_some_and(|c| c.len() >= 25),
+        "{report}"
+    );
 
     // Confinement: semcell's effective config, and its sockets while it ran.
-    let zenoh_line = semcell_log.lines().find(|l| l.starts_with("semcell: zenoh:")).unwrap_or_default();
+    let zenoh_line = semcell_log
+        .lines()
+        .find(|l| l.starts_with("semcell: zenoh:"))
+        .unwrap_or_default();
     assert!(
         zenoh_line.contains("mode=\"client\"")
             && zenoh_line.contains(&format!("connect=[\"tcp/127.0.0.1:{port}\"]"))
             && zenoh_line.contains("multicast_scouting=false"),
         "{zenoh_line}"
     );
-    assert!(!tcp.is_empty(), "semcell held no TCP socket at the end: {inodes:?}");
-    assert!(tcp.iter().all(|(l, r)| loopback(l) && loopback(r)), "a socket off loopback: {tcp:?}");
+    assert!(
+        !tcp.is_empty(),
+        "semcell held no TCP socket at the end: {inodes:?}"
+    );
+    assert!(
+        tcp.iter().all(|(l, r)| loopback(l) && loopback(r)),
+        "a socket off loopback: {tcp:?}"
+    );
     assert!(udp.is_empty(), "semcell opened UDP sockets: {udp:?}");
 
     // Bad samples: one rate-limited line per reason, and the node kept serving (above).
-    for reason in ["malformed colour image", "reason=\"colour image\"", "reason=\"size\"", "reason=\"no partner\""] {
-        assert!(semcell_log.contains(reason), "no drop line for {reason}: {semcell_log}");
+    for reason in [
+        "malformed colour image",
+        "reason=\"colour image\"",
+        "reason=\"size\"",
+        "reason=\"no partner\"",
+    ] {
+        assert!(
+            semcell_log.contains(reason),
+            "no drop line for {reason}: {semcell_log}"
+        );
     }
-    let partner_lines = semcell_log.lines().filter(|l| l.contains("reason=\"no partner\"")).count();
-    assert!(partner_lines <= 3, "the 200-message flood logged {partner_lines} lines");
+    let partner_lines = semcell_log
+        .lines()
+        .filter(|l| l.contains("reason=\"no partner\""))
+        .count();
+    assert!(
+        partner_lines <= 3,
+        "the 200-message flood logged {partner_lines} lines"
+    );
 }
 
 #[test]
@@ -185,5 +257,8 @@ fn bad_zenoh_settings_are_one_line_errors() {
     assert_bad_input(&o, &["ROS_DOMAIN_ID", "banana"]);
     let o = semcell(&["ros", "--cell", "cell", "-r", "/nope:=/x"], d);
     assert_bad_input(&o, &["--remap", "/nope"]);
-    assert!(!Path::new(&d.join("cell")).exists(), "nothing written on bad input");
+    assert!(
+        !Path::new(&d.join("cell")).exists(),
+        "nothing written on bad input"
+    );
 }

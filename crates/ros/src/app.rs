@@ -7,7 +7,7 @@
 //! names and the octomap. Defaults of every name are in [`Topics::default`]; relative
 //! names resolve in the node's namespace.
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
@@ -132,7 +132,10 @@ pub fn run(
 ) -> Result<(), RosError> {
     let node = Node::open(config.zenoh.clone(), config.node.clone())?;
     let t = &config.topics;
-    let frames = Arc::new(Mutex::new(Assembler::new(config.pairing.clone(), config.log_every)));
+    let frames = Arc::new(Mutex::new(Assembler::new(
+        config.pairing.clone(),
+        config.log_every,
+    )));
     let _subscriptions = subscribe(&node, t, &frames)?;
     let outputs = Outputs {
         cloud: node.publisher(&t.cloud, Qos::reliable(5))?,
@@ -171,7 +174,8 @@ fn subscribe(
         ($topic:expr, $ty:ty, $what:literal, $method:ident) => {{
             let f = frames.clone();
             let topic: String = $topic.to_string();
-            subs.push(node.subscribe::<$ty, _>(&topic, qos, move |msg, _| {
+            let name = topic.clone();
+            subs.push(node.subscribe::<$ty, _>(&name, qos, move |msg, _| {
                 let mut a = f.lock().unwrap_or_else(|e| e.into_inner());
                 match msg {
                     Ok(m) => a.$method(&m),

@@ -38,7 +38,9 @@ pub struct Attachment {
 
 /// An attachment that is not rmw_zenoh's.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("attachment of {len} bytes is not rmw_zenoh's ({ATTACHMENT_LEN} bytes, GID length 16): {why}")]
+#[error(
+    "attachment of {len} bytes is not rmw_zenoh's ({ATTACHMENT_LEN} bytes, GID length 16): {why}"
+)]
 pub struct AttachmentError {
     /// Its length.
     pub len: usize,
@@ -93,7 +95,7 @@ pub fn now_ns() -> i64 {
 
 /// The GID of the entity whose liveliness token key is `token_key`.
 pub fn gid_of(token_key: &str) -> [u8; GID_LEN] {
-    twox_hash::xxh3::hash128(token_key.as_bytes()).to_le_bytes()
+    twox_hash::XxHash3_128::oneshot(token_key.as_bytes()).to_le_bytes()
 }
 
 #[cfg(test)]
@@ -110,7 +112,10 @@ mod tests {
         let bytes = a.encode();
         assert_eq!(bytes.len(), 33);
         assert_eq!(&bytes[..8], &[8, 7, 6, 5, 4, 3, 2, 1]);
-        assert_eq!(&bytes[8..16], &[0xfe, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff]);
+        assert_eq!(
+            &bytes[8..16],
+            &[0xfe, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff]
+        );
         assert_eq!(bytes[16], 16);
         assert_eq!(bytes[17], 0xa0);
         assert_eq!(Attachment::decode(&bytes), Ok(a));
@@ -122,12 +127,19 @@ mod tests {
 
     #[test]
     fn gid_is_xxh3_128_low_then_high() {
-        // XXH3-128 of the empty input: 0x99aa06d3014798d86001c324468d497f (xxHash's
-        // test vectors), low 64 bits first, little endian.
-        let gid = gid_of("");
-        assert_eq!(
-            u128::from_le_bytes(gid),
-            0x99aa06d3014798d86001c324468d497f
-        );
+        // XXH3-128 digests by PyPI `xxhash` (the reference xxHash library's binding):
+        // `xxhash.xxh3_128_intdigest(key)`, stored low 64 bits first, little endian.
+        for (key, digest) in [
+            ("", 0x99aa06d3014798d86001c324468d497f_u128),
+            ("a", 0xa96faf705af16834e6c632b61e964e1f),
+            (
+                "@ros2_lv/2/aac3178e146ba6f1fc6e6a4085e77f21/0/0/NN/%/%/listener",
+                0x12597823c81ad1028785cbda99798749,
+            ),
+        ] {
+            let gid = gid_of(key);
+            assert_eq!(u128::from_le_bytes(gid), digest, "{key:?}");
+            assert_eq!(gid[..8], (digest as u64).to_le_bytes(), "low half first");
+        }
     }
 }

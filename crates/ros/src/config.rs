@@ -66,7 +66,12 @@ impl ZenohOptions {
                         message: "expected key=value".into(),
                     });
                 };
-                insert(&mut config, key.trim(), value.trim(), "ZENOH_CONFIG_OVERRIDE")?;
+                insert(
+                    &mut config,
+                    key.trim(),
+                    value.trim(),
+                    "ZENOH_CONFIG_OVERRIDE",
+                )?;
             }
         }
         if !self.connect.is_empty() {
@@ -83,7 +88,10 @@ fn defaults() -> Result<zenoh::Config, RosError> {
     for (key, value) in [
         ("mode", "\"client\"".to_string()),
         ("connect/endpoints", format!("[\"{DEFAULT_ROUTER}\"]")),
-        ("listen/endpoints", "{\"peer\": [\"tcp/localhost:0\"]}".into()),
+        (
+            "listen/endpoints",
+            "{\"peer\": [\"tcp/localhost:0\"]}".into(),
+        ),
         ("scouting/multicast/enabled", "false".into()),
         // The publication caches of latched topics order samples by timestamp (rmw_zenoh's
         // session config enables it too).

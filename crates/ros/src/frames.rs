@@ -45,7 +45,7 @@ pub struct PairingConfig {
 impl Default for PairingConfig {
     fn default() -> Self {
         Self {
-            max_dt_s: semcell_io::dataset::MAX_DT_S,
+            max_dt_s: semcell_io::rosbag::BagOptions::default().max_dt_s,
             depth_scale: 1000.0,
             require_pose: true,
             queue: 8,
@@ -137,6 +137,10 @@ impl Assembler {
     pub fn on_depth(&mut self, msg: &Image) {
         match depth_from_image(msg, self.config.depth_scale) {
             Ok(image) => {
+                let t = stamp_s(&msg.header.stamp);
+                if !self.size_ok("depth", t, image.size()) {
+                    return;
+                }
                 let cap = self.config.queue;
                 push_bounded(&mut self.depths, (stamp_s(&msg.header.stamp), image), cap);
                 self.assemble();
@@ -167,7 +171,27 @@ impl Assembler {
         self.assemble();
     }
 
+    /// False (and the sample dropped) when an image's size is not the `CameraInfo`'s.
+    fn size_ok(&self, what: &str, t: f64, size: (u32, u32)) -> bool {
+        let Some(k) = &self.intrinsics else {
+            return true;
+        };
+        if (k.width, k.height) == size {
+            return true;
+        }
+        self.reject("size", || {
+            format!(
+                "{what} at {t:.6} s is {}x{}, the CameraInfo {}x{}",
+                size.0, size.1, k.width, k.height
+            )
+        });
+        false
+    }
+
     fn push_color(&mut self, stamp: &Time, frame_id: &str, image: RgbImage) {
+        if !self.size_ok("colour", stamp_s(stamp), image.size()) {
+            return;
+        }
         let c = Colour {
             t: stamp_s(stamp),
             frame_id: frame_id.to_string(),
@@ -176,7 +200,10 @@ impl Assembler {
         if self.colours.len() >= self.config.queue {
             if let Some(old) = self.colours.pop_front() {
                 self.reject("no partner", || {
-                    format!("colour at {:.6} s had no depth and pose within {} s", old.t, self.config.max_dt_s)
+                    format!(
+                        "colour at {:.6} s had no depth and pose within {} s",
+                        old.t, self.config.max_dt_s
+                    )
                 });
             }
         }
@@ -210,19 +237,31 @@ impl Assembler {
             let Some(c) = self.colours.remove(i) else {
                 break;
             };
-            let (_, depth) = self.depths.remove(d).unwrap_or((t, DepthImage::filled(1, 1, 0)));
+            let (_, depth) = self
+                .depths
+                .remove(d)
+                .unwrap_or((t, DepthImage::filled(1, 1, 0)));
             self.make(c, depth, &k, pose);
             // Older colour images can no longer pair: their depth would be older still.
             for old in self.colours.drain(..i).collect::<Vec<_>>() {
                 self.drops.drop("no partner", || {
-                    format!("colour at {:.6} s had no depth and pose within {} s", old.t, self.config.max_dt_s)
+                    format!(
+                        "colour at {:.6} s had no depth and pose within {} s",
+                        old.t, self.config.max_dt_s
+                    )
                 });
             }
             i = 0;
         }
     }
 
-    fn make(&mut self, c: Colour, depth: DepthImage, k: &Intrinsics, pose: Option<semcell_core::Pose>) {
+    fn make(
+        &mut self,
+        c: Colour,
+        depth: DepthImage,
+        k: &Intrinsics,
+        pose: Option<semcell_core::Pose>,
+    ) {
         let name = format!("{}@{:.6}", c.frame_id, c.t);
         match RgbdFrame::new(c.image, depth, self.config.depth_scale, k.clone(), name) {
             Ok(mut f) => {
@@ -232,7 +271,12 @@ impl Assembler {
                 tracing::debug!(frame = %f.name, posed = pose.is_some(), "frame assembled");
                 self.latest = Some((f, Instant::now()));
             }
-            Err(e) => self.reject("size", || format!("colour at {:.6} s: {e} (CameraInfo is {}x{})", c.t, k.width, k.height)),
+            Err(e) => self.reject("size", || {
+                format!(
+                    "colour at {:.6} s: {e} (CameraInfo is {}x{})",
+                    c.t, k.width, k.height
+                )
+            }),
         }
     }
 

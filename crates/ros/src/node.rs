@@ -61,6 +61,11 @@ impl Node {
         Ok(node)
     }
 
+    /// The Zenoh session (for raw Zenoh operations beside the node's own).
+    pub fn session(&self) -> &zenoh::Session {
+        &self.session
+    }
+
     /// The node's name, namespace and domain.
     pub fn name(&self) -> &NodeName {
         &self.name
@@ -87,7 +92,7 @@ impl Node {
         let token = self
             .session
             .liveliness()
-            .declare_token(&key)
+            .declare_token(key.clone())
             .wait()
             .map_err(|e| RosError::zenoh(format!("liveliness token {key}"), e))?;
         let mut tokens = self.tokens.lock().unwrap_or_else(|e| e.into_inner());
@@ -128,7 +133,13 @@ impl Node {
 
     /// A publisher of `M` on `topic`.
     pub fn publisher<M: Message>(&self, topic: &str, qos: Qos) -> Result<Publisher<M>, RosError> {
-        let (key, gid) = self.entity(topic, M::TYPE_NAME, M::TYPE_HASH, EntityKind::Publisher, qos)?;
+        let (key, gid) = self.entity(
+            topic,
+            M::TYPE_NAME,
+            M::TYPE_HASH,
+            EntityKind::Publisher,
+            qos,
+        )?;
         let what = || format!("publisher on {key}");
         let builder = self
             .session
@@ -143,7 +154,9 @@ impl Node {
             let cache = CacheConfig::default().max_samples(qos.depth.max(1) as usize);
             let mut adv = builder.cache(cache).publisher_detection();
             if qos.reliable {
-                adv = adv.sample_miss_detection(MissDetectionConfig::default().sporadic_heartbeat(HEARTBEAT));
+                adv = adv.sample_miss_detection(
+                    MissDetectionConfig::default().sporadic_heartbeat(HEARTBEAT),
+                );
             }
             Inner::Cached(adv.wait().map_err(|e| RosError::zenoh(what(), e))?)
         } else {
@@ -160,12 +173,23 @@ impl Node {
 
     /// Subscribes to `topic`; `on_message` gets each sample decoded (or the CDR error)
     /// with its attachment when it has a valid one.
-    pub fn subscribe<M, F>(&self, topic: &str, qos: Qos, on_message: F) -> Result<Subscription, RosError>
+    pub fn subscribe<M, F>(
+        &self,
+        topic: &str,
+        qos: Qos,
+        on_message: F,
+    ) -> Result<Subscription, RosError>
     where
         M: Message + Send + 'static,
         F: Fn(Result<M, CdrError>, Option<Attachment>) + Send + Sync + 'static,
     {
-        let (key, _) = self.entity(topic, M::TYPE_NAME, M::TYPE_HASH, EntityKind::Subscription, qos)?;
+        let (key, _) = self.entity(
+            topic,
+            M::TYPE_NAME,
+            M::TYPE_HASH,
+            EntityKind::Subscription,
+            qos,
+        )?;
         let subscriber = self
             .session
             .declare_subscriber(key.clone())
@@ -186,7 +210,13 @@ impl Node {
     /// Serves `S` on `name`: returns the queryable's receiver of requests, bounded by
     /// Zenoh's FIFO channel (256 queries; more wait in Zenoh's own queue).
     pub fn service<S: Service>(&self, name: &str) -> Result<ServiceServer<S>, RosError> {
-        let (key, _) = self.entity(name, S::TYPE_NAME, S::TYPE_HASH, EntityKind::Service, Qos::reliable(Qos::DEFAULT_DEPTH))?;
+        let (key, _) = self.entity(
+            name,
+            S::TYPE_NAME,
+            S::TYPE_HASH,
+            EntityKind::Service,
+            Qos::reliable(Qos::DEFAULT_DEPTH),
+        )?;
         let queryable = self
             .session
             .declare_queryable(key.clone())

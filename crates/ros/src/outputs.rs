@@ -48,7 +48,11 @@ pub const POINT_STEP: u32 = 24;
 
 /// The found objects of a result, best answer's instances first, in answer order.
 pub fn found(out: &OnlineOutput) -> Vec<&FoundObject> {
-    out.record.answers.iter().flat_map(|a| a.instances.iter()).collect()
+    out.record
+        .answers
+        .iter()
+        .flat_map(|a| a.instances.iter())
+        .collect()
 }
 
 /// Instance ids per pixel: 1 + the index in [`found`] of the object whose box holds the
@@ -88,7 +92,8 @@ pub fn point_cloud(
         stride: config.map.stride,
         to_world: frame.world_from_camera.is_some(),
     };
-    let labelled = cloud_from_rgbd(frame, Some(&out.labels), &cloud_config).map_err(|e| e.to_string())?;
+    let labelled =
+        cloud_from_rgbd(frame, Some(&out.labels), &cloud_config).map_err(|e| e.to_string())?;
     let instances = cloud_from_rgbd(frame, Some(&instance_image(out)), &cloud_config)
         .map_err(|e| e.to_string())?;
     let n = labelled.len();
@@ -144,8 +149,17 @@ fn geometry(o: &FoundObject, posed: bool) -> Option<(DVec3, DVec3, DVec3)> {
 
 fn pose_at(p: DVec3) -> Pose {
     Pose {
-        position: Point { x: p.x, y: p.y, z: p.z },
-        orientation: Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 },
+        position: Point {
+            x: p.x,
+            y: p.y,
+            z: p.z,
+        },
+        orientation: Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            w: 1.0,
+        },
     }
 }
 
@@ -170,7 +184,11 @@ pub fn detections_3d(out: &OnlineOutput, posed: bool, header: Header) -> Detecti
                 }],
                 bbox: BoundingBox3D {
                     center: pose_at(centre),
-                    size: Vector3 { x: size.x, y: size.y, z: size.z },
+                    size: Vector3 {
+                        x: size.x,
+                        y: size.y,
+                        z: size.z,
+                    },
                 },
                 id: (i + 1).to_string(),
             })
@@ -196,13 +214,13 @@ pub fn detections_2d(out: &OnlineOutput, header: Header) -> Detection2DArray {
             bbox: BoundingBox2D {
                 center: Pose2D {
                     position: Point2D {
-                        x: (o.bbox.x0 + o.bbox.x1) / 2.0,
-                        y: (o.bbox.y0 + o.bbox.y1) / 2.0,
+                        x: (o.bbox.x0 as f64 + o.bbox.x1 as f64) / 2.0,
+                        y: (o.bbox.y0 as f64 + o.bbox.y1 as f64) / 2.0,
                     },
                     theta: 0.0,
                 },
-                size_x: o.bbox.x1 - o.bbox.x0,
-                size_y: o.bbox.y1 - o.bbox.y0,
+                size_x: (o.bbox.x1 - o.bbox.x0) as f64,
+                size_y: (o.bbox.y1 - o.bbox.y0) as f64,
             },
             id: (i + 1).to_string(),
         })
@@ -222,7 +240,12 @@ pub fn markers(out: &OnlineOutput, posed: bool, header: Header) -> MarkerArray {
         let Some((centre, size, _)) = geometry(o, posed) else {
             continue;
         };
-        let color = ColorRGBA { r: 0.1, g: 0.8, b: 0.2, a: 0.5 };
+        let color = ColorRGBA {
+            r: 0.1,
+            g: 0.8,
+            b: 0.2,
+            a: 0.5,
+        };
         markers.push(Marker {
             header: header.clone(),
             ns: "semcell".into(),
@@ -230,8 +253,12 @@ pub fn markers(out: &OnlineOutput, posed: bool, header: Header) -> MarkerArray {
             type_: Marker::CUBE,
             action: Marker::ADD,
             pose: pose_at(centre),
-            scale: Vector3 { x: size.x.max(0.01), y: size.y.max(0.01), z: size.z.max(0.01) },
-            color,
+            scale: Vector3 {
+                x: size.x.max(0.01),
+                y: size.y.max(0.01),
+                z: size.z.max(0.01),
+            },
+            color: color.clone(),
             ..Default::default()
         });
         markers.push(Marker {
@@ -241,7 +268,11 @@ pub fn markers(out: &OnlineOutput, posed: bool, header: Header) -> MarkerArray {
             type_: Marker::TEXT_VIEW_FACING,
             action: Marker::ADD,
             pose: pose_at(centre + DVec3::new(0.0, 0.0, size.z / 2.0 + 0.05)),
-            scale: Vector3 { x: 0.0, y: 0.0, z: 0.05 },
+            scale: Vector3 {
+                x: 0.0,
+                y: 0.0,
+                z: 0.05,
+            },
             color: ColorRGBA { a: 1.0, ..color },
             text: format!("{} {:.2}", o.label, o.score),
             ..Default::default()
@@ -260,7 +291,11 @@ pub fn label_info(out: &OnlineOutput, header: Header) -> LabelInfo {
             })
         })
         .collect();
-    LabelInfo { header, class_map, threshold: 0.0 }
+    LabelInfo {
+        header,
+        class_map,
+        threshold: 0.0,
+    }
 }
 
 /// The online octree as an `Octomap` message (camera frame).

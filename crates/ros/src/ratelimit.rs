@@ -71,7 +71,9 @@ mod tests {
     #[test]
     fn a_flood_logs_once_per_period() {
         let log = DropLog::new(Duration::from_secs(60));
-        let logged = (0..1000).filter(|_| log.drop("bad cdr", String::new)).count();
+        let logged = (0..1000)
+            .filter(|_| log.drop("bad cdr", String::new))
+            .count();
         assert_eq!(logged, 1);
         assert!(log.drop("wrong encoding", String::new));
         assert_eq!(log.totals(), [("bad cdr", 1000), ("wrong encoding", 1)]);

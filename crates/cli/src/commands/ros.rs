@@ -97,10 +97,15 @@ pub struct Args {
 /// Runs `semcell ros`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if !(args.max_dt_s > 0.0 && args.depth_scale > 0.0) {
-        return Err(anyhow::anyhow!("--max-dt-s and --depth-scale must be positive")).bad_input();
+        return Err(anyhow::anyhow!(
+            "--max-dt-s and --depth-scale must be positive"
+        ))
+        .bad_input();
     }
     let topics = remapped(Topics::default(), &args)?;
-    let zenoh = ZenohOptions::from_env(args.connect.clone()).build().map_err(ros_error)?;
+    let zenoh = ZenohOptions::from_env(args.connect.clone())
+        .build()
+        .map_err(ros_error)?;
     let domain_id = domain_id_from_env().map_err(ros_error)?;
     eprintln!("semcell: zenoh: {}", summary(&zenoh));
     let stages = match &args.config {
@@ -155,9 +160,13 @@ fn remapped(mut t: Topics, args: &Args) -> anyhow::Result<Topics> {
         t.pose = None;
     }
     for r in &args.remaps {
-        let Some((from, to)) = r.split_once(":=").filter(|(f, t)| !f.is_empty() && !t.is_empty())
+        let Some((from, to)) = r
+            .split_once(":=")
+            .filter(|(f, t)| !f.is_empty() && !t.is_empty())
         else {
-            return Err(bad_input(anyhow::anyhow!("--remap {r:?}: expected FROM:=TO")));
+            return Err(bad_input(anyhow::anyhow!(
+                "--remap {r:?}: expected FROM:=TO"
+            )));
         };
         let mut hits = 0;
         let mut names: Vec<&mut String> = vec![

@@ -49,7 +49,8 @@ impl Drop for JobSlot {
 }
 
 /// The message of a refused job.
-pub(crate) const BUSY: &str = "busy: another survey, reconstruction or find is running; try again when it is done";
+pub(crate) const BUSY: &str =
+    "busy: another survey, reconstruction or find is running; try again when it is done";
 
 /// The latest frame and when it was made.
 pub(crate) fn latest_frame(shared: &Shared) -> std::result::Result<(RgbdFrame, Instant), String> {
@@ -135,7 +136,10 @@ pub(crate) fn header(shared: &Shared, frame: &RgbdFrame, in_map: bool) -> Header
 fn publish(shared: &Shared, r: &Result) -> std::result::Result<(), String> {
     let posed = r.posed();
     let config = &shared.engine.config().online;
-    let (map, camera) = (header(shared, &r.frame, posed), header(shared, &r.frame, false));
+    let (map, camera) = (
+        header(shared, &r.frame, posed),
+        header(shared, &r.frame, false),
+    );
     let o = &shared.outputs;
     let failed = |e: crate::RosError| e.to_string();
     o.label_info

@@ -129,7 +129,10 @@ fn survey(shared: &Shared, q: &semcell_msgs::types::semcell::SurveyRequest) -> S
     }
 }
 
-fn reconstruct(shared: &Shared, q: &semcell_msgs::types::semcell::ReconstructRequest) -> ReconstructResponse {
+fn reconstruct(
+    shared: &Shared,
+    q: &semcell_msgs::types::semcell::ReconstructRequest,
+) -> ReconstructResponse {
     if !q.source.is_empty() {
         return ReconstructResponse {
             message: "only the live topics are a source here: leave source empty".into(),
@@ -141,7 +144,10 @@ fn reconstruct(shared: &Shared, q: &semcell_msgs::types::semcell::ReconstructReq
             let tools = outputs::found(&r.output).len() as u32;
             ReconstructResponse {
                 success: true,
-                message: format!("{tools} objects found; published {:.0} ms after the frame arrived", latency.as_secs_f64() * 1e3),
+                message: format!(
+                    "{tools} objects found; published {:.0} ms after the frame arrived",
+                    latency.as_secs_f64() * 1e3
+                ),
                 frames: 1,
                 tools,
             }
@@ -168,10 +174,24 @@ fn find_tool(shared: &Shared, q: &FindToolRequest) -> FindToolResponse {
     };
     let task = ontology.task_for(tool).map(str::to_string);
     if !q.task.is_empty() && task.as_deref() != Some(q.task.as_str()) {
-        return fail(format!("the ontology gives {tool:?} the task {task:?}, not {:?}", q.task));
+        return fail(format!(
+            "the ontology gives {tool:?} the task {task:?}, not {:?}",
+            q.task
+        ));
     }
-    let last = shared.last.lock().unwrap_or_else(|e| e.into_inner()).clone();
-    let cached = last.filter(|r| !q.reconstruct_first && r.output.record.answers.iter().any(|a| a.object == tool && a.found));
+    let last = shared
+        .last
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .clone();
+    let cached = last.filter(|r| {
+        !q.reconstruct_first
+            && r.output
+                .record
+                .answers
+                .iter()
+                .any(|a| a.object == tool && a.found)
+    });
     let (r, latency) = match cached {
         Some(r) => (r, None),
         None => match jobs::reconstruct(shared, Some(tool.to_string())) {
@@ -183,18 +203,28 @@ fn find_tool(shared: &Shared, q: &FindToolRequest) -> FindToolResponse {
         return fail(format!("{tool:?} is not in the ontology"));
     };
     let posed = r.posed();
-    let (map, camera) = (header(shared, &r.frame, posed), header(shared, &r.frame, false));
+    let (map, camera) = (
+        header(shared, &r.frame, posed),
+        header(shared, &r.frame, false),
+    );
     let mut detections_3d = outputs::detections_3d(&r.output, posed, map);
-    detections_3d.detections.retain(|d| d.results.iter().any(|h| h.hypothesis.class_id == tool));
+    detections_3d
+        .detections
+        .retain(|d| d.results.iter().any(|h| h.hypothesis.class_id == tool));
     let mut detections_2d = outputs::detections_2d(&r.output, camera);
-    detections_2d.detections.retain(|d| d.results.iter().any(|h| h.hypothesis.class_id == tool));
+    detections_2d
+        .detections
+        .retain(|d| d.results.iter().any(|h| h.hypothesis.class_id == tool));
     let placement = answer.best().and_then(|b| b.placement.as_ref());
     let static_bbox = placement
         .and_then(|p| static_box(shared, p.static_id, posed))
         .unwrap_or_default();
     let mut message = answer.summary.clone();
     if let Some(l) = latency {
-        message.push_str(&format!("; published {:.0} ms after the frame arrived", l.as_secs_f64() * 1e3));
+        message.push_str(&format!(
+            "; published {:.0} ms after the frame arrived",
+            l.as_secs_f64() * 1e3
+        ));
     }
     FindToolResponse {
         success: answer.found,
@@ -223,7 +253,11 @@ fn static_box(shared: &Shared, id: u32, posed: bool) -> Option<BoundingBox3D> {
 }
 
 fn get_octomap(shared: &Shared) -> GetOctomapResponse {
-    let last = shared.last.lock().unwrap_or_else(|e| e.into_inner()).clone();
+    let last = shared
+        .last
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .clone();
     let Some(r) = last else {
         return GetOctomapResponse::default();
     };

@@ -53,7 +53,12 @@ fn pose(t: f64, x: f64) -> PoseStamped {
         header: header(t),
         pose: PoseMsg {
             position: Point { x, y: 0.0, z: 1.0 },
-            orientation: Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 },
+            orientation: Quaternion {
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+                w: 1.0,
+            },
         },
     }
 }
@@ -88,8 +93,13 @@ fn depth_too_far_in_time_does_not_pair() {
     a.on_camera_info(&info(4, 3));
     a.on_pose(&pose(10.0, 0.0));
     a.on_color(&colour(10.0, 4, 3));
-    a.on_depth(&depth(10.02, 4, 3));
-    assert!(a.latest().is_none(), "0.02 s apart is not closer than 0.02 s");
+    a.on_depth(&depth(10.025, 4, 3));
+    assert!(
+        a.latest().is_none(),
+        "0.025 s apart is not closer than 0.02 s"
+    );
+    a.on_depth(&depth(9.985, 4, 3));
+    assert!(a.latest().is_some(), "0.015 s apart pairs");
 }
 
 #[test]
@@ -109,8 +119,9 @@ fn bad_samples_are_dropped_and_counted() {
     assert!(a.latest().is_none());
     assert_eq!(
         a.dropped(),
-        [("colour image", 1), ("depth image", 1), ("size", 1)]
+        [("colour image", 1), ("depth image", 1), ("size", 2)]
     );
+    assert_eq!(a.queued(), (0, 0, 1), "wrongly sized images are not queued");
 }
 
 #[test]

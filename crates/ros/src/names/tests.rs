@@ -59,7 +59,14 @@ fn service_types_and_names() {
         dds_type_name("semcell_msgs/srv/FindTool").as_deref(),
         Some("semcell_msgs::srv::dds_::FindTool_")
     );
-    for bad in ["String", "std_msgs/String", "a/action/B", "/msg/X", "a/msg/", "a/msg/B/c"] {
+    for bad in [
+        "String",
+        "std_msgs/String",
+        "a/action/B",
+        "/msg/X",
+        "a/msg/",
+        "a/msg/B/c",
+    ] {
         assert_eq!(dds_type_name(bad), None, "{bad}");
     }
     assert_eq!(qualify("/", "/semcell/cloud"), "/semcell/cloud");
