@@ -73,7 +73,7 @@ def attachment(seq, g):
 
 
 def parse_attachment(raw):
-    b = bytes(raw) if raw is not None else b""
+    b = bytes(raw.to_bytes()) if raw is not None else b""
     if len(b) != 33 or b[16] != 16:
         return None
     return int.from_bytes(b[:8], "little", signed=True), int.from_bytes(b[8:16], "little", signed=True), b[17:]
@@ -98,6 +98,7 @@ class Peer:
         self.tokens = [self.token("NN", None)]
         self.pubs = {}
         self.seq = {}
+        self.clients = {}
 
     def token(self, kind, topic):
         eid = self.eid
@@ -106,7 +107,8 @@ class Peer:
         if topic:
             t, ros_type, h, qos = topic
             k += f"/{mangle(t)}/{dds(ros_type)}/{h}/{qos}"
-        self.s.liveliness().declare_token(k)
+        # Kept: a dropped token is undeclared.
+        self.keep = getattr(self, "keep", []) + [self.s.liveliness().declare_token(k)]
         return k
 
     def publisher(self, topic, ros_type):
@@ -248,7 +250,9 @@ def run(s, a, deadline):
         time.sleep(0.01)
 
     def call(name, ros_type, req, seq, timeout=60.0):
-        g = gid(me.token("SC", (name, ros_type, srv_hash.get(name, ""), "::,:,:,:,,")))
+        if name not in me.clients:  # one client (token, GID) per service
+            me.clients[name] = gid(me.token("SC", (name, ros_type, srv_hash.get(name, ""), "::,:,:,:,,")))
+        g = me.clients[name]
         replies = s.get(key(name, ros_type, srv_hash.get(name)), payload=bytes(STORE.serialize_cdr(req, ros_type + "_Request")),
                         attachment=attachment(seq, g), target=zenoh.QueryTarget.ALL_COMPLETE, timeout=timeout)
         return replies, g

@@ -154,23 +154,27 @@ fn interop_with_an_rmw_zenoh_style_peer() {
         .expect("semcell ros");
     let node = Guard(node);
     let started = Instant::now();
+    let pid = node.0.id();
+    let mut sockets = None;
     for line in lines.by_ref() {
         let line = line.unwrap();
         eprintln!("{line}");
+        if line.starts_with("peer: find_tool took") {
+            // While the peer's session is still open: semcell's sockets at that moment.
+            let inodes = socket_inodes(pid);
+            let of = |tables: [&str; 2]| -> Vec<(String, String)> {
+                tables
+                    .iter()
+                    .flat_map(|t| sockets_of(pid, t, &inodes))
+                    .collect()
+            };
+            sockets = Some((of(["tcp", "tcp6"]), of(["udp", "udp6"]), inodes.clone()));
+        }
         peer_log.push(line);
     }
     let status = peer.0.wait().unwrap();
-    let pid = node.0.id();
-    let inodes = socket_inodes(pid);
-    let tcp: Vec<_> = ["tcp", "tcp6"]
-        .iter()
-        .flat_map(|t| sockets_of(pid, t, &inodes))
-        .collect();
-    let udp: Vec<_> = ["udp", "udp6"]
-        .iter()
-        .flat_map(|t| sockets_of(pid, t, &inodes))
-        .collect();
     drop(node);
+    let (tcp, udp, inodes) = sockets.unwrap_or_default();
     let semcell_log = std::fs::read_to_string(&log).unwrap_or_default();
     eprintln!(
         "--- semcell ros log ({:.1} s) ---\n{semcell_log}",

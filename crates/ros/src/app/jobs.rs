@@ -28,6 +28,27 @@ impl Result {
     }
 }
 
+/// How long a reconstruction took: from the request to the last output published, and
+/// the age of its frame then (since its last message arrived).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Timing {
+    /// Request to published.
+    pub job: Duration,
+    /// Frame arrival to published.
+    pub frame_age: Duration,
+}
+
+impl std::fmt::Display for Timing {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "published {:.0} ms after the request, {:.0} ms after the frame arrived",
+            self.job.as_secs_f64() * 1e3,
+            self.frame_age.as_secs_f64() * 1e3
+        )
+    }
+}
+
 /// Holds the node's one job slot; released when dropped.
 pub(crate) struct JobSlot(Arc<Shared>);
 
@@ -82,12 +103,12 @@ pub(crate) fn survey(shared: &Shared) -> std::result::Result<(u32, u32), String>
 }
 
 /// Reconstructs the latest frame for `object` (every ontology object: `None`),
-/// publishes the result and returns it with the time from the frame's arrival to the
-/// cloud's publication.
+/// publishes the result and returns it with its [`Timing`].
 pub(crate) fn reconstruct(
     shared: &Shared,
     object: Option<String>,
-) -> std::result::Result<(Arc<Result>, Duration), String> {
+) -> std::result::Result<(Arc<Result>, Timing), String> {
+    let started = Instant::now();
     let (frame, arrived) = latest_frame(shared)?;
     let request = OnlineRequest {
         object,
@@ -103,15 +124,19 @@ pub(crate) fn reconstruct(
         output: run.output,
     });
     publish(shared, &result)?;
-    let latency = arrived.elapsed();
+    let timing = Timing {
+        job: started.elapsed(),
+        frame_age: arrived.elapsed(),
+    };
     tracing::info!(
         frame = %result.frame.name,
-        latency_ms = latency.as_secs_f64() * 1e3,
+        job_ms = timing.job.as_secs_f64() * 1e3,
+        frame_age_ms = timing.frame_age.as_secs_f64() * 1e3,
         dir = %run.dir.display(),
         "reconstruction published"
     );
     *shared.last.lock().unwrap_or_else(|e| e.into_inner()) = Some(result.clone());
-    Ok((result, latency))
+    Ok((result, timing))
 }
 
 /// The header of an output: the frame's stamp, the map frame when posed, else the

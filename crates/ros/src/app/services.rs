@@ -144,10 +144,7 @@ fn reconstruct(
             let tools = outputs::found(&r.output).len() as u32;
             ReconstructResponse {
                 success: true,
-                message: format!(
-                    "{tools} objects found; published {:.0} ms after the frame arrived",
-                    latency.as_secs_f64() * 1e3
-                ),
+                message: format!("{tools} objects found; {latency}"),
                 frames: 1,
                 tools,
             }
@@ -221,10 +218,7 @@ fn find_tool(shared: &Shared, q: &FindToolRequest) -> FindToolResponse {
         .unwrap_or_default();
     let mut message = answer.summary.clone();
     if let Some(l) = latency {
-        message.push_str(&format!(
-            "; published {:.0} ms after the frame arrived",
-            l.as_secs_f64() * 1e3
-        ));
+        message.push_str(&format!("; {l}"));
     }
     FindToolResponse {
         success: answer.found,
