@@ -285,19 +285,24 @@ def run(s, a, deadline):
 
     req = T["semcell_msgs/srv/FindTool_Request"](tool_name="keyboard", task="", reconstruct_first=True)
     t_call = time.time()
+    # Two requests back to back: the first takes the job slot, the second (read within
+    # one polling round, ~60 ms) must be refused at once. Either may be the one refused.
     r1, g1 = call("/semcell/find_tool", "semcell_msgs/srv/FindTool", req, 100)
-    time.sleep(0.3)
     r2, _ = call("/semcell/find_tool", "semcell_msgs/srv/FindTool", req, 101)
-    busy, _ = answer(r2, "semcell_msgs/srv/FindTool")
-    found, att = answer(r1, "semcell_msgs/srv/FindTool")
+    a1, a2 = answer(r1, "semcell_msgs/srv/FindTool"), answer(r2, "semcell_msgs/srv/FindTool")
     t_found = time.time() - t_call
+    pair = [a for a in (a1, a2) if a[0] is not None]
+    busy = next((m for m, _ in pair if m.message.startswith("busy")), None)
+    found, att = next(((m, t) for m, t in pair if m.success), (None, None))
+    check("FindTool answered twice", len(pair) == 2, [m.message[:80] for m, _ in pair])
     check("a second FindTool while one runs is refused as busy", busy is not None and not busy.success and busy.message.startswith("busy"),
           busy and busy.message)
     check("FindTool finds the keyboard on a surface for typing", found is not None and found.success
           and found.static_object.startswith("surface") and found.tool_task == "typing"
           and len(found.detections_3d.detections) > 0 and len(found.detections_2d.detections) > 0,
           found and (found.message, found.static_object, found.tool_task, len(found.detections_3d.detections)))
-    check("FindTool reply attachment echoes sequence number 100 and the client GID", att is not None and att[0] == 100 and att[2] == g1, att)
+    check("FindTool reply attachment echoes its request's sequence number and the client GID",
+          att is not None and att[0] in (100, 101) and att[2] == g1, att)
     if found is not None and found.detections_3d.detections:
         d = found.detections_3d.detections[0]
         c = d.results[0].pose.pose.position

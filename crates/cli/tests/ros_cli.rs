@@ -11,7 +11,7 @@ mod common;
 use std::io::{BufRead, BufReader};
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use common::{assert_bad_input, semcell, semcell_cmd};
 
@@ -73,6 +73,24 @@ fn loopback(addr: &str) -> bool {
         }
         _ => false,
     }
+}
+
+/// `text` without ANSI escape sequences (`ESC [ ... letter`), for matching log fields.
+fn plain(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars();
+    while let Some(c) = chars.next() {
+        if c == '\u{1b}' {
+            for d in chars.by_ref() {
+                if d.is_ascii_alphabetic() {
+                    break;
+                }
+            }
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 #[test]
@@ -148,6 +166,7 @@ fn interop_with_an_rmw_zenoh_style_peer() {
         .env_remove("ZENOH_SESSION_CONFIG_URI")
         .env_remove("ZENOH_CONFIG_OVERRIDE")
         .env_remove("ROS_DOMAIN_ID")
+        .env("NO_COLOR", "1")
         .stdout(Stdio::null())
         .stderr(std::fs::File::create(&log).unwrap())
         .spawn()
@@ -175,7 +194,7 @@ fn interop_with_an_rmw_zenoh_style_peer() {
     let status = peer.0.wait().unwrap();
     drop(node);
     let (tcp, udp, inodes) = sockets.unwrap_or_default();
-    let semcell_log = std::fs::read_to_string(&log).unwrap_or_default();
+    let semcell_log = plain(&std::fs::read_to_string(&log).unwrap_or_default());
     eprintln!(
         "--- semcell ros log ({:.1} s) ---\n{semcell_log}",
         started.elapsed().as_secs_f64()
