@@ -213,7 +213,7 @@ impl Assembler {
 
     /// Makes a frame of every colour image that has its partners now, oldest first.
     fn assemble(&mut self) {
-        let Some(k) = self.intrinsics.clone() else {
+        let Some(k) = self.intrinsics else {
             return;
         };
         let mut i = 0;
@@ -263,7 +263,7 @@ impl Assembler {
         pose: Option<semcell_core::Pose>,
     ) {
         let name = format!("{}@{:.6}", c.frame_id, c.t);
-        match RgbdFrame::new(c.image, depth, self.config.depth_scale, k.clone(), name) {
+        match RgbdFrame::new(c.image, depth, self.config.depth_scale, *k, name) {
             Ok(mut f) => {
                 f.world_from_camera = pose;
                 f.timestamp = Some(c.t);
