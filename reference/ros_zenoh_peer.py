@@ -147,6 +147,7 @@ def main():
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--node", default="semcell")
     ap.add_argument("--timeout", type=float, default=90.0)
+    ap.add_argument("--flood", type=int, default=0, help="colour images to flood with at the end")
     a = ap.parse_args()
 
     conf = zenoh.Config()
@@ -359,6 +360,22 @@ def run(s, a, deadline):
                   resp and len(resp.map.data))
     check("find_tool round trip under the timeout", t_found < 60, f"{t_found:.2f} s")
     print(f"peer: find_tool took {t_found:.3f} s", flush=True)
+    if a.flood:
+        # A flood of full-size colour images at up to 1 kHz, none with a partner: semcell
+        # must drop them, one log line per period, with bounded memory (the Rust test
+        # reads its RSS at these two lines).
+        print("peer: flood start", flush=True)
+        t1 = time.time()
+        for i in range(a.flood):
+            me.put("/rgb", image(t0 + 100 + i * 0.001, w, h, "bgr8", bgr, w * 3))
+            time.sleep(0.001)
+        time.sleep(1.0)
+        replies, _ = call("/semcell/octomap_binary", "octomap_msgs/srv/GetOctomap",
+                          T["octomap_msgs/srv/GetOctomap_Request"](structure_needs_at_least_one_member=0), 8)
+        resp, _ = answer(replies, "octomap_msgs/srv/GetOctomap")
+        print(f"peer: flood done {a.flood} messages in {time.time() - t1:.1f} s", flush=True)
+        check(f"semcell serves after a flood of {a.flood} images", resp is not None and len(resp.map.data) > 100,
+              resp and len(resp.map.data))
 
 
 if __name__ == "__main__":

@@ -75,6 +75,16 @@ fn loopback(addr: &str) -> bool {
     }
 }
 
+/// `VmRSS` of process `pid`, KiB (0 when unreadable).
+fn rss_kib_of(pid: u32) -> u64 {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+        .unwrap_or(0)
+}
+
 /// `text` without ANSI escape sequences (`ESC [ ... letter`), for matching log fields.
 fn plain(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
@@ -110,9 +120,22 @@ fn interop_with_an_rmw_zenoh_style_peer() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let port = free_port();
     let result = d.join("peer.json");
+    // A flood of full-size images at the end (SEMCELL_ROS_FLOOD=10000 for the issue's
+    // measurement; 300 by default, about a second of traffic).
+    let flood: u32 = std::env::var("SEMCELL_ROS_FLOOD")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(300);
     let mut peer = Command::new("python3");
     peer.arg(root.join("reference/ros_zenoh_peer.py"))
-        .args(["--port", &port.to_string(), "--timeout", "150"])
+        .args([
+            "--port",
+            &port.to_string(),
+            "--timeout",
+            "150",
+            "--flood",
+            &flood.to_string(),
+        ])
         .arg("--sample")
         .arg(root.join("data/sample"))
         .arg("--out")
@@ -175,9 +198,16 @@ fn interop_with_an_rmw_zenoh_style_peer() {
     let started = Instant::now();
     let pid = node.0.id();
     let mut sockets = None;
+    let mut rss_flood = (0u64, 0u64);
     for line in lines.by_ref() {
         let line = line.unwrap();
         eprintln!("{line}");
+        if line.starts_with("peer: flood start") {
+            rss_flood.0 = rss_kib_of(pid);
+        }
+        if line.starts_with("peer: flood done") {
+            rss_flood.1 = rss_kib_of(pid);
+        }
         if line.starts_with("peer: find_tool took") {
             // While the peer's session is still open: semcell's sockets at that moment.
             let inodes = socket_inodes(pid);
@@ -237,6 +267,15 @@ fn interop_with_an_rmw_zenoh_style_peer() {
         "a socket off loopback: {tcp:?}"
     );
     assert!(udp.is_empty(), "semcell opened UDP sockets: {udp:?}");
+
+    // Memory under the flood: the queues are bounded, so RSS stays within a few frames.
+    let (before, after) = rss_flood;
+    eprintln!("semcell RSS: {before} KiB before the flood of {flood} images, {after} KiB after");
+    assert!(before > 0 && after > 0, "RSS not read: {rss_flood:?}");
+    assert!(
+        after < before + 64 * 1024,
+        "RSS grew from {before} to {after} KiB over {flood} images"
+    );
 
     // Bad samples: one rate-limited line per reason, and the node kept serving (above).
     for reason in [
