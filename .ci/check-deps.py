@@ -24,11 +24,15 @@ ALLOWED = {
     "semcell-live": {"semcell-core", "semcell-io", "semcell-map", "semcell-recon"},
     "semcell-metrics": {"semcell-core", "semcell-io"},
     "semcell-bench": {"semcell-core", "semcell-io", "semcell-metrics", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
+    "semcell-train": {"semcell-core", "semcell-io", "semcell-metrics", "semcell-onnx", "semcell-perception"},
     "semcell-server": {"semcell-core", "semcell-io", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
     "semcell": None,  # the binary may depend on everything
 }
 INFERENCE_HTTP = {"tract-onnx", "tract-core", "tract-hir", "ort", "ort-sys", "axum", "hyper", "tokio", "reqwest"}
 HEAVY = INFERENCE_HTTP | {"plotters"}
+# The training stack: only semcell-train (and the binary above it) may pull it.
+TRAINING = {"candle-core", "candle-nn"}
+TRAINING_ALLOWED = {"semcell-train", "semcell"}
 # Robot middleware stacks: only the ROS node crate may pull them.
 TRANSPORTS = {"zenoh", "rustdds", "ros2-client", "tokio", "async-std"}
 # What each low crate must never pull in, even transitively.
@@ -68,14 +72,18 @@ def main() -> int:
         direct_ws = {names[d] for d in graph[pid] if d in members}
         if allowed is not None and not direct_ws <= allowed:
             errors.append(f"{name} depends on {sorted(direct_ws - allowed)}, above its layer")
+        seen, stack = set(), [pid]
+        while stack:
+            cur = stack.pop()
+            for d in graph[cur]:
+                if d not in seen:
+                    seen.add(d)
+                    stack.append(d)
+        if name not in TRAINING_ALLOWED:
+            training = sorted({names[d] for d in seen} & TRAINING)
+            if training:
+                errors.append(f"{name} pulls in {training} (the training stack belongs to semcell-train)")
         if name in NO_HEAVY:
-            seen, stack = set(), [pid]
-            while stack:
-                cur = stack.pop()
-                for d in graph[cur]:
-                    if d not in seen:
-                        seen.add(d)
-                        stack.append(d)
             heavy = sorted({names[d] for d in seen} & NO_HEAVY[name])
             if heavy:
                 errors.append(f"{name} pulls in {heavy} (inference/HTTP/plotting stacks belong higher up)")

@@ -60,6 +60,8 @@ enum Command {
     Bench(bench::Args),
     /// Serve the HTTP API and the web GUI.
     Serve(serve::Args),
+    /// Fine-tune a detector's head for your own classes, on a CPU.
+    Train(train::Args),
 }
 
 fn main() -> ExitCode {
@@ -91,6 +93,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         Command::Dataset(a) => dataset::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Serve(a) => serve::run(a),
+        Command::Train(a) => train::run(a),
     }
 }
 

@@ -108,6 +108,16 @@ impl GraphBuilder {
         }
     }
 
+    /// Continues an existing graph (nodes are appended after its own).
+    pub fn from_graph(graph: GraphProto) -> Self {
+        Self { graph }
+    }
+
+    /// The graph built so far.
+    pub fn into_graph(self) -> GraphProto {
+        self.graph
+    }
+
     /// Declares a float graph input of a fixed shape.
     pub fn input(&mut self, name: &str, shape: &[i64]) {
         self.graph.input.push(value_info(name, shape));

@@ -4,6 +4,8 @@
 //!   onnx.proto's field numbers.
 //! - [`GraphBuilder`]: inputs, outputs, initializers and nodes, then a [`Model`] and its
 //!   bytes.
+//! - [`edit`]: reading a model back, pruning it to chosen tensors (a truncated
+//!   network whose inner features are outputs), reading its float initializers.
 //! - [`darknet`]: Darknet `.cfg` + `.weights` to ONNX (`semcell models import-darknet`).
 //!
 //! ```
@@ -29,6 +31,7 @@
 
 mod builder;
 pub mod darknet;
+pub mod edit;
 pub mod proto;
 
 pub use builder::{Attr, GraphBuilder, Model, IR_VERSION, OPSET};

@@ -161,6 +161,28 @@ fn check_label_count(
     Ok(())
 }
 
+/// Decoded candidates to detections, as [`Detector::detect`] finishes: NMS with
+/// `thresholds`, boxes to original pixels (Eq. P.2), clamped; empty boxes dropped.
+/// For code that computes a detector's outputs another way (a head being trained).
+pub fn to_detections(
+    candidates: &[Candidate],
+    thresholds: &Thresholds,
+    labels: &[String],
+    letterbox: &Letterbox,
+) -> Vec<Detection> {
+    let t = thresholds;
+    nms(candidates, t.nms_iou, t.class_agnostic, t.max_detections)
+        .into_iter()
+        .map(|c| Detection {
+            class_index: c.class_index,
+            label: labels.get(c.class_index).cloned().unwrap_or_default(),
+            score: c.score,
+            bbox: letterbox.box_to_original(&c.bbox),
+        })
+        .filter(|d| d.bbox.area() > 0.0)
+        .collect()
+}
+
 /// An object detector: preprocessing, inference, decoding, NMS.
 pub struct Detector {
     model: Model,
@@ -250,21 +272,7 @@ impl Detector {
 
     /// NMS, then boxes to original pixels (Eq. P.2), clamped; empty boxes dropped.
     fn finish(&self, candidates: &[Candidate], letterbox: &Letterbox) -> Vec<Detection> {
-        let t = &self.thresholds;
-        nms(candidates, t.nms_iou, t.class_agnostic, t.max_detections)
-            .into_iter()
-            .map(|c| Detection {
-                class_index: c.class_index,
-                label: self
-                    .labels()
-                    .get(c.class_index)
-                    .cloned()
-                    .unwrap_or_default(),
-                score: c.score,
-                bbox: letterbox.box_to_original(&c.bbox),
-            })
-            .filter(|d| d.bbox.area() > 0.0)
-            .collect()
+        to_detections(candidates, &self.thresholds, self.labels(), letterbox)
     }
 
     fn with_path(&self, e: PerceptionError) -> PerceptionError {

@@ -47,7 +47,7 @@ pub use backend::{
     TensorInfo,
 };
 pub use decode::DecoderSpec;
-pub use detector::{Detections, Detector, Model, StageTimings};
+pub use detector::{to_detections, Detections, Detector, Model, StageTimings};
 pub use error::PerceptionError;
 pub use model_dirs::{ModelDirs, ResolvedModel};
 pub use preprocess::{prepare, resize_bilinear, Letterbox};

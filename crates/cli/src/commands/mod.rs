@@ -16,3 +16,4 @@ pub mod ontology;
 pub mod segment;
 pub mod serve;
 pub mod synth;
+pub mod train;

@@ -1,0 +1,237 @@
+//! `semcell train detector`: a new YOLOX head for the user's classes, trained on a CPU
+//! (`semcell_train`), exported as a normal model.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::Subcommand;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use semcell_train::data::DataSource;
+use semcell_train::{train_detector, Progress, TrainConfig, TrainError, TrainRequest};
+
+use super::models::ModelArgs;
+use crate::exit::bad_input;
+
+const DETECTOR_HELP: &str = "\
+Teaches a YOLOX detector new classes on a CPU. The base network (YOLOX-nano by
+default) is frozen and cut before its last 1x1 predictions; its features of every
+training image and of --copies augmented copies (horizontal flip p 0.5, scale jitter
+0.6-1.4 by padding or cropping, brightness/contrast/saturation x 0.7-1.3; seeded) are
+computed once with the backend (ONNX Runtime when found, else tract) and kept in
+memory as f16. A new head (box and objectness 1x1 convs from the base, a fresh class
+conv with prior 0.01) is trained in candle with YOLOX's SimOTA assignment and loss
+(5 IoU + objectness + class BCE), AdamW with warm-up and cosine decay. Each epoch,
+mAP@0.5 on the validation set (the COCO evaluator of `semcell eval detections`, over
+classes with >= 10 validation objects) picks the best head; training stops after
+--patience epochs without a better one.
+
+Default recipe: --epochs 30 --batch 16 --lr 0.002 --copies 3 --patience 8 --seed 0,
+weight decay 5e-4, 1 warm-up epoch. The backbone and the branch convolutions are
+frozen: training them (a trainable backbone) is out of scope for now.
+
+Data: --data is a labelled dataset (ultralytics data.yaml folder by default; --format
+for yolo, labelme, voc, coco); its `train` split is trained on, its `valid` split
+validates unless --valid names another dataset. Every problem in the labels (class id
+out of range, missing labels, bad numbers) is refused before anything is written
+(exit 2; `semcell dataset check` lists them all).
+
+Writes into --out: NAME.onnx, NAME.txt, NAME.toml (a model: `semcell detect --models
+OUT --model NAME`), and train/: config.json, features.onnx, last.safetensors (head
+and AdamW moments; --resume goes on from it), best.safetensors, state.json (every
+epoch's loss and mAP), loss.png/svg and map.png/svg (the curves), valid_gt.json,
+valid_detections.json and valid_report.json (the best head on the validation set).
+
+Examples:
+  # The default recipe on the rokey tools (17 classes)
+  semcell train detector --data ../shared/data/tools/rokey --out runs/tools
+  semcell eval detections --gt runs/tools/train/valid_gt.json \\
+      --pred runs/tools/train/valid_detections.json
+  semcell detect --models runs/tools --model detector photo.jpg
+
+  # A quick run: 5 epochs, 1 augmented copy, 2 threads, then 5 more from its checkpoint
+  semcell train detector --data DIR --out runs/quick --epochs 5 --copies 1 --threads 2
+  semcell train detector --data DIR --out runs/quick --epochs 10 --copies 1 --threads 2 --resume";
+
+/// Arguments of `semcell train`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    which: Which,
+}
+
+#[derive(Debug, Subcommand)]
+enum Which {
+    /// Train a new head of a YOLOX detector for a labelled dataset's classes.
+    #[command(after_long_help = DETECTOR_HELP)]
+    Detector(DetectorArgs),
+}
+
+/// Arguments of `semcell train detector`.
+#[derive(Debug, clap::Args)]
+pub struct DetectorArgs {
+    /// The labelled dataset (its `train` split is trained on).
+    #[arg(long, value_name = "DIR")]
+    data: PathBuf,
+    /// Label format of --data and --valid.
+    #[arg(long, default_value = "ultralytics")]
+    format: String,
+    /// Validation dataset [default: the `valid` split of --data].
+    #[arg(long, value_name = "DIR")]
+    valid: Option<PathBuf>,
+    /// Base detector: a YOLOX spec name on the models path, or a spec file.
+    #[arg(long, value_name = "MODEL", default_value = "yolox-nano")]
+    base: String,
+    /// Output folder (the model and the run's files).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Name of the exported model.
+    #[arg(long, default_value = "detector")]
+    name: String,
+    /// Epochs at most.
+    #[arg(long, value_name = "N")]
+    epochs: Option<usize>,
+    /// Images per step.
+    #[arg(long, value_name = "N")]
+    batch: Option<usize>,
+    /// Peak learning rate.
+    #[arg(long, value_name = "X")]
+    lr: Option<f64>,
+    /// Seed of augmentation, initialisation and batch order.
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
+    /// Augmented copies per training image.
+    #[arg(long, value_name = "N")]
+    copies: Option<usize>,
+    /// Epochs without a better validation mAP@0.5 before stopping.
+    #[arg(long, value_name = "N")]
+    patience: Option<usize>,
+    /// Go on from OUT/train/last.safetensors (same data and classes).
+    #[arg(long)]
+    resume: bool,
+    /// Also train the last convolution of each branch (not available yet: refused).
+    #[arg(long)]
+    train_convs: bool,
+    #[command(flatten)]
+    models: ModelArgs,
+}
+
+/// Runs `semcell train`.
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    match args.which {
+        Which::Detector(a) => detector(a),
+    }
+}
+
+fn detector(a: DetectorArgs) -> anyhow::Result<ExitCode> {
+    if a.train_convs {
+        return Err(bad_input(anyhow::anyhow!(
+            "--train-convs: training the branch convolutions is not implemented yet (the head's 1x1 convs are)"
+        )));
+    }
+    let defaults = TrainConfig::default();
+    let config = TrainConfig {
+        epochs: a.epochs.unwrap_or(defaults.epochs),
+        batch: a.batch.unwrap_or(defaults.batch),
+        lr: a.lr.unwrap_or(defaults.lr),
+        seed: a.seed.unwrap_or(defaults.seed),
+        copies: a.copies.unwrap_or(defaults.copies),
+        patience: a.patience.unwrap_or(defaults.patience),
+        threads: a.models.threads,
+        ..defaults
+    };
+    let base = a.models.find(&a.base)?;
+    let source = |path: &PathBuf, split: &str| DataSource {
+        path: path.clone(),
+        format: a.format.clone(),
+        split: Some(split.to_string()),
+    };
+    let request = TrainRequest {
+        train: source(&a.data, "train"),
+        valid: source(a.valid.as_ref().unwrap_or(&a.data), "valid"),
+        base,
+        out: a.out.clone(),
+        name: a.name.clone(),
+        config,
+        backend: a.models.backend_options(),
+        resume: a.resume,
+    };
+    let outcome = train_detector(&request, &mut Bars::default()).map_err(train_error)?;
+    let t = outcome.seconds;
+    println!(
+        "trained {} epochs (best {}) on {} samples, {} validation images, backbone on {}",
+        outcome.history.len(),
+        outcome.best_epoch,
+        outcome.samples.0,
+        outcome.samples.1,
+        outcome.backend
+    );
+    println!(
+        "time: features {:.1} s, epochs {:.1} s ({:.1} s each), total {:.1} s",
+        t.features,
+        t.epochs,
+        t.epochs / outcome.history.len().max(1) as f64,
+        t.total
+    );
+    let ev = &outcome.evaluation;
+    println!(
+        "valid mAP@0.5 {:.4} over {} classes with >= {} objects; mAP@[0.5:0.95] {:.4}",
+        ev.map50,
+        ev.classes.len(),
+        request.config.min_instances,
+        ev.report.stats.ap
+    );
+    let e = &outcome.exported;
+    println!("model: {}, {}, {}", e.onnx.display(), e.spec.display(), e.labels.display());
+    println!(
+        "run it with: semcell detect --models {} --model {} IMAGE",
+        a.out.display(),
+        a.name
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn train_error(e: TrainError) -> anyhow::Error {
+    if e.is_bad_input() {
+        bad_input(e)
+    } else {
+        anyhow::Error::new(e)
+    }
+}
+
+/// Progress bars on a terminal; one line per stage when piped.
+#[derive(Default)]
+struct Bars {
+    bar: Option<ProgressBar>,
+    stage: String,
+}
+
+impl Progress for Bars {
+    fn start(&mut self, stage: &str, len: u64) {
+        self.stage = stage.to_string();
+        if std::io::stderr().is_terminal() {
+            let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
+            if let Ok(style) = ProgressStyle::with_template("{prefix:>16} {bar:30} {pos}/{len} {elapsed} {msg}") {
+                bar.set_style(style);
+            }
+            bar.set_prefix(stage.to_string());
+            self.bar = Some(bar);
+        }
+    }
+
+    fn step(&mut self, message: &str) {
+        if let Some(bar) = &self.bar {
+            bar.inc(1);
+            if !message.is_empty() {
+                bar.set_message(message.to_string());
+            }
+        }
+    }
+
+    fn finish(&mut self, summary: &str) {
+        match self.bar.take() {
+            Some(bar) => bar.finish_with_message(summary.to_string()),
+            None => eprintln!("{}: {summary}", self.stage),
+        }
+    }
+}

@@ -1,0 +1,57 @@
+//! The training recipe and its defaults (`semcell train detector --help` prints them).
+
+use serde::{Deserialize, Serialize};
+
+use crate::augment::AugmentConfig;
+
+/// The default recipe: frozen YOLOX-nano features of each training image and 3
+/// augmented copies, a new head trained 30 epochs (batch 16, AdamW lr 2e-3 with 1
+/// epoch of warm-up then cosine to lr/20, weight decay 5e-4), validation mAP@0.5 each
+/// epoch, stopping after 8 epochs without a better one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TrainConfig {
+    /// Epochs at most.
+    pub epochs: usize,
+    /// Images per step.
+    pub batch: usize,
+    /// Peak learning rate.
+    pub lr: f64,
+    /// AdamW's decoupled weight decay (weights only).
+    pub weight_decay: f64,
+    /// Epochs of linear warm-up.
+    pub warmup_epochs: f64,
+    /// Seed of augmentation, initialisation and batch order.
+    pub seed: u64,
+    /// Augmented copies per training image, besides the image itself.
+    pub copies: usize,
+    /// Stop after this many epochs without a better validation mAP@0.5.
+    pub patience: usize,
+    /// Classes with fewer validation objects are left out of the early-stopping mAP.
+    pub min_instances: usize,
+    /// Score threshold of the validation detections (low: mAP needs the whole curve).
+    pub valid_score: f32,
+    /// Threads of the backbone's runs and of candle (0: all cores).
+    pub threads: usize,
+    /// The augmentation.
+    pub augment: AugmentConfig,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        Self {
+            epochs: 30,
+            batch: 16,
+            lr: 2e-3,
+            weight_decay: 5e-4,
+            warmup_epochs: 1.0,
+            seed: 0,
+            copies: 3,
+            patience: 8,
+            min_instances: 10,
+            valid_score: 0.01,
+            threads: 0,
+            augment: AugmentConfig::default(),
+        }
+    }
+}

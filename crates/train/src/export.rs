@@ -1,0 +1,140 @@
+//! The trained head as a normal semcell model: the base graph cut before its head
+//! ([`HeadGraph`]), then new nodes written with semcell-onnx's builder, per level
+//! `Conv(reg)`, `Sigmoid(Conv(obj))`, `Sigmoid(Conv(cls))`, `Concat` on channels,
+//! `Reshape [1, 5 + C, -1]`, then `Concat` on anchors and `Transpose [0, 2, 1]`: the
+//! `[1, N, 5 + C]` layout of the base export, which the `yolox` decoder reads. Written
+//! as `DIR/NAME.onnx`, `DIR/NAME.txt` (labels) and `DIR/NAME.toml` (spec), each under a
+//! temporary name then renamed (`semcell_io::atomic_write`), the spec last (as
+//! `semcell models import-darknet` does), so a failed export leaves no loadable model.
+
+use std::path::{Path, PathBuf};
+
+use semcell_onnx::proto::ModelProto;
+use semcell_onnx::{Attr, GraphBuilder};
+use semcell_perception::decode::DecoderSpec;
+use semcell_perception::{ModelSpec, Thresholds};
+
+use crate::head::Head;
+use crate::head_graph::{Conv1x1, HeadGraph};
+use crate::{Result, TrainError};
+
+/// What [`export`] wrote.
+#[derive(Debug, Clone)]
+pub struct Exported {
+    /// The ONNX file.
+    pub onnx: PathBuf,
+    /// The spec.
+    pub spec: PathBuf,
+    /// The label file.
+    pub labels: PathBuf,
+    /// The spec as written.
+    pub model_spec: ModelSpec,
+}
+
+/// The exported graph: the base network up to the features, then the trained head,
+/// ending in `output` (the base decoder's output name).
+pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelProto> {
+    let features = graph.features_model()?;
+    let mut g = features.graph.expect("features_model has a graph");
+    g.output.clear();
+    let mut b = GraphBuilder::from_graph(g);
+    let width = 5 + head.classes;
+    let mut flats = Vec::new();
+    for (i, level) in graph.levels.iter().enumerate() {
+        let [reg, obj, cls] = head.level_convs(i)?;
+        let p = format!("semcell.l{i}");
+        let conv = |b: &mut GraphBuilder, x: &str, c: &Conv1x1, name: &str| {
+            let w = b.initializer_f32(&format!("{name}.weight"), &[c.out as i64, c.inp as i64, 1, 1], &c.weight);
+            let bias = b.initializer_f32(&format!("{name}.bias"), &[c.out as i64], &c.bias);
+            b.node(
+                "Conv",
+                &[x, &w, &bias],
+                &[name],
+                vec![
+                    Attr::ints("kernel_shape", &[1, 1]),
+                    Attr::ints("strides", &[1, 1]),
+                    Attr::ints("pads", &[0, 0, 0, 0]),
+                    Attr::ints("dilations", &[1, 1]),
+                    Attr::int("group", 1),
+                ],
+            );
+        };
+        let (reg_out, obj_logit, cls_logit) = (format!("{p}.reg"), format!("{p}.obj_logit"), format!("{p}.cls_logit"));
+        conv(&mut b, &level.reg_feature, &reg, &reg_out);
+        conv(&mut b, &level.reg_feature, &obj, &obj_logit);
+        conv(&mut b, &level.cls_feature, &cls, &cls_logit);
+        let (obj_out, cls_out) = (format!("{p}.obj"), format!("{p}.cls"));
+        b.node("Sigmoid", &[&obj_logit], &[&obj_out], vec![]);
+        b.node("Sigmoid", &[&cls_logit], &[&cls_out], vec![]);
+        let cat = format!("{p}.rows");
+        b.node("Concat", &[&reg_out, &obj_out, &cls_out], &[&cat], vec![Attr::int("axis", 1)]);
+        let shape = b.initializer_i64(&format!("{p}.shape"), &[3], &[1, width as i64, -1]);
+        let flat = format!("{p}.flat");
+        b.node("Reshape", &[&cat, &shape], &[&flat], vec![]);
+        flats.push(flat);
+    }
+    let refs: Vec<&str> = flats.iter().map(String::as_str).collect();
+    b.node("Concat", &refs, &["semcell.anchors"], vec![Attr::int("axis", 2)]);
+    b.node("Transpose", &["semcell.anchors"], &[output], vec![Attr::ints("perm", &[0, 2, 1])]);
+    b.output(output, &[1, graph.anchors() as i64, width as i64]);
+    Ok(graph.with_graph(b.into_graph()))
+}
+
+/// The exported model's spec: the base's input and decoder, new file names.
+pub fn spec_for(base: &ModelSpec, name: &str, classes: usize, thresholds: Thresholds) -> ModelSpec {
+    ModelSpec {
+        description: format!("{name}: {} with a head trained by `semcell train detector` ({classes} classes)", base.description),
+        license: format!("as the base model ({})", base.license),
+        file: PathBuf::from(format!("{name}.onnx")),
+        labels: PathBuf::from(format!("{name}.txt")),
+        thresholds,
+        fetch: None,
+        ..base.clone()
+    }
+}
+
+/// Writes the model, labels and spec into `dir` (created if needed).
+pub fn export(
+    graph: &HeadGraph,
+    head: &Head,
+    base: &ModelSpec,
+    labels: &[String],
+    name: &str,
+    dir: &Path,
+) -> Result<Exported> {
+    let output = match &base.decoder {
+        Some(DecoderSpec::Yolox { output, .. }) => output.clone(),
+        _ => {
+            return Err(TrainError::NoHead {
+                path: graph.path.clone(),
+                reason: "the base spec's decoder is not yolox".into(),
+            })
+        }
+    };
+    let output = if output.is_empty() { "output".to_string() } else { output };
+    let model = head_model(graph, head, &output)?;
+    let spec = spec_for(base, name, head.classes, base.thresholds);
+    let text = toml::to_string(&spec).map_err(|e| TrainError::Data {
+        path: dir.join(format!("{name}.toml")),
+        reason: format!("cannot write the spec: {e}"),
+    })?;
+    std::fs::create_dir_all(dir).map_err(|e| TrainError::io(dir, e))?;
+    let onnx = dir.join(&spec.file);
+    let labels_path = dir.join(&spec.labels);
+    let spec_path = dir.join(format!("{name}.toml"));
+    let bytes = semcell_onnx::Model(model).to_bytes();
+    write(&onnx, &bytes)?;
+    write(&labels_path, (labels.join("\n") + "\n").as_bytes())?;
+    let header = format!("# Trained by `semcell train detector` on the base model {}.\n", graph.path.display());
+    write(&spec_path, (header + &text).as_bytes())?;
+    Ok(Exported {
+        onnx,
+        spec: spec_path,
+        labels: labels_path,
+        model_spec: spec,
+    })
+}
+
+fn write(path: &Path, bytes: &[u8]) -> Result<()> {
+    Ok(semcell_io::atomic_write(path, |w| std::io::Write::write_all(w, bytes))?)
+}
