@@ -16,11 +16,32 @@ fn a_training_folder_without_labels_exits_2_naming_it() {
     let data = tmp.path().join("data");
     let images = data.join("train/images");
     std::fs::create_dir_all(&images).unwrap();
-    let first = std::fs::read_dir(rokey.join("train/images")).unwrap().next().unwrap().unwrap().path();
+    let first = std::fs::read_dir(rokey.join("train/images"))
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap()
+        .path();
     std::fs::copy(&first, images.join(first.file_name().unwrap())).unwrap();
-    std::fs::write(data.join("data.yaml"), "train: train/images\nnc: 1\nnames: ['tool']\n").unwrap();
+    std::fs::write(
+        data.join("data.yaml"),
+        "train: train/images\nnc: 1\nnames: ['tool']\n",
+    )
+    .unwrap();
     let out = tmp.path().join("out");
-    let o = semcell(&["train", "detector", "--data", s(&data), "--valid", s(&data), "--out", s(&out)], tmp.path());
+    let o = semcell(
+        &[
+            "train",
+            "detector",
+            "--data",
+            s(&data),
+            "--valid",
+            s(&data),
+            "--out",
+            s(&out),
+        ],
+        tmp.path(),
+    );
     assert_bad_input(&o, &[s(&data.join("train/labels")), "no label files"]);
     assert!(!out.exists(), "--out was written");
 }
@@ -28,7 +49,18 @@ fn a_training_folder_without_labels_exits_2_naming_it() {
 #[test]
 fn train_convs_is_refused_until_it_exists() {
     let tmp = tempfile::tempdir().unwrap();
-    let o = semcell(&["train", "detector", "--data", "d", "--out", "o", "--train-convs"], tmp.path());
+    let o = semcell(
+        &[
+            "train",
+            "detector",
+            "--data",
+            "d",
+            "--out",
+            "o",
+            "--train-convs",
+        ],
+        tmp.path(),
+    );
     assert_bad_input(&o, &["--train-convs"]);
     assert!(!tmp.path().join("o").exists());
 }

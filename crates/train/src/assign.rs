@@ -92,13 +92,23 @@ fn sigmoid(x: f32) -> f64 {
 
 /// SimOTA on one image: `preds` is `anchors.len()` rows of `5 + classes` raw values
 /// (box, objectness logit, class logits), `gts` the image's boxes in input pixels.
-pub fn simota(preds: &[f32], classes: usize, anchors: &[Anchor], gts: &[ClassBox]) -> Vec<Positive> {
+pub fn simota(
+    preds: &[f32],
+    classes: usize,
+    anchors: &[Anchor],
+    gts: &[ClassBox],
+) -> Vec<Positive> {
     let width = 5 + classes;
     if gts.is_empty() {
         return Vec::new();
     }
     // Eq. A.1: geometry.
-    let centre = |a: &Anchor| ((a.gx as f64 + 0.5) * a.stride as f64, (a.gy as f64 + 0.5) * a.stride as f64);
+    let centre = |a: &Anchor| {
+        (
+            (a.gx as f64 + 0.5) * a.stride as f64,
+            (a.gy as f64 + 0.5) * a.stride as f64,
+        )
+    };
     let flags = |g: &[f64; 4], a: &Anchor| {
         let (x, y) = centre(a);
         let in_box = x > g[0] && x < g[2] && y > g[1] && y < g[3];
@@ -138,8 +148,7 @@ pub fn simota(preds: &[f32], classes: usize, anchors: &[Anchor], gts: &[ClassBox
             let v = iou(g, &decoded[j]);
             let (b, c) = flags(g, &anchors[i]);
             ious[gi * n + j] = v;
-            cost[gi * n + j] =
-                cls_cost + 3.0 * -(v + 1e-8).ln() + if b && c { 0.0 } else { 1e5 };
+            cost[gi * n + j] = cls_cost + 3.0 * -(v + 1e-8).ln() + if b && c { 0.0 } else { 1e5 };
         }
     }
     // Eq. A.3: dynamic k, cheapest first; conflicts to the cheapest box.
@@ -194,7 +203,9 @@ mod tests {
         assert_eq!(pos[0].anchor, exact);
         assert!((pos[0].iou - 1.0).abs() < 1e-6);
         // The anchor at (7, 7) is outside both the box and the 2.5-stride centre region.
-        assert!(simota(&preds, classes, &anchors[..], &gts).iter().all(|p| p.anchor != 63));
+        assert!(simota(&preds, classes, &anchors[..], &gts)
+            .iter()
+            .all(|p| p.anchor != 63));
         assert!(simota(&preds, classes, &anchors, &[]).is_empty());
     }
 }

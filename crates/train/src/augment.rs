@@ -15,7 +15,8 @@
 //!
 //! Copy 0 of an image is never augmented (the image as it is).
 
-use semcell_core::{RgbImage, SplitMix64};
+use semcell_core::rng::SplitMix64;
+use semcell_core::RgbImage;
 use serde::{Deserialize, Serialize};
 
 /// The augmentation's parameters.
@@ -64,8 +65,11 @@ pub fn augment(
     let mut rng = SplitMix64::stream(seed, ((image as u64) << 16) | copy as u64);
     let (w, h) = (img.width() as f64, img.height() as f64);
     let s = rng.uniform(config.scale_min, config.scale_max);
-    let (nw, nh) = (((w / s).round() as u32).max(1), ((h / s).round() as u32).max(1));
-    let (mut out, mut boxes) = if s < 1.0 {
+    let (nw, nh) = (
+        ((w / s).round() as u32).max(1),
+        ((h / s).round() as u32).max(1),
+    );
+    let (mut out, mut boxes): (RgbImage, Vec<ClassBox>) = if s < 1.0 {
         let ox = rng.range(0, (nw - img.width()) as usize) as u32;
         let oy = rng.range(0, (nh - img.height()) as usize) as u32;
         let canvas = RgbImage::from_fn(nw, nh, |x, y| {
@@ -162,7 +166,10 @@ mod tests {
             min_visible: 0.0,
             ..AugmentConfig::default()
         };
-        assert_eq!(augment(&img, &boxes, &config, 7, 0, 0), (img.clone(), boxes.to_vec()));
+        assert_eq!(
+            augment(&img, &boxes, &config, 7, 0, 0),
+            (img.clone(), boxes.to_vec())
+        );
         for copy in 1..20 {
             let a = augment(&img, &boxes, &config, 7, 1, copy);
             assert_eq!(a, augment(&img, &boxes, &config, 7, 1, copy));
@@ -172,7 +179,11 @@ mod tests {
                 // Pixels just inside the box are white (the box is pixel-exact).
                 let (cx, cy) = (((x0 + x1) / 2.0) as u32, ((y0 + y1) / 2.0) as u32);
                 assert_eq!(out.get(cx, cy), [255, 255, 255], "copy {copy}: {b:?}");
-                assert_eq!(out.get(x0 as u32, y0 as u32), [255, 255, 255], "copy {copy}");
+                assert_eq!(
+                    out.get(x0 as u32, y0 as u32),
+                    [255, 255, 255],
+                    "copy {copy}"
+                );
                 assert_eq!(out.get(x1 as u32 - 1, y1 as u32 - 1), [255, 255, 255]);
             }
         }

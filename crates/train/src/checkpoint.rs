@@ -50,7 +50,11 @@ pub struct RunState {
 
 /// The checkpoint files of a run folder.
 pub fn paths(run: &Path) -> (PathBuf, PathBuf, PathBuf) {
-    (run.join("last.safetensors"), run.join("best.safetensors"), run.join("state.json"))
+    (
+        run.join("last.safetensors"),
+        run.join("best.safetensors"),
+        run.join("state.json"),
+    )
 }
 
 fn save_tensors(map: &HashMap<String, Tensor>, path: &Path) -> Result<()> {
@@ -75,7 +79,9 @@ pub fn save(head: &Head, opt: Option<&AdamW>, path: &Path) -> Result<()> {
 /// Writes the run state.
 pub fn save_state(state: &RunState, path: &Path) -> Result<()> {
     let text = serde_json::to_string_pretty(state).expect("plain data");
-    Ok(semcell_io::atomic_write(path, |w| std::io::Write::write_all(w, text.as_bytes()))?)
+    Ok(semcell_io::atomic_write(path, |w| {
+        std::io::Write::write_all(w, text.as_bytes())
+    })?)
 }
 
 /// Reads the run state.
@@ -99,9 +105,15 @@ pub fn load(head: &Head, opt: Option<&mut AdamW>, path: &Path) -> Result<()> {
     let map = candle_core::safetensors::load(path, &head.device).map_err(|e| bad(e.to_string()))?;
     let mut moments = HashMap::new();
     for (name, var) in head.named_vars() {
-        let t = map.get(&format!("param.{name}")).ok_or_else(|| bad(format!("no tensor param.{name}")))?;
+        let t = map
+            .get(&format!("param.{name}"))
+            .ok_or_else(|| bad(format!("no tensor param.{name}")))?;
         if t.dims() != var.as_tensor().dims() {
-            return Err(bad(format!("param.{name} has shape {:?}, the head {:?}", t.dims(), var.as_tensor().dims())));
+            return Err(bad(format!(
+                "param.{name} has shape {:?}, the head {:?}",
+                t.dims(),
+                var.as_tensor().dims()
+            )));
         }
         var.set(t)?;
         if let (Some(m), Some(v)) = (map.get(&format!("m.{name}")), map.get(&format!("v.{name}"))) {

@@ -27,13 +27,20 @@ pub fn read(source: &DataSource) -> Result<LabelSet> {
         path: path.to_path_buf(),
         reason,
     };
-    let format = Format::from_name(&source.format)
-        .ok_or_else(|| bad(&source.path, format!("unknown label format {:?}", source.format)))?;
+    let format = Format::from_name(&source.format).ok_or_else(|| {
+        bad(
+            &source.path,
+            format!("unknown label format {:?}", source.format),
+        )
+    })?;
     let (mut set, problems) = labels::read(format, &source.path, &ReadOptions::default())?;
     if let Some(first) = problems.first() {
         let more = match problems.len() {
             1 => String::new(),
-            n => format!(" ({} more problems; `semcell dataset check` lists them)", n - 1),
+            n => format!(
+                " ({} more problems; `semcell dataset check` lists them)",
+                n - 1
+            ),
         };
         let place = match first.line {
             Some(l) => format!("{}:{l}", first.file.display()),
@@ -43,18 +50,37 @@ pub fn read(source: &DataSource) -> Result<LabelSet> {
     }
     if let Some(split) = &source.split {
         if set.images.iter().any(|i| i.split.is_some()) {
-            set.images.retain(|i| i.split.as_deref() == Some(split.as_str()));
+            set.images
+                .retain(|i| i.split.as_deref() == Some(split.as_str()));
         }
     }
-    let what = source.split.as_deref().map(|s| format!("split {s:?} ")).unwrap_or_default();
+    let what = source
+        .split
+        .as_deref()
+        .map(|s| format!("split {s:?} "))
+        .unwrap_or_default();
     if set.images.is_empty() {
         return Err(bad(&source.path, format!("{what}has no images")));
     }
     if set.images.iter().all(|i| i.label_file.is_none()) {
-        let dir = set.images[0].file.parent().map(labels_dir).unwrap_or_default();
-        return Err(bad(&dir, format!("no label files for the {} images of {what}(a training folder needs labels)", set.images.len())));
+        let dir = set.images[0]
+            .file
+            .parent()
+            .map(labels_dir)
+            .unwrap_or_default();
+        return Err(bad(
+            &dir,
+            format!(
+                "no label files for the {} images of {what}(a training folder needs labels)",
+                set.images.len()
+            ),
+        ));
     }
-    if set.images.iter().all(|i| i.objects.iter().all(|o| o.class.is_none())) {
+    if set
+        .images
+        .iter()
+        .all(|i| i.objects.iter().all(|o| o.class.is_none()))
+    {
         return Err(bad(&source.path, format!("{what}has no labelled objects")));
     }
     Ok(set)

@@ -44,7 +44,11 @@ pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelP
         let [reg, obj, cls] = head.level_convs(i)?;
         let p = format!("semcell.l{i}");
         let conv = |b: &mut GraphBuilder, x: &str, c: &Conv1x1, name: &str| {
-            let w = b.initializer_f32(&format!("{name}.weight"), &[c.out as i64, c.inp as i64, 1, 1], &c.weight);
+            let w = b.initializer_f32(
+                &format!("{name}.weight"),
+                &[c.out as i64, c.inp as i64, 1, 1],
+                &c.weight,
+            );
             let bias = b.initializer_f32(&format!("{name}.bias"), &[c.out as i64], &c.bias);
             b.node(
                 "Conv",
@@ -59,7 +63,11 @@ pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelP
                 ],
             );
         };
-        let (reg_out, obj_logit, cls_logit) = (format!("{p}.reg"), format!("{p}.obj_logit"), format!("{p}.cls_logit"));
+        let (reg_out, obj_logit, cls_logit) = (
+            format!("{p}.reg"),
+            format!("{p}.obj_logit"),
+            format!("{p}.cls_logit"),
+        );
         conv(&mut b, &level.reg_feature, &reg, &reg_out);
         conv(&mut b, &level.reg_feature, &obj, &obj_logit);
         conv(&mut b, &level.cls_feature, &cls, &cls_logit);
@@ -67,15 +75,30 @@ pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelP
         b.node("Sigmoid", &[&obj_logit], &[&obj_out], vec![]);
         b.node("Sigmoid", &[&cls_logit], &[&cls_out], vec![]);
         let cat = format!("{p}.rows");
-        b.node("Concat", &[&reg_out, &obj_out, &cls_out], &[&cat], vec![Attr::int("axis", 1)]);
+        b.node(
+            "Concat",
+            &[&reg_out, &obj_out, &cls_out],
+            &[&cat],
+            vec![Attr::int("axis", 1)],
+        );
         let shape = b.initializer_i64(&format!("{p}.shape"), &[3], &[1, width as i64, -1]);
         let flat = format!("{p}.flat");
         b.node("Reshape", &[&cat, &shape], &[&flat], vec![]);
         flats.push(flat);
     }
     let refs: Vec<&str> = flats.iter().map(String::as_str).collect();
-    b.node("Concat", &refs, &["semcell.anchors"], vec![Attr::int("axis", 2)]);
-    b.node("Transpose", &["semcell.anchors"], &[output], vec![Attr::ints("perm", &[0, 2, 1])]);
+    b.node(
+        "Concat",
+        &refs,
+        &["semcell.anchors"],
+        vec![Attr::int("axis", 2)],
+    );
+    b.node(
+        "Transpose",
+        &["semcell.anchors"],
+        &[output],
+        vec![Attr::ints("perm", &[0, 2, 1])],
+    );
     b.output(output, &[1, graph.anchors() as i64, width as i64]);
     Ok(graph.with_graph(b.into_graph()))
 }
@@ -83,7 +106,10 @@ pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelP
 /// The exported model's spec: the base's input and decoder, new file names.
 pub fn spec_for(base: &ModelSpec, name: &str, classes: usize, thresholds: Thresholds) -> ModelSpec {
     ModelSpec {
-        description: format!("{name}: {} with a head trained by `semcell train detector` ({classes} classes)", base.description),
+        description: format!(
+            "{name}: {} with a head trained by `semcell train detector` ({classes} classes)",
+            base.description
+        ),
         license: format!("as the base model ({})", base.license),
         file: PathBuf::from(format!("{name}.onnx")),
         labels: PathBuf::from(format!("{name}.txt")),
@@ -111,7 +137,11 @@ pub fn export(
             })
         }
     };
-    let output = if output.is_empty() { "output".to_string() } else { output };
+    let output = if output.is_empty() {
+        "output".to_string()
+    } else {
+        output
+    };
     let model = head_model(graph, head, &output)?;
     let spec = spec_for(base, name, head.classes, base.thresholds);
     let text = toml::to_string(&spec).map_err(|e| TrainError::Data {
@@ -125,7 +155,10 @@ pub fn export(
     let bytes = semcell_onnx::Model(model).to_bytes();
     write(&onnx, &bytes)?;
     write(&labels_path, (labels.join("\n") + "\n").as_bytes())?;
-    let header = format!("# Trained by `semcell train detector` on the base model {}.\n", graph.path.display());
+    let header = format!(
+        "# Trained by `semcell train detector` on the base model {}.\n",
+        graph.path.display()
+    );
     write(&spec_path, (header + &text).as_bytes())?;
     Ok(Exported {
         onnx,
@@ -136,5 +169,7 @@ pub fn export(
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<()> {
-    Ok(semcell_io::atomic_write(path, |w| std::io::Write::write_all(w, bytes))?)
+    Ok(semcell_io::atomic_write(path, |w| {
+        std::io::Write::write_all(w, bytes)
+    })?)
 }

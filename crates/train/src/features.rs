@@ -160,7 +160,10 @@ mod tests {
             top: 0,
         };
         let b = to_input(&lb, [64.0, 48.0, 640.0, 480.0]);
-        assert_eq!(b, [41.6, 31.2, 416.0, 312.0]);
+        // 416 / 640 = 0.65 and 312 / 480 = 0.65: exact up to f64 rounding (1e-12).
+        for (got, want) in b.iter().zip([41.6, 31.2, 416.0, 312.0]) {
+            assert!((got - want).abs() < 1e-12, "{b:?}");
+        }
         let (x, y) = lb.to_original(b[0] as f32, b[1] as f32);
         assert!((x - 64.0).abs() < 1e-4 && (y - 48.0).abs() < 1e-4);
         assert_eq!(

@@ -7,7 +7,7 @@
 //! Loss, Sec. 4.1; YOLOX's `initialize_biases`).
 
 use candle_core::{DType, Device, Tensor, Var};
-use semcell_core::SplitMix64;
+use semcell_core::rng::SplitMix64;
 
 use crate::head_graph::{Conv1x1, HeadGraph};
 use crate::Result;
@@ -113,11 +113,21 @@ impl Head {
     pub fn forward(&self, features: &[(Tensor, Tensor)], batch: usize) -> Result<Tensor> {
         let mut parts = Vec::with_capacity(self.levels.len());
         for (l, (cls_f, reg_f)) in self.levels.iter().zip(features) {
-            let reg = reg_f.matmul(l.reg_w.as_tensor())?.broadcast_add(l.reg_b.as_tensor())?;
-            let obj = reg_f.matmul(l.obj_w.as_tensor())?.broadcast_add(l.obj_b.as_tensor())?;
-            let cls = cls_f.matmul(l.cls_w.as_tensor())?.broadcast_add(l.cls_b.as_tensor())?;
+            let reg = reg_f
+                .matmul(l.reg_w.as_tensor())?
+                .broadcast_add(l.reg_b.as_tensor())?;
+            let obj = reg_f
+                .matmul(l.obj_w.as_tensor())?
+                .broadcast_add(l.obj_b.as_tensor())?;
+            let cls = cls_f
+                .matmul(l.cls_w.as_tensor())?
+                .broadcast_add(l.cls_b.as_tensor())?;
             let rows = reg.dim(0)? / batch;
-            parts.push(Tensor::cat(&[reg, obj, cls], 1)?.reshape((batch, rows, 5 + self.classes))?);
+            parts.push(Tensor::cat(&[reg, obj, cls], 1)?.reshape((
+                batch,
+                rows,
+                5 + self.classes,
+            ))?);
         }
         Ok(Tensor::cat(&parts, 1)?)
     }
@@ -135,7 +145,11 @@ impl Head {
                 bias: b.as_tensor().to_vec1()?,
             })
         };
-        Ok([conv(&l.reg_w, &l.reg_b)?, conv(&l.obj_w, &l.obj_b)?, conv(&l.cls_w, &l.cls_b)?])
+        Ok([
+            conv(&l.reg_w, &l.reg_b)?,
+            conv(&l.obj_w, &l.obj_b)?,
+            conv(&l.cls_w, &l.cls_b)?,
+        ])
     }
 }
 

@@ -184,14 +184,26 @@ impl Walk<'_> {
         let [out, inp, 1, 1] = dims[..] else {
             return Err(format!("{w:?} has shape {dims:?}, not a 1x1 convolution"));
         };
-        if node.attribute.iter().any(|a| a.name.as_deref() == Some("group") && a.i != Some(1)) {
+        if node
+            .attribute
+            .iter()
+            .any(|a| a.name.as_deref() == Some("group") && a.i != Some(1))
+        {
             return Err(format!("the Conv computing {tensor:?} is grouped"));
         }
         let (out, inp) = (out as usize, inp as usize);
         if weight.len() != out * inp || bias.len() != out {
             return Err(format!("{w:?} or {b:?} has the wrong number of values"));
         }
-        Ok((x.clone(), Conv1x1 { out, inp, weight, bias }))
+        Ok((
+            x.clone(),
+            Conv1x1 {
+                out,
+                inp,
+                weight,
+                bias,
+            },
+        ))
     }
 
     fn levels(
@@ -201,7 +213,12 @@ impl Walk<'_> {
         (w, h): (u32, u32),
     ) -> Result<Vec<HeadLevel>, String> {
         let output = match output {
-            "" => self.graph.output.first().and_then(|o| o.name.clone()).unwrap_or_default(),
+            "" => self
+                .graph
+                .output
+                .first()
+                .and_then(|o| o.name.clone())
+                .unwrap_or_default(),
             o => o.to_string(),
         };
         let transpose = self.producer(&output, "Transpose")?;
@@ -218,7 +235,10 @@ impl Walk<'_> {
             let reshape = self.producer(flat, "Reshape")?;
             let cat = self.producer(&reshape.input[0], "Concat")?;
             let [reg, obj, cls] = cat.input.as_slice() else {
-                return Err(format!("{:?} does not join reg, obj and cls", cat.output[0]));
+                return Err(format!(
+                    "{:?} does not join reg, obj and cls",
+                    cat.output[0]
+                ));
             };
             let (reg_feature, reg) = self.conv(reg)?;
             let (obj_in, obj) = self.conv(&self.producer(obj, "Sigmoid")?.input[0])?;

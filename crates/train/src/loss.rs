@@ -37,7 +37,9 @@ pub struct LossParts {
 
 fn bce_sum(logits: &Tensor, targets: &Tensor) -> Result<Tensor> {
     let soft = logits.abs()?.neg()?.exp()?.affine(1.0, 1.0)?.log()?;
-    Ok((logits.relu()? - (logits * targets)?)?.add(&soft)?.sum_all()?)
+    Ok((logits.relu()? - (logits * targets)?)?
+        .add(&soft)?
+        .sum_all()?)
 }
 
 /// Eq. L.1 for predictions `[B, N, 5 + C]` of `samples` over `anchors`.
@@ -82,14 +84,23 @@ pub fn yolox_loss(
         let idx = Tensor::from_vec(rows, positives, device)?;
         let pos = flat.index_select(&idx, 0)?;
         let grid = Tensor::from_vec(grid, (positives, 3), device)?;
-        let (gx, gy, s) = (grid.narrow(1, 0, 1)?, grid.narrow(1, 1, 1)?, grid.narrow(1, 2, 1)?);
+        let (gx, gy, s) = (
+            grid.narrow(1, 0, 1)?,
+            grid.narrow(1, 1, 1)?,
+            grid.narrow(1, 2, 1)?,
+        );
         // The yolox decoder: cx = (o0 + gx) s, w = exp(o2) s.
         let cx = ((pos.narrow(1, 0, 1)? + gx)? * &s)?;
         let cy = ((pos.narrow(1, 1, 1)? + gy)? * &s)?;
         let w = (pos.narrow(1, 2, 1)?.clamp(-20.0, 20.0)?.exp()? * &s)?;
         let h = (pos.narrow(1, 3, 1)?.clamp(-20.0, 20.0)?.exp()? * &s)?;
         let g = Tensor::from_vec(gt_boxes, (positives, 4), device)?;
-        let (gx0, gy0, gx1, gy1) = (g.narrow(1, 0, 1)?, g.narrow(1, 1, 1)?, g.narrow(1, 2, 1)?, g.narrow(1, 3, 1)?);
+        let (gx0, gy0, gx1, gy1) = (
+            g.narrow(1, 0, 1)?,
+            g.narrow(1, 1, 1)?,
+            g.narrow(1, 2, 1)?,
+            g.narrow(1, 3, 1)?,
+        );
         let half_w = w.affine(0.5, 0.0)?;
         let half_h = h.affine(0.5, 0.0)?;
         let px0 = (&cx - &half_w)?;

@@ -59,8 +59,13 @@ impl AdamW {
             let (m, v) = self.moments.get_mut(name).expect("moments for every var");
             *m = (m.affine(B1, 0.0)? + g.affine(1.0 - B1, 0.0)?)?;
             *v = (v.affine(B2, 0.0)? + g.sqr()?.affine(1.0 - B2, 0.0)?)?;
-            let update = (m.affine(1.0 / c1, 0.0)? / v.affine(1.0 / c2, 0.0)?.sqrt()?.affine(1.0, EPS)?)?;
-            let decay = if name.ends_with("_w") { self.weight_decay } else { 0.0 };
+            let update =
+                (m.affine(1.0 / c1, 0.0)? / v.affine(1.0 / c2, 0.0)?.sqrt()?.affine(1.0, EPS)?)?;
+            let decay = if name.ends_with("_w") {
+                self.weight_decay
+            } else {
+                0.0
+            };
             let theta = var.as_tensor();
             let next = (theta.affine(1.0 - lr * decay, 0.0)? - update.affine(lr, 0.0)?)?;
             var.set(&next)?;

@@ -7,17 +7,18 @@
 //!   -> features of valid images, of train images and their augmented copies (f16)
 //!   -> per epoch: shuffled batches -> Head::forward -> SimOTA -> Eq. L.1 -> AdamW
 //!                 validation mAP (semcell-metrics) -> last/best checkpoints, curves
-//!   -> best head -> OUT/NAME.onnx + NAME.txt + NAME.toml; OUT/train/valid_*.json
+//!   -> best head -> OUT/NAME.onnx + NAME.txt + NAME.toml
+//!   -> the exported model on the valid images (Detector) -> OUT/train/valid_*.json
 //! ```
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use semcell_core::SplitMix64;
+use semcell_core::rng::SplitMix64;
 use semcell_io::labels::coco_json::to_coco;
 use semcell_io::labels::LabelSet;
 use semcell_perception::decode::DecoderSpec;
-use semcell_perception::{BackendOptions, ResolvedModel, Thresholds};
+use semcell_perception::{BackendOptions, Detector, ModelDirs, ResolvedModel, Thresholds};
 
 use crate::assign::{anchors, Anchor};
 use crate::augment::augment;
@@ -82,7 +83,8 @@ pub struct TrainOutcome {
     pub history: Vec<EpochRecord>,
     /// The best epoch (1-based) and the final evaluation of its head on the valid set.
     pub best_epoch: usize,
-    /// The best head's evaluation.
+    /// The exported model's evaluation on the validation set (loaded and run by
+    /// `semcell_perception::Detector`, score threshold `valid_score`).
     pub evaluation: Evaluation,
     /// Validation mAP@0.5 of the untrained head.
     pub initial_map50: f64,
@@ -118,7 +120,8 @@ fn check_inputs(req: &TrainRequest) -> Result<Inputs> {
     let Some(DecoderSpec::Yolox { output, strides }) = &spec.decoder else {
         return Err(TrainError::NoHead {
             path: req.base.spec_path.clone(),
-            reason: "the base spec's decoder is not yolox (only YOLOX heads can be retrained)".into(),
+            reason: "the base spec's decoder is not yolox (only YOLOX heads can be retrained)"
+                .into(),
         });
     };
     if !req.base.model_present() {
@@ -132,10 +135,18 @@ fn check_inputs(req: &TrainRequest) -> Result<Inputs> {
     if valid.classes != train.classes {
         return Err(TrainError::Data {
             path: req.valid.path.clone(),
-            reason: format!("its classes {:?} differ from the training set's {:?}", valid.classes, train.classes),
+            reason: format!(
+                "its classes {:?} differ from the training set's {:?}",
+                valid.classes, train.classes
+            ),
         });
     }
-    let head = find_head(&req.base.model_path, output, strides, (spec.input.width, spec.input.height))?;
+    let head = find_head(
+        &req.base.model_path,
+        output,
+        strides,
+        (spec.input.width, spec.input.height),
+    )?;
     if req.config.epochs == 0 || req.config.batch == 0 {
         return Err(TrainError::Data {
             path: req.out.clone(),
@@ -184,7 +195,10 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
         if state.classes != inputs.train.classes {
             return Err(TrainError::Checkpoint {
                 path: state_path.clone(),
-                reason: format!("made for classes {:?}, the data has {:?}", state.classes, inputs.train.classes),
+                reason: format!(
+                    "made for classes {:?}, the data has {:?}",
+                    state.classes, inputs.train.classes
+                ),
             });
         }
         Some(state)
@@ -197,16 +211,30 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
         "base": req.base.spec_path, "name": req.name, "backend": req.backend,
     }))
     .expect("plain data");
-    semcell_io::atomic_write(run.join("config.json"), |w| std::io::Write::write_all(w, config_text.as_bytes()))?;
+    semcell_io::atomic_write(run.join("config.json"), |w| {
+        std::io::Write::write_all(w, config_text.as_bytes())
+    })?;
 
     let cfg = &req.config;
     let threads = req.backend.effective_threads();
-    let ex = FeatureExtractor::new(&inputs.head, &req.base.spec.input, &run.join("features.onnx"), &req.backend)?;
+    let ex = FeatureExtractor::new(
+        &inputs.head,
+        &req.base.spec.input,
+        &run.join("features.onnx"),
+        &req.backend,
+    )?;
     let backend = ex.backend().kind().name().to_string();
     tracing::info!(backend, threads, "computing features");
     let t_feat = Instant::now();
     let valid = extract(&ex, &inputs.valid, 0, cfg, "features valid", progress)?;
-    let train = extract(&ex, &inputs.train, cfg.copies, cfg, "features train", progress)?;
+    let train = extract(
+        &ex,
+        &inputs.train,
+        cfg.copies,
+        cfg,
+        "features train",
+        progress,
+    )?;
     let features_s = t_feat.elapsed().as_secs_f64();
     drop(ex);
 
@@ -228,7 +256,12 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
         opt.step = s.step;
         state = s;
     }
-    let levels: Vec<((usize, usize), u32)> = inputs.head.levels.iter().map(|l| (l.grid, l.stride)).collect();
+    let levels: Vec<((usize, usize), u32)> = inputs
+        .head
+        .levels
+        .iter()
+        .map(|l| (l.grid, l.stride))
+        .collect();
     let anchor_list: Vec<Anchor> = anchors(&levels);
     let channels: Vec<usize> = inputs.head.levels.iter().map(|l| l.channels).collect();
     let decoder = DecoderSpec::Yolox {
@@ -263,7 +296,10 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
         let t0 = Instant::now();
         let mut order: Vec<usize> = (0..train.len()).collect();
         SplitMix64::stream(cfg.seed, (1u64 << 32) | epoch as u64).shuffle(&mut order);
-        progress.start(&format!("epoch {}/{}", epoch + 1, cfg.epochs), steps_per_epoch);
+        progress.start(
+            &format!("epoch {}/{}", epoch + 1, cfg.epochs),
+            steps_per_epoch,
+        );
         let mut sum = LossParts::default();
         let mut lr = cfg.lr;
         for chunk in order.chunks(cfg.batch) {
@@ -279,7 +315,10 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
             sum.obj += parts.obj;
             sum.cls += parts.cls;
             sum.positives += parts.positives;
-            progress.step(&format!("loss {:.3} (iou {:.3} obj {:.3} cls {:.3})", parts.total, parts.iou, parts.obj, parts.cls));
+            progress.step(&format!(
+                "loss {:.3} (iou {:.3} obj {:.3} cls {:.3})",
+                parts.total, parts.iou, parts.obj, parts.cls
+            ));
         }
         let n = steps_per_epoch.max(1) as f64;
         let mean = LossParts {
@@ -306,7 +345,12 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
             state.best_map50.max(ev.map50),
             record.seconds
         ));
-        tracing::info!(epoch = epoch + 1, loss = mean.total, map50 = ev.map50, "epoch");
+        tracing::info!(
+            epoch = epoch + 1,
+            loss = mean.total,
+            map50 = ev.map50,
+            "epoch"
+        );
         state.history.push(record);
         state.epochs_done = epoch + 1;
         state.step = opt.step;
@@ -321,16 +365,40 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
     }
     let epochs_s = t_epochs.elapsed().as_secs_f64();
     checkpoint::load(&head, None, &best)?;
-    let dets = detect_samples(&head, &valid, &decoding, cfg.batch)?;
+    let exported = export(
+        &inputs.head,
+        &head,
+        &req.base.spec,
+        &classes,
+        &req.name,
+        &req.out,
+    )?;
+    // The final numbers are the exported model's, loaded and run as `semcell detect`
+    // would (the candle forward only chose the epoch).
+    progress.start("valid (exported)", inputs.valid.images.len() as u64);
+    let model = ModelDirs::new(vec![req.out.clone()]).find(&req.name)?;
+    let mut detector = Detector::load(&model, &req.backend)?;
+    detector.thresholds.score = cfg.valid_score;
+    let mut dets = Vec::with_capacity(inputs.valid.images.len());
+    for image in &inputs.valid.images {
+        dets.push(
+            detector
+                .detect(&semcell_io::read_color(&image.file)?)?
+                .detections,
+        );
+        progress.step("");
+    }
     let results = coco_results(&dets);
     let evaluation = evaluate(&gt, &results, cfg.min_instances)?;
+    progress.finish(&format!("mAP@0.5 {:.4}", evaluation.map50));
     semcell_io::coco::write_dataset(run.join("valid_gt.json"), &gt)?;
     if !results.is_empty() {
         semcell_io::coco::write_results(run.join("valid_detections.json"), &results)?;
     }
     let report = serde_json::to_string_pretty(&evaluation.report).expect("plain data");
-    semcell_io::atomic_write(run.join("valid_report.json"), |w| std::io::Write::write_all(w, report.as_bytes()))?;
-    let exported = export(&inputs.head, &head, &req.base.spec, &classes, &req.name, &req.out)?;
+    semcell_io::atomic_write(run.join("valid_report.json"), |w| {
+        std::io::Write::write_all(w, report.as_bytes())
+    })?;
     Ok(TrainOutcome {
         exported,
         history: state.history.clone(),

@@ -56,7 +56,13 @@ pub fn detect_samples(
         let (_, n, width) = rows.dims3()?;
         let data = values(&rows)?;
         for (b, s) in chunk.iter().enumerate() {
-            out.push(decode_rows(&data[b * n * width..(b + 1) * n * width], n, width, s, decoding)?);
+            out.push(decode_rows(
+                &data[b * n * width..(b + 1) * n * width],
+                n,
+                width,
+                s,
+                decoding,
+            )?);
         }
     }
     Ok(out)
@@ -70,7 +76,12 @@ pub fn decode_rows(
     sample: &Sample,
     decoding: &Decoding,
 ) -> Result<Vec<Detection>> {
-    let name = decoding.decoder.output_names().first().map(|s| s.to_string()).unwrap_or_default();
+    let name = decoding
+        .decoder
+        .output_names()
+        .first()
+        .map(|s| s.to_string())
+        .unwrap_or_default();
     let tensor = semcell_perception::Tensor::new(vec![1, n, width], rows.to_vec())?;
     let outputs = Outputs::new(vec![(name, tensor)]);
     let ctx = DecodeContext {
@@ -79,7 +90,12 @@ pub fn decode_rows(
         score_threshold: decoding.thresholds.score,
     };
     let candidates = decoding.decoder.decode(&outputs, &ctx)?;
-    Ok(to_detections(&candidates, &decoding.thresholds, decoding.labels, &sample.letterbox))
+    Ok(to_detections(
+        &candidates,
+        &decoding.thresholds,
+        decoding.labels,
+        &sample.letterbox,
+    ))
 }
 
 /// COCO results of `detections` (image `i` of the list has id `i + 1`, class `k`
@@ -111,7 +127,11 @@ pub struct Evaluation {
 }
 
 /// Evaluates `results` against `gt` (boxes), the design's tables included.
-pub fn evaluate(gt: &Dataset, results: &[DetectionResult], min_instances: usize) -> Result<Evaluation> {
+pub fn evaluate(
+    gt: &Dataset,
+    results: &[DetectionResult],
+    min_instances: usize,
+) -> Result<Evaluation> {
     let config = DetectionConfig {
         iou_type: IouType::Bbox,
         ..DetectionConfig::default()
@@ -124,11 +144,18 @@ pub fn evaluate(gt: &Dataset, results: &[DetectionResult], min_instances: usize)
     };
     let Some(report) = report else {
         // pycocotools refuses an empty results list; nothing detected scores 0.
-        let dummy = vec![DetectionResult::new(gt.images[0].id, gt.categories[0].id, 0.0).with_bbox([0.0, 0.0, 1.0, 1.0])];
+        let dummy = vec![
+            DetectionResult::new(gt.images[0].id, gt.categories[0].id, 0.0)
+                .with_bbox([0.0, 0.0, 1.0, 1.0]),
+        ];
         let input = CocoInput::new(gt, &dummy, IouType::Bbox, &Sources::default())?;
         let report = DetectionReport::compute(&input, 0, &config)?;
         let classes = kept(&report, min_instances);
-        return Ok(Evaluation { report, map50: 0.0, classes });
+        return Ok(Evaluation {
+            report,
+            map50: 0.0,
+            classes,
+        });
     };
     let classes = kept(&report, min_instances);
     let aps: Vec<f64> = report
@@ -137,8 +164,16 @@ pub fn evaluate(gt: &Dataset, results: &[DetectionResult], min_instances: usize)
         .filter(|c| classes.contains(&c.name))
         .map(|c| c.ap50.max(0.0))
         .collect();
-    let map50 = if aps.is_empty() { 0.0 } else { aps.iter().sum::<f64>() / aps.len() as f64 };
-    Ok(Evaluation { report, map50, classes })
+    let map50 = if aps.is_empty() {
+        0.0
+    } else {
+        aps.iter().sum::<f64>() / aps.len() as f64
+    };
+    Ok(Evaluation {
+        report,
+        map50,
+        classes,
+    })
 }
 
 fn kept(report: &DetectionReport, min_instances: usize) -> Vec<String> {

@@ -182,7 +182,12 @@ fn detector(a: DetectorArgs) -> anyhow::Result<ExitCode> {
         ev.report.stats.ap
     );
     let e = &outcome.exported;
-    println!("model: {}, {}, {}", e.onnx.display(), e.spec.display(), e.labels.display());
+    println!(
+        "model: {}, {}, {}",
+        e.onnx.display(),
+        e.spec.display(),
+        e.labels.display()
+    );
     println!(
         "run it with: semcell detect --models {} --model {} IMAGE",
         a.out.display(),
@@ -211,7 +216,9 @@ impl Progress for Bars {
         self.stage = stage.to_string();
         if std::io::stderr().is_terminal() {
             let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
-            if let Ok(style) = ProgressStyle::with_template("{prefix:>16} {bar:30} {pos}/{len} {elapsed} {msg}") {
+            if let Ok(style) =
+                ProgressStyle::with_template("{prefix:>16} {bar:30} {pos}/{len} {elapsed} {msg}")
+            {
                 bar.set_style(style);
             }
             bar.set_prefix(stage.to_string());
