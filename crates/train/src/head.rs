@@ -160,9 +160,8 @@ pub fn batch_features(
     channels: &[usize],
     device: &Device,
 ) -> Result<Vec<(Tensor, Tensor)>> {
-    let levels = samples[0].features.len();
-    let mut out = Vec::with_capacity(levels);
-    for l in 0..levels {
+    let mut out = Vec::with_capacity(channels.len());
+    for (l, &c) in channels.iter().enumerate() {
         let mut pair = Vec::with_capacity(2);
         for k in 0..2 {
             let len = samples[0].features[l][k].len();
@@ -170,8 +169,8 @@ pub fn batch_features(
             for s in samples {
                 data.extend(s.features[l][k].iter().map(|v| v.to_f32()));
             }
-            let rows = data.len() / channels[l];
-            pair.push(Tensor::from_vec(data, (rows, channels[l]), device)?);
+            let rows = data.len() / c;
+            pair.push(Tensor::from_vec(data, (rows, c), device)?);
         }
         let reg = pair.pop().expect("two");
         let cls = pair.pop().expect("two");
