@@ -1,0 +1,24 @@
+//! ONNX models read back for editing (`semcell_onnx::edit`, what `semcell train
+//! detector` does with its base model): `read_model`, then pruning to the graph's
+//! first output and reading every float initializer must return values or errors,
+//! never panic.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+use semcell_onnx::edit::{initializer_f32, prune_to, read_model};
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(model) = read_model(data) else {
+        return;
+    };
+    let Some(mut graph) = model.graph else {
+        return;
+    };
+    for t in &graph.initializer {
+        if let Some(name) = &t.name {
+            let _ = initializer_f32(&graph, name);
+        }
+    }
+    let keep: Vec<String> = graph.output.iter().filter_map(|o| o.name.clone()).take(1).collect();
+    let refs: Vec<&str> = keep.iter().map(String::as_str).collect();
+    let _ = prune_to(&mut graph, &refs);
+});
