@@ -1,7 +1,7 @@
 //! The default recipe on an ultralytics dataset, through the library (what
 //! `semcell train detector --data DATA --out OUT` runs), with one line per stage.
 //!
-//! `cargo run --release -p semcell-train --example train_detector -- DATA OUT [EPOCHS]`
+//! `cargo run --release -p semcell-train --example train_detector -- DATA OUT [EPOCHS [LR]]`
 
 use semcell_perception::{BackendRequest, ModelDirs};
 use semcell_train::data::DataSource;
@@ -22,13 +22,16 @@ impl Progress for Lines {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let [data, out, rest @ ..] = args.as_slice() else {
-        return Err("usage: train_detector DATA OUT [EPOCHS]".into());
+        return Err("usage: train_detector DATA OUT [EPOCHS [LR]]".into());
     };
     let dirs = ModelDirs::discover(&[]);
     let choice = semcell_perception::backend::auto::choose(BackendRequest::Auto, &dirs);
     let mut config = TrainConfig::default();
     if let Some(e) = rest.first() {
         config.epochs = e.parse()?;
+    }
+    if let Some(lr) = rest.get(1) {
+        config.lr = lr.parse()?;
     }
     let source = |split: &str| DataSource {
         path: data.into(),
