@@ -410,3 +410,70 @@ fn bad_input_is_refused_naming_the_file_before_anything_is_written() {
         "{err}"
     );
 }
+
+/// A progress that "kills" the run (panics) when the stage `at` starts.
+struct KillAt(&'static str);
+
+impl semcell_train::Progress for KillAt {
+    fn start(&mut self, stage: &str, _: u64) {
+        assert_ne!(stage, self.0, "killed");
+    }
+    fn step(&mut self, _: &str) {}
+    fn finish(&mut self, _: &str) {}
+}
+
+#[test]
+fn resume_goes_on_exactly_where_the_run_stopped() {
+    // A run killed after 2 of 3 epochs and resumed equals 3 epochs straight: same loss
+    // and mAP to the bit (AdamW's moments and step are in the checkpoint, batches are
+    // seeded by epoch, features are recomputed deterministically).
+    let Some(rokey) = require(ROKEY, "resume") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("data");
+    subset(&rokey, &data);
+    let config = |epochs| TrainConfig {
+        epochs,
+        batch: 8,
+        copies: 0,
+        min_instances: 1,
+        ..TrainConfig::default()
+    };
+    let straight = train_detector(
+        &request(&data, &tmp.path().join("a"), config(3)),
+        &mut Quiet,
+    )
+    .unwrap();
+    // The same run killed when epoch 3 starts (after epoch 2's checkpoint), then resumed.
+    let out = tmp.path().join("b");
+    let mut req = request(&data, &out, config(3));
+    let killed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        train_detector(&req, &mut KillAt("epoch 3/3"))
+    }));
+    assert!(killed.is_err(), "the run was not killed");
+    req.resume = true;
+    let resumed = train_detector(&req, &mut Quiet).unwrap();
+    assert_eq!(resumed.history.len(), 3);
+    for (a, b) in straight.history.iter().zip(&resumed.history) {
+        assert_eq!(
+            (a.loss.total, a.map50),
+            (b.loss.total, b.map50),
+            "epoch {}",
+            a.epoch
+        );
+    }
+    // A run state made for other classes is refused, naming it.
+    let state = out.join("train/state.json");
+    let text = std::fs::read_to_string(&state).unwrap().replacen(
+        "\"classes\": [",
+        "\"classes\": [\"other\", ",
+        1,
+    );
+    std::fs::write(&state, text).unwrap();
+    let err = train_detector(&req, &mut Quiet).unwrap_err().to_string();
+    assert!(
+        err.starts_with(&state.display().to_string()) && err.contains("made for classes"),
+        "{err}"
+    );
+}
