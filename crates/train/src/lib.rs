@@ -30,6 +30,7 @@ pub mod head;
 pub mod head_graph;
 pub mod loss;
 pub mod optim;
+mod request;
 pub mod trainer;
 pub mod validate;
 

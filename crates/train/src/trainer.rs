@@ -18,94 +18,23 @@ use semcell_core::rng::SplitMix64;
 use semcell_io::labels::coco_json::to_coco;
 use semcell_io::labels::LabelSet;
 use semcell_perception::decode::DecoderSpec;
-use semcell_perception::{BackendOptions, Detector, ModelDirs, ResolvedModel, Thresholds};
+use semcell_perception::{Detector, ModelDirs, Thresholds};
 
 use crate::assign::{anchors, Anchor};
 use crate::augment::augment;
 use crate::checkpoint::{self, EpochRecord, RunState};
 use crate::config::TrainConfig;
-use crate::data::{self, DataSource};
-use crate::export::{export, Exported};
+use crate::data;
+use crate::export::export;
 use crate::features::{FeatureExtractor, Sample};
 use crate::head::{batch_features, Head};
 use crate::head_graph::{find_head, HeadGraph};
 use crate::loss::{yolox_loss, LossParts};
 use crate::optim::{rate, AdamW};
-use crate::validate::{coco_results, detect_samples, evaluate, Decoding, Evaluation};
+use crate::validate::{coco_results, detect_samples, evaluate, Decoding};
 use crate::{Result, TrainError};
 
-/// What to train.
-#[derive(Debug, Clone)]
-pub struct TrainRequest {
-    /// Training images.
-    pub train: DataSource,
-    /// Validation images.
-    pub valid: DataSource,
-    /// The base detector (a YOLOX spec).
-    pub base: ResolvedModel,
-    /// Output folder.
-    pub out: PathBuf,
-    /// Name of the exported model.
-    pub name: String,
-    /// The recipe.
-    pub config: TrainConfig,
-    /// The backend running the frozen network.
-    pub backend: BackendOptions,
-    /// Go on from `OUT/train/last.safetensors`.
-    pub resume: bool,
-}
-
-/// What the CLI shows while training.
-pub trait Progress {
-    /// A stage of `len` steps starts (`features train`, `epoch 3/30`, ...).
-    fn start(&mut self, stage: &str, len: u64);
-    /// One step done, with a short message (the running loss).
-    fn step(&mut self, message: &str);
-    /// The stage ended.
-    fn finish(&mut self, summary: &str);
-}
-
-/// A [`Progress`] that shows nothing (the stages still go to `tracing` at `info`).
-pub struct Quiet;
-
-impl Progress for Quiet {
-    fn start(&mut self, _: &str, _: u64) {}
-    fn step(&mut self, _: &str) {}
-    fn finish(&mut self, _: &str) {}
-}
-
-/// What a run produced.
-#[derive(Debug, Clone)]
-pub struct TrainOutcome {
-    /// The exported model.
-    pub exported: Exported,
-    /// Every epoch.
-    pub history: Vec<EpochRecord>,
-    /// The best epoch (1-based) and the final evaluation of its head on the valid set.
-    pub best_epoch: usize,
-    /// The exported model's evaluation on the validation set (loaded and run by
-    /// `semcell_perception::Detector`, score threshold `valid_score`).
-    pub evaluation: Evaluation,
-    /// Validation mAP@0.5 of the untrained head.
-    pub initial_map50: f64,
-    /// Seconds spent computing features, training (epochs), and in total.
-    pub seconds: Timing,
-    /// The backend that ran the frozen network.
-    pub backend: String,
-    /// Training samples (images x copies) and validation images.
-    pub samples: (usize, usize),
-}
-
-/// Wall times in seconds.
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
-pub struct Timing {
-    /// Feature extraction.
-    pub features: f64,
-    /// Epochs (training steps and validation).
-    pub epochs: f64,
-    /// Everything.
-    pub total: f64,
-}
+pub use crate::request::{Progress, Quiet, Timing, TrainOutcome, TrainRequest};
 
 /// The checked inputs of a run.
 struct Inputs {
