@@ -64,6 +64,8 @@ enum Command {
     Serve(serve::Args),
     /// A ROS 2 node over Zenoh (rmw_zenoh): camera topics in; cloud, markers, services out.
     Ros(ros::Args),
+    /// Fine-tune a detector's head for your own classes, on a CPU.
+    Train(train::Args),
 }
 
 fn main() -> ExitCode {
@@ -97,6 +99,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         Command::Bench(a) => bench::run(a),
         Command::Serve(a) => serve::run(a),
         Command::Ros(a) => ros::run(a),
+        Command::Train(a) => train::run(a),
     }
 }
 

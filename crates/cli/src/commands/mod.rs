@@ -18,3 +18,4 @@ pub mod ros;
 pub mod segment;
 pub mod serve;
 pub mod synth;
+pub mod train;
