@@ -8,31 +8,16 @@ mod sequence_figures;
 use semcell_live::{LiveConfig, PerceptionPath};
 use semcell_recon::OraclePerceiver;
 use semcell_synth::{EventKind, Sequence, SequenceConfig};
-use sequence_figures::{run_sequence_gated, RES};
+use sequence_figures::{assert_figures, run_sequence_gated};
 
 fn check(seed: u64) {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
     let (fig, costs) = run_sequence_gated(&seq, &OraclePerceiver::from_cell(&seq.cell));
-    let f = format!("seed {seed}, gated: {fig:?}");
-    // The checks of live_sequence.rs, tolerances and reasons there.
-    assert!(fig.steady_tools >= 4, "most steady tools are seen: {f}");
-    assert_eq!(
-        fig.steady_one_instance, fig.steady_tools,
-        "one instance each: {f}"
-    );
-    assert_eq!(fig.id_switches, 0, "{f}");
-    // Gated, a tool's leaves get their class only in the frames that perceive them
+    // The checks of live_sequence.rs, tolerances and reasons there, but the centroid:
+    // gated, a tool's leaves get their class only in the frames that perceive them
     // (keyframes, changes), so fewer of its cells are labelled and the column-filled
     // centroid moves more: seed 1's screwdriver is at 1.35 voxels gated, 1.22 not.
-    assert!(fig.worst_centroid_error_m <= 1.4 * RES, "{f}");
-    assert!(fig.removed_absent_after.is_some_and(|n| n <= 5), "{f}");
-    assert!(fig.removed_gone_fraction >= 0.95, "{f}");
-    assert!(fig.removed_free_fraction.is_none_or(|x| x >= 0.95), "{f}");
-    assert!(fig.moved_reported && fig.moved_error_m <= 1.25 * RES, "{f}");
-    assert!(fig.added_confirmed_after.is_some_and(|n| n <= 8), "{f}");
-    assert!(fig.occluded_frames >= 60 && fig.occluded_kept, "{f}");
-    assert_eq!(fig.person_instances, 0, "{f}");
-    assert_eq!(fig.person_leaves, 0, "{f}");
+    assert_figures(&fig, &format!("seed {seed}, gated"), 1.4);
 
     // The static frames: from frame 10 (the map has seen most of the cell), none
     // within 10 frames of an event's start or, for the box and the person, of its

@@ -5,7 +5,7 @@ mod sequence_figures;
 
 use semcell_recon::OraclePerceiver;
 use semcell_synth::{Sequence, SequenceConfig};
-use sequence_figures::{run_sequence, Figures, RES};
+use sequence_figures::{assert_figures, run_sequence, Figures};
 
 fn run_seed(seed: u64) -> Figures {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
@@ -15,25 +15,10 @@ fn run_seed(seed: u64) -> Figures {
 /// The issue's figures for one seed (tolerances and why in each message).
 fn check(seed: u64) {
     let fig = run_seed(seed);
-    let f = format!("seed {seed}: {fig:?}");
-    assert!(fig.steady_tools >= 4, "most steady tools are seen: {f}");
-    assert_eq!(
-        fig.steady_one_instance, fig.steady_tools,
-        "one instance each: {f}"
-    );
-    assert_eq!(fig.id_switches, 0, "{f}");
     // The issue asks 1 voxel; the leaves see a tool's top and sides only and the
     // column fill over-weighs thin parts (seed 1's screwdriver blade: 1.2 voxels), so
     // this holds at 1.25 voxels and the report gives each seed's figure.
-    assert!(fig.worst_centroid_error_m <= 1.25 * RES, "{f}");
-    assert!(fig.removed_absent_after.is_some_and(|n| n <= 5), "{f}");
-    assert!(fig.removed_gone_fraction >= 0.95, "{f}");
-    assert!(fig.removed_free_fraction.is_none_or(|x| x >= 0.95), "{f}");
-    assert!(fig.moved_reported && fig.moved_error_m <= 1.25 * RES, "{f}");
-    assert!(fig.added_confirmed_after.is_some_and(|n| n <= 8), "{f}");
-    assert!(fig.occluded_frames >= 60 && fig.occluded_kept, "{f}");
-    assert_eq!(fig.person_instances, 0, "{f}");
-    assert_eq!(fig.person_leaves, 0, "{f}");
+    assert_figures(&fig, &format!("seed {seed}"), 1.25);
 }
 
 #[test]

@@ -55,6 +55,27 @@ pub struct Figures {
 
 /// Runs the live map over `seq` with `perceiver` on every whole frame and measures the
 /// figures.
+/// The issue's figures for one run (`what` names it in messages): every check of the
+/// issue, with the centroid bound `centroid_voxels` (tolerances and why at the callers).
+pub fn assert_figures(fig: &Figures, what: &str, centroid_voxels: f64) {
+    let f = format!("{what}: {fig:?}");
+    assert!(fig.steady_tools >= 4, "most steady tools are seen: {f}");
+    assert_eq!(
+        fig.steady_one_instance, fig.steady_tools,
+        "one instance each: {f}"
+    );
+    assert_eq!(fig.id_switches, 0, "{f}");
+    assert!(fig.worst_centroid_error_m <= centroid_voxels * RES, "{f}");
+    assert!(fig.removed_absent_after.is_some_and(|n| n <= 5), "{f}");
+    assert!(fig.removed_gone_fraction >= 0.95, "{f}");
+    assert!(fig.removed_free_fraction.is_none_or(|x| x >= 0.95), "{f}");
+    assert!(fig.moved_reported && fig.moved_error_m <= 1.25 * RES, "{f}");
+    assert!(fig.added_confirmed_after.is_some_and(|n| n <= 8), "{f}");
+    assert!(fig.occluded_frames >= 60 && fig.occluded_kept, "{f}");
+    assert_eq!(fig.person_instances, 0, "{f}");
+    assert_eq!(fig.person_leaves, 0, "{f}");
+}
+
 pub fn run_sequence(seq: &Sequence, perceiver: &dyn Perceiver) -> Figures {
     run_with(seq, perceiver, false).0
 }
