@@ -21,6 +21,25 @@ struct Pass {
     labelled: usize,
 }
 
+impl Pass {
+    /// A pass that left the fused map `tree`: its leaves, occupied and labelled leaves.
+    fn of_fused(tree: &FusedOctree, ms: f64, points: usize) -> Self {
+        let params = *tree.params();
+        let occupied: Vec<_> = tree
+            .leaves()
+            .filter(|l| params.is_occupied(l.payload.log_odds))
+            .map(|l| l.payload.label().is_some())
+            .collect();
+        Self {
+            ms,
+            points,
+            leaves: tree.leaf_count(),
+            occupied: occupied.len(),
+            labelled: occupied.iter().filter(|&&b| b).count(),
+        }
+    }
+}
+
 /// Runs `case` over `frames` once into a fresh map.
 fn pass(
     case: Case,
@@ -55,20 +74,11 @@ fn pass(
                 .map_err(|e| frame_error(f, e))?;
                 points += s.points;
             }
-            let ms = t.elapsed().as_secs_f64() * 1e3;
-            let params = *tree.params();
-            let occupied: Vec<_> = tree
-                .leaves()
-                .filter(|l| params.is_occupied(l.payload.log_odds))
-                .map(|l| l.payload.label().is_some())
-                .collect();
-            Ok(Pass {
-                ms,
+            Ok(Pass::of_fused(
+                &tree,
+                t.elapsed().as_secs_f64() * 1e3,
                 points,
-                leaves: tree.leaf_count(),
-                occupied: occupied.len(),
-                labelled: occupied.iter().filter(|&&b| b).count(),
-            })
+            ))
         }
         Case::Occupancy => {
             let mut tree = Octree::<Occupancy>::new(res).map_err(|e| config_error(&e))?;
@@ -109,21 +119,11 @@ fn pass(
                     .map_err(|e| frame_error(f, e))?;
                 points += r.insert.points;
             }
-            let ms = t.elapsed().as_secs_f64() * 1e3;
-            let tree = map.tree();
-            let params = *tree.params();
-            let occupied: Vec<_> = tree
-                .leaves()
-                .filter(|l| params.is_occupied(l.payload.log_odds))
-                .map(|l| l.payload.label().is_some())
-                .collect();
-            Ok(Pass {
-                ms,
+            Ok(Pass::of_fused(
+                map.tree(),
+                t.elapsed().as_secs_f64() * 1e3,
                 points,
-                leaves: tree.leaf_count(),
-                occupied: occupied.len(),
-                labelled: occupied.iter().filter(|&&b| b).count(),
-            })
+            ))
         }
     }
 }
