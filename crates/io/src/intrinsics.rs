@@ -113,6 +113,13 @@ pub fn write_intrinsics_json(path: impl AsRef<Path>, k: &Intrinsics) -> Result<(
     })
 }
 
+/// Writes intrinsics as the 3x3 matrix text of 3DMatch's `camera-intrinsics.txt`
+/// (atomically), which [`read_intrinsics`] reads back (the size comes from the images).
+pub fn write_intrinsics_txt(path: impl AsRef<Path>, k: &Intrinsics) -> Result<()> {
+    let text = format!("{} 0 {}\n0 {} {}\n0 0 1\n", k.fx, k.cx, k.fy, k.cy);
+    atomic_write(path, |w| std::io::Write::write_all(w, text.as_bytes()))
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Open3dJson {

@@ -67,7 +67,9 @@ pub use images::{
     decode_color_bytes, decode_depth_bytes, image_size, read_color, read_depth, read_labels,
     write_color_png, write_depth_png, write_labels_png,
 };
-pub use intrinsics::{read_intrinsics, write_intrinsics_json, IntrinsicsSource};
+pub use intrinsics::{
+    read_intrinsics, write_intrinsics_json, write_intrinsics_txt, IntrinsicsSource,
+};
 pub use pcd::{decode_pcd, read_pcd, write_pcd, write_pcd_to};
 pub use ply::{decode_ply, read_ply, write_ply, write_ply_to};
 pub use text::{read_pose_txt, write_pose_txt};

@@ -36,10 +36,7 @@ impl SynthCell {
             source,
         })?;
         let k = self.config.intrinsics();
-        write_text(
-            &dir.join("camera-intrinsics.txt"),
-            &format!("{} 0 {}\n0 {} {}\n0 0 1\n", k.fx, k.cx, k.fy, k.cy),
-        )?;
+        semcell_io::write_intrinsics_txt(dir.join("camera-intrinsics.txt"), &k)?;
         semcell_io::write_intrinsics_json(dir.join("intrinsics.json"), &k)?;
         write_text(&dir.join("ontology.json"), &self.ontology.to_json_string())?;
         let mut frames_truth = Vec::new();

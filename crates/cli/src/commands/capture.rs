@@ -60,17 +60,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         let mut records = Vec::with_capacity(picked.len());
         for (n, &i) in picked.iter().enumerate() {
             let frame = source.frame(i)?;
-            let k = *intrinsics.get_or_insert(frame.intrinsics);
-            if (k.fx, k.fy, k.cx, k.cy, k.width, k.height)
-                != (
-                    frame.intrinsics.fx,
-                    frame.intrinsics.fy,
-                    frame.intrinsics.cx,
-                    frame.intrinsics.cy,
-                    frame.intrinsics.width,
-                    frame.intrinsics.height,
-                )
-            {
+            if *intrinsics.get_or_insert(frame.intrinsics) != frame.intrinsics {
                 return Err(bad_input(anyhow::anyhow!(
                     "frame {} has other intrinsics than the first: one capture folder is one camera",
                     frame.name
@@ -88,11 +78,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         let Some(k) = intrinsics else {
             return Err(bad_input(anyhow::anyhow!("no frames selected")));
         };
-        std::fs::write(
-            tmp.join("camera-intrinsics.txt"),
-            format!("{} 0 {}\n0 {} {}\n0 0 1\n", k.fx, k.cx, k.fy, k.cy),
-        )
-        .map_err(|e| IoError::os(tmp, e))?;
+        semcell_io::write_intrinsics_txt(tmp.join("camera-intrinsics.txt"), &k)?;
         semcell_io::write_intrinsics_json(tmp.join("intrinsics.json"), &k)?;
         let manifest = json!({
             "format": "semcell-capture",
