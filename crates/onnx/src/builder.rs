@@ -77,7 +77,8 @@ impl Attr {
     }
 }
 
-fn value_info(name: &str, shape: &[i64]) -> ValueInfoProto {
+/// A float tensor value of a fixed shape (a graph input or output declaration).
+pub fn value_info(name: &str, shape: &[i64]) -> ValueInfoProto {
     ValueInfoProto {
         name: Some(name.into()),
         r#type: Some(TypeProto {
@@ -146,6 +147,7 @@ impl GraphBuilder {
             data_type: Some(ty),
             name: Some(name.into()),
             raw_data: Some(raw),
+            ..TensorProto::default()
         });
         name.to_string()
     }

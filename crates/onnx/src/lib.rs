@@ -34,4 +34,4 @@ pub mod darknet;
 pub mod edit;
 pub mod proto;
 
-pub use builder::{Attr, GraphBuilder, Model, IR_VERSION, OPSET};
+pub use builder::{value_info, Attr, GraphBuilder, Model, IR_VERSION, OPSET};

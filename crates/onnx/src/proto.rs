@@ -20,6 +20,8 @@ pub mod attribute_type {
     pub const INT: i32 = 2;
     /// `STRING = 3`.
     pub const STRING: i32 = 3;
+    /// `TENSOR = 4`.
+    pub const TENSOR: i32 = 4;
     /// `FLOATS = 6`.
     pub const FLOATS: i32 = 6;
     /// `INTS = 7`.
@@ -139,8 +141,10 @@ pub struct AttributeProto {
     pub r#type: Option<i32>,
 }
 
-/// `message TensorProto`: a constant tensor; data here is always `raw_data`
-/// (little-endian, row-major, as onnx.proto requires).
+/// `message TensorProto`: a constant tensor. Data written here is always `raw_data`
+/// (little-endian, row-major, as onnx.proto requires); the typed fields `float_data`,
+/// `int32_data` and `int64_data` are read so that an edited model keeps them (some
+/// exporters, tf2onnx among them, write small constants that way).
 #[derive(Clone, PartialEq, prost::Message)]
 pub struct TensorProto {
     /// `repeated int64 dims = 1`.
@@ -149,6 +153,15 @@ pub struct TensorProto {
     /// `optional int32 data_type = 2` (`DATA_TYPE_*`).
     #[prost(int32, optional, tag = "2")]
     pub data_type: Option<i32>,
+    /// `repeated float float_data = 4 [packed = true]`.
+    #[prost(float, repeated, tag = "4")]
+    pub float_data: Vec<f32>,
+    /// `repeated int32 int32_data = 5 [packed = true]`.
+    #[prost(int32, repeated, tag = "5")]
+    pub int32_data: Vec<i32>,
+    /// `repeated int64 int64_data = 7 [packed = true]`.
+    #[prost(int64, repeated, tag = "7")]
+    pub int64_data: Vec<i64>,
     /// `optional string name = 8`.
     #[prost(string, optional, tag = "8")]
     pub name: Option<String>,

@@ -186,6 +186,123 @@ pub fn load_lanes(
     }
 }
 
+/// A model cut in two at one inner tensor ([`semcell_onnx::edit::split_at`]): `head`
+/// computes tensor `cut` from the image input, `tail` the model's outputs from it, so
+/// that running one after the other gives the whole model's outputs, and the two halves
+/// of one input can run on different lanes at different times (ARCHITECTURE.md,
+/// Segmentation, "Threads").
+pub struct SplitModel {
+    /// The image input to `cut`.
+    pub head: Box<dyn Backend>,
+    /// `cut` to the model's outputs.
+    pub tail: Box<dyn Backend>,
+    /// The tensor the graph is cut at.
+    pub cut: String,
+}
+
+impl SplitModel {
+    /// The head then the tail on `input`, each with its (one lane's) threads.
+    pub fn run(&self, input: Tensor) -> Result<Outputs, PerceptionError> {
+        let middle = self.run_head(input)?;
+        self.tail.run(middle)
+    }
+
+    /// The head alone: the tensor at the cut, the tail's input.
+    pub fn run_head(&self, input: Tensor) -> Result<Tensor, PerceptionError> {
+        let mut out = self.head.run(input)?;
+        out.take_or_first(&self.cut)
+            .ok_or_else(|| PerceptionError::InvalidInput(format!("no tensor {:?}", self.cut)))
+    }
+}
+
+/// Loads `model_path` cut at tensor `cut` into two backends of `options` with one lane
+/// each: the head with input `input_name` fixed to `shape`, the tail with the cut
+/// tensor's shape (as the head's plan declares it, else as one run of the head on zeros
+/// gives it).
+///
+/// Errors as [`load`], and [`PerceptionError::NotOnnx`] naming the file when the graph
+/// cannot be cut cleanly there (another tensor would cross, or there is no such tensor).
+pub fn load_split(
+    model_path: &Path,
+    cut: &str,
+    input_name: &str,
+    shape: &[usize],
+    options: &BackendOptions,
+) -> Result<SplitModel, PerceptionError> {
+    check_onnx_header(model_path)?;
+    let bytes = std::fs::read(model_path).map_err(|e| PerceptionError::io(model_path, e))?;
+    let cannot = |reason: String| PerceptionError::NotOnnx {
+        path: model_path.to_path_buf(),
+        reason: format!("cannot run it in two parts at {cut:?}: {reason}"),
+    };
+    let model = semcell_onnx::edit::read_model(&bytes).map_err(|e| cannot(e.to_string()))?;
+    let (head, mut tail) =
+        semcell_onnx::edit::split_at(&model, cut).map_err(|e| cannot(e.to_string()))?;
+    let head = semcell_onnx::Model(head).to_bytes();
+    let head = load_from(model_path, &head, input_name, shape, options)?;
+    let declared: Option<Vec<usize>> = head
+        .outputs()
+        .first()
+        .and_then(|o| o.shape.iter().copied().collect());
+    let middle = match declared {
+        Some(s) if !s.is_empty() => s,
+        _ => {
+            let zeros = Tensor::from_parts(shape.to_vec(), vec![0.0; shape.iter().product()]);
+            let mut out = head.run(zeros)?;
+            let t = out
+                .take_or_first(cut)
+                .ok_or_else(|| cannot("the head gave no output".into()))?;
+            t.shape().to_vec()
+        }
+    };
+    // The tail's input declared with the shape it will get, as a model's image input is.
+    let dims: Vec<i64> = middle.iter().map(|&d| d as i64).collect();
+    if let Some(g) = tail.graph.as_mut() {
+        g.input[0] = semcell_onnx::value_info(cut, &dims);
+    }
+    let tail = semcell_onnx::Model(tail).to_bytes();
+    let tail = load_from(model_path, &tail, cut, &middle, options)?;
+    Ok(SplitModel {
+        head,
+        tail,
+        cut: cut.to_string(),
+    })
+}
+
+/// One lane of `options.kind` from a model in memory (`path` names it in messages).
+fn load_from(
+    path: &Path,
+    bytes: &[u8],
+    input_name: &str,
+    shape: &[usize],
+    options: &BackendOptions,
+) -> Result<Box<dyn Backend>, PerceptionError> {
+    match options.kind {
+        BackendKind::Tract => Ok(Box::new(TractBackend::load_from(
+            path,
+            Some(bytes),
+            input_name,
+            shape,
+            options,
+            1,
+        )?)),
+        #[cfg(feature = "ort")]
+        BackendKind::Ort => Ok(Box::new(OrtBackend::load_from(
+            path,
+            Some(bytes),
+            input_name,
+            shape,
+            options,
+            1,
+        )?)),
+        #[cfg(not(feature = "ort"))]
+        BackendKind::Ort => Err(PerceptionError::BackendUnavailable {
+            backend: "ort".into(),
+            reason: "this build has no ONNX Runtime support (rebuild with `--features ort`)".into(),
+        }),
+    }
+}
+
 /// A cheap check that `path` holds a protobuf `ModelProto` before handing it to a
 /// runtime (whose messages for arbitrary files are obscure): the first field of every
 /// ONNX file written by an exporter is `ir_version` (field 1, varint: byte `0x08`).

@@ -128,6 +128,19 @@ impl OrtBackend {
         options: &BackendOptions,
         lanes: usize,
     ) -> Result<Self, PerceptionError> {
+        Self::load_from(path, None, input_name, shape, options, lanes)
+    }
+
+    /// [`OrtBackend::load`] from `bytes` when given (a model made in memory, such as a
+    /// part of `path`'s graph), else from the file; `path` names the model in messages.
+    pub fn load_from(
+        path: &Path,
+        bytes: Option<&[u8]>,
+        input_name: &str,
+        shape: &[usize],
+        options: &BackendOptions,
+        lanes: usize,
+    ) -> Result<Self, PerceptionError> {
         let env = environment()?;
         let lanes = lanes.max(1);
         let threads = options.effective_threads().max(1);
@@ -137,7 +150,7 @@ impl OrtBackend {
             reason: e.replace('\n', " "),
         };
         let build = |threads: usize| {
-            Session::builder(env)
+            let mut builder = Session::builder(env)
                 .map_err(|e| not_onnx(e.to_string()))?
                 // ORT_ENABLE_ALL, onnxruntime's default (`ort`'s `Level3` is only up to
                 // the layout pass: DeepLabV3 ran 1.4x slower than in Python with it).
@@ -149,9 +162,12 @@ impl OrtBackend {
                 // cores from the next model's run: the detector and the segmenter take
                 // turns in every frame.
                 .with_intra_op_spinning(false)
-                .map_err(|e| not_onnx(e.to_string()))?
-                .commit_from_file(path)
-                .map_err(|e| not_onnx(e.to_string()))
+                .map_err(|e| not_onnx(e.to_string()))?;
+            match bytes {
+                Some(bytes) => builder.commit_from_memory(bytes),
+                None => builder.commit_from_file(path),
+            }
+            .map_err(|e| not_onnx(e.to_string()))
         };
         let session = build(lane_threads)?;
         let names: Vec<String> = session

@@ -61,11 +61,29 @@ impl TractBackend {
         options: &BackendOptions,
         lanes: usize,
     ) -> Result<Self, PerceptionError> {
+        Self::load_from(path, None, input_name, shape, options, lanes)
+    }
+
+    /// [`TractBackend::load`] from `bytes` when given (a model made in memory, such as a
+    /// part of `path`'s graph), else from the file; `path` names the model in messages.
+    pub fn load_from(
+        path: &Path,
+        bytes: Option<&[u8]>,
+        input_name: &str,
+        shape: &[usize],
+        options: &BackendOptions,
+        lanes: usize,
+    ) -> Result<Self, PerceptionError> {
         let not_onnx = |e: TractError| PerceptionError::NotOnnx {
             path: path.to_path_buf(),
             reason: chain(&e),
         };
-        let mut model = tract_onnx::onnx().model_for_path(path).map_err(not_onnx)?;
+        let onnx = tract_onnx::onnx();
+        let mut model = match bytes {
+            Some(bytes) => onnx.model_for_read(&mut std::io::Cursor::new(bytes)),
+            None => onnx.model_for_path(path),
+        }
+        .map_err(not_onnx)?;
         let inputs = model.input_outlets().map_err(not_onnx)?.to_vec();
         let names: Vec<String> = inputs
             .iter()

@@ -26,6 +26,7 @@
 
 pub mod depth;
 mod label_map;
+mod lanes;
 mod raw;
 pub mod remap;
 mod results;
@@ -41,14 +42,15 @@ use thiserror::Error;
 
 pub use self::depth::{DepthSegConfig, DepthView};
 pub use self::label_map::LabelMap;
+pub use self::lanes::segmenter_masks;
 pub use self::raw::{segment_raw, RawSegmentation};
 pub use self::remap::{ResizeMap, Sampling};
 pub use self::results::{coco_results, raw_results, SegmentResult};
 pub use self::scores::ScoreMap;
 pub use self::segmenter::{Segmenter, SegmenterOutput};
 pub use self::two_stage::{
-    label_image, segment_detections, segmenter_mask, segmenter_mask_via, segmenter_masks,
-    SegmentTimings, Segmented, SegmentedDetection,
+    label_image, segment_detections, segmenter_mask, segmenter_mask_via, SegmentTimings, Segmented,
+    SegmentedDetection,
 };
 use crate::PerceptionError;
 

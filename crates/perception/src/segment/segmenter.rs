@@ -4,7 +4,7 @@
 use semcell_core::RgbImage;
 
 use super::{ScoreMap, SegmentError};
-use crate::backend::{BackendOptions, RunWidth, Tensor};
+use crate::backend::{load_split, BackendOptions, Outputs, RunWidth, SplitModel, Tensor};
 use crate::preprocess::prepare;
 use crate::spec::{Layout, ResizeMode, SegmenterSpec, Task};
 use crate::{Model, ResolvedModel};
@@ -13,6 +13,8 @@ use crate::{Model, ResolvedModel};
 pub struct Segmenter {
     model: Model,
     output: SegmenterSpec,
+    /// The model cut in two at the spec's `split`, loaded for two lanes.
+    split: Option<SplitModel>,
 }
 
 /// The class scores of one segmenter run: a `height x width` grid of `classes` scores.
@@ -59,11 +61,25 @@ impl Segmenter {
                     .into(),
             ));
         }
-        Self::from_model(Model::load_lanes(
-            model,
-            options,
-            options.effective_threads(),
-        )?)
+        let lanes = options.effective_threads();
+        let mut seg = Self::from_model(Model::load_lanes(model, options, lanes)?)?;
+        let cut = &seg.output.split;
+        if lanes == 2 && !cut.is_empty() {
+            let lane = BackendOptions {
+                threads: 1,
+                ..*options
+            };
+            let input = &model.spec.input;
+            let split = load_split(&seg.model.path, cut, &input.name, &input.shape(), &lane)?;
+            seg.split = Some(split);
+        }
+        Ok(seg)
+    }
+
+    /// The model in two parts, for an odd crop on two lanes (the spec's `split`, loaded
+    /// when the budget is two threads).
+    pub fn split(&self) -> Option<&SplitModel> {
+        self.split.as_ref()
     }
 
     /// How many crops can be segmented at once (the lanes it was loaded with).
@@ -75,7 +91,11 @@ impl Segmenter {
     /// and label count.
     pub fn from_model(model: Model) -> Result<Self, SegmentError> {
         let output = model.spec.segmenter_or_default();
-        let seg = Self { model, output };
+        let seg = Self {
+            model,
+            output,
+            split: None,
+        };
         let info = seg
             .model
             .backend
@@ -146,7 +166,11 @@ impl Segmenter {
         input: Tensor,
         width: RunWidth,
     ) -> Result<SegmenterOutput, SegmentError> {
-        let mut outputs = self.model.backend.run_with(input, width)?;
+        self.output_of(self.model.backend.run_with(input, width)?)
+    }
+
+    /// The class scores in a run's outputs (the whole model's, or its split tail's).
+    pub fn output_of(&self, mut outputs: Outputs) -> Result<SegmenterOutput, SegmentError> {
         let t = outputs
             .take_or_first(&self.output.output)
             .ok_or_else(|| self.bad(format!("no output {:?}", self.output.output)))?;

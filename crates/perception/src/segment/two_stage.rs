@@ -2,18 +2,19 @@
 //! back to the full image, with depth or box masks for the classes it does not know.
 
 use std::ops::AddAssign;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use semcell_core::{
     BBox, Detection, Image, LabelImage, Mask, PixelWindow, RgbImage, SegmentedObject,
 };
 
+use super::lanes::segmenter_masks;
 use super::remap::{argmax_mask, probability_mask};
+use super::SegmenterOutput;
 use super::{
     depth, DepthView, MaskRule, Method, ResizeMap, SegmentConfig, SegmentError, Segmenter,
 };
-use crate::backend::RunWidth;
+use crate::backend::{RunWidth, Tensor};
 
 /// One detection with its mask and how the mask was made.
 #[derive(Debug, Clone)]
@@ -162,101 +163,6 @@ pub fn segment_detections(
     Ok(out)
 }
 
-/// The segmenter's full-image masks of `jobs` (box, segmenter class), in order, each as
-/// [`segmenter_mask`] makes it. The crops run side by side on the segmenter's lanes
-/// ([`Segmenter::lanes`], one worker thread each, a lane's share of the threads): while
-/// one crop is in inference the next one is cropped and stretched, or the last one
-/// mapped back. A crop that would run alone (one job, or the last of an odd count on
-/// two lanes: `jobs % lanes == 1`) runs after them with the whole budget instead of
-/// leaving the other lanes' cores idle. Stage times are summed over the crops into
-/// `timings` (so with several lanes they add up to more than the wall time).
-pub fn segmenter_masks(
-    image: &RgbImage,
-    jobs: &[(BBox, usize)],
-    seg: &Segmenter,
-    config: &SegmentConfig,
-    timings: &mut SegmentTimings,
-) -> Result<Vec<Mask>, SegmentError> {
-    let lanes = seg.lanes();
-    let alone = usize::from(lanes > 1 && jobs.len() % lanes == 1);
-    let (side_by_side, last) = jobs.split_at(jobs.len() - alone);
-    let mut masks = masks_in_lanes(image, side_by_side, seg, config, timings)?;
-    for (bbox, class) in last {
-        masks.push(crop_mask(
-            image,
-            bbox,
-            seg,
-            *class,
-            config,
-            timings,
-            (None, RunWidth::Budget),
-        )?);
-    }
-    Ok(masks)
-}
-
-/// [`segmenter_masks`]' side-by-side part: `jobs` on `lanes.min(jobs)` workers, each
-/// crop with a lane's threads (the whole budget when one worker is all there is).
-fn masks_in_lanes(
-    image: &RgbImage,
-    jobs: &[(BBox, usize)],
-    seg: &Segmenter,
-    config: &SegmentConfig,
-    timings: &mut SegmentTimings,
-) -> Result<Vec<Mask>, SegmentError> {
-    let workers = seg.lanes().min(jobs.len());
-    if workers <= 1 {
-        return jobs
-            .iter()
-            .map(|(bbox, class)| {
-                let how = (None, RunWidth::Budget);
-                crop_mask(image, bbox, seg, *class, config, timings, how)
-            })
-            .collect();
-    }
-    let next = AtomicUsize::new(0);
-    let work = || {
-        let mut t = SegmentTimings::default();
-        let mut done = Vec::new();
-        loop {
-            let i = next.fetch_add(1, Ordering::Relaxed);
-            let Some((bbox, class)) = jobs.get(i) else {
-                break;
-            };
-            let how = (None, RunWidth::Lane);
-            let mask = crop_mask(image, bbox, seg, *class, config, &mut t, how);
-            let failed = mask.is_err();
-            done.push((i, mask));
-            if failed {
-                // The others stop at their next crop.
-                next.store(jobs.len(), Ordering::Relaxed);
-                break;
-            }
-        }
-        (done, t)
-    };
-    let results: Vec<_> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..workers).map(|_| scope.spawn(work)).collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().expect("a segmentation worker panicked"))
-            .collect()
-    });
-    let mut masks: Vec<Option<Result<Mask, SegmentError>>> = jobs.iter().map(|_| None).collect();
-    for (done, t) in results {
-        *timings += t;
-        for (i, mask) in done {
-            masks[i] = Some(mask);
-        }
-    }
-    // Crops are taken in order, so every crop before a failed one ran: the first error
-    // in job order is the one a sequential loop reports.
-    masks
-        .into_iter()
-        .map(|m| m.expect("every crop before a failure ran"))
-        .collect()
-}
-
 /// The segmenter's full-image mask of segmenter class `class` inside `bbox`: crop (with
 /// `config.margin_frac`, clamped), stretch, run, threshold (`config.mask_rule`) and map
 /// back (Eq. 4.1-4.4), clipped to the box when `config.clip_to_box`. Stage times are
@@ -290,7 +196,7 @@ pub fn segmenter_mask_via(
 }
 
 /// [`segmenter_mask_via`] with the run's width: `how` = (`via`, threads).
-fn crop_mask(
+pub(super) fn crop_mask(
     image: &RgbImage,
     bbox: &BBox,
     seg: &Segmenter,
@@ -299,9 +205,46 @@ fn crop_mask(
     timings: &mut SegmentTimings,
     (via, width): (Option<(u32, u32)>, RunWidth),
 ) -> Result<Mask, SegmentError> {
+    let Some(crop) = crop_input(image, bbox, seg, config, via, timings)? else {
+        return Ok(Mask::filled(image.width(), image.height(), false));
+    };
+    let t0 = Instant::now();
+    let output = seg.run_tensor_with(crop.input, width)?;
+    timings.inference += t0.elapsed();
+    Ok(crop_output_mask(
+        &output,
+        &crop.window,
+        image,
+        bbox,
+        seg,
+        class,
+        config,
+        timings,
+    ))
+}
+
+/// One box's segmenter input: the crop window in the image and the prepared tensor.
+pub(super) struct CropInput {
+    /// The crop (the box with its margin, clamped to the image).
+    pub window: PixelWindow,
+    /// The crop stretched and normalised to the segmenter's input.
+    pub input: Tensor,
+}
+
+/// Crops `bbox` (with `config.margin_frac`, clamped), resized to `via` first when given,
+/// and prepares it for `seg`; `None` when the box is outside the image. The time counts
+/// as crop/resize.
+pub(super) fn crop_input(
+    image: &RgbImage,
+    bbox: &BBox,
+    seg: &Segmenter,
+    config: &SegmentConfig,
+    via: Option<(u32, u32)>,
+    timings: &mut SegmentTimings,
+) -> Result<Option<CropInput>, SegmentError> {
     let (w, h) = image.size();
     let Some(window) = PixelWindow::from_box(bbox, config.margin_frac, w, h) else {
-        return Ok(Mask::filled(w, h, false));
+        return Ok(None);
     };
     let t0 = Instant::now();
     let crop = image.crop(&window)?;
@@ -309,11 +252,28 @@ fn crop_mask(
         None => seg.prepare(&crop),
         Some((vw, vh)) => seg.prepare(&crate::resize_bilinear(&crop, vw, vh)),
     };
-    let t1 = Instant::now();
-    let output = seg.run_tensor_with(input, width)?;
-    let t2 = Instant::now();
+    timings.crop_resize += t0.elapsed();
+    Ok(Some(CropInput { window, input }))
+}
+
+/// The full-image mask of class `class` from a crop's scores: threshold
+/// (`config.mask_rule`) and map back (Eq. 4.1-4.4), clipped to the box when
+/// `config.clip_to_box`. The time counts as remap.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn crop_output_mask(
+    output: &SegmenterOutput,
+    window: &PixelWindow,
+    image: &RgbImage,
+    bbox: &BBox,
+    seg: &Segmenter,
+    class: usize,
+    config: &SegmentConfig,
+    timings: &mut SegmentTimings,
+) -> Mask {
+    let t0 = Instant::now();
+    let (w, h) = image.size();
     let scores = output.scores();
-    let map = ResizeMap::new(window, scores.width() as u32, scores.height() as u32);
+    let map = ResizeMap::new(*window, scores.width() as u32, scores.height() as u32);
     let mut mask = match config.mask_rule {
         MaskRule::Argmax => argmax_mask(&scores, class, &map, config.sampling, w, h),
         MaskRule::Probability => {
@@ -334,12 +294,10 @@ fn crop_mask(
         }
     };
     if config.clip_to_box {
-        clip_to_box(&mut mask, bbox, &window);
+        clip_to_box(&mut mask, bbox, window);
     }
-    timings.crop_resize += t1 - t0;
-    timings.inference += t2 - t1;
-    timings.remap += t2.elapsed();
-    Ok(mask)
+    timings.remap += t0.elapsed();
+    mask
 }
 
 /// Clears the mask pixels of `window` whose centre lies outside `bbox`.

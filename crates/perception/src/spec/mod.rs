@@ -81,6 +81,12 @@ pub struct SegmenterSpec {
     pub layout: Layout,
     /// True when the output holds logits (softmax not applied inside the graph).
     pub logits: bool,
+    /// An inner tensor where the graph can be cut in two parts of about equal time that
+    /// give the whole graph's output when run one after the other (empty: none). With
+    /// two lanes and an odd number of crops, the odd crop's two parts run on the two
+    /// lanes in turn (ARCHITECTURE.md, Segmentation, "Threads"); `bench/segmenter_cut.py`
+    /// lists the candidate cuts with their measured share of the time.
+    pub split: String,
 }
 
 impl Default for SegmenterSpec {
@@ -89,6 +95,7 @@ impl Default for SegmenterSpec {
             output: String::new(),
             layout: Layout::Nchw,
             logits: true,
+            split: String::new(),
         }
     }
 }
