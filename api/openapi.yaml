@@ -164,6 +164,33 @@ paths:
             application/octet-stream: {}
             application/json: {}
         "404": { $ref: "#/components/responses/Error" }
+  /api/live:
+    get:
+      summary: The cell's live map (what `semcell live` saved in <cell>/live).
+      description: |
+        Always 200, so a page can poll a cell that has none yet: `{available: false}`, or
+        `{available: true, version, frames, resolution_m, leaves, occupied_leaves,
+        classes: [{id, name, color}], instances: [{id, class, state, centroid_world,
+        extent_m, oriented_box: {center_world, yaw, half_extent}, cells,
+        first_seen_frame, last_seen_frame, last_seen_s, observations, moved_from_world}],
+        leaves_url}`. World frame of the posed frames (z up), metres. `version` changes
+        whenever the saved map does.
+      responses:
+        "200":
+          description: The live map, or that there is none.
+          content:
+            application/json:
+              schema: { type: object }
+        "500": { $ref: "#/components/responses/Error" }
+  /api/live/leaves.bin:
+    get:
+      summary: The live map's occupied leaves.
+      description: |
+        20-byte little-endian records (f32 x, y, z, size; u16 label; u16 0), world frame,
+        labels as in `/api/live`'s `classes` (0 = unlabelled).
+      responses:
+        "200": { description: The leaves., content: { application/octet-stream: {} } }
+        "404": { $ref: "#/components/responses/Error" }
   /api/openapi.yaml:
     get:
       summary: This description.

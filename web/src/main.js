@@ -7,6 +7,7 @@ import { renderDetections, renderMasks } from './tabs/images.js';
 import { renderView3d, canvasStats } from './tabs/view3d.js';
 import { setupOntology, renderOntology } from './tabs/ontology.js';
 import { renderFind } from './tabs/find.js';
+import { renderLive, liveStats } from './tabs/live.js';
 
 const $ = (id) => document.getElementById(id);
 const UPLOAD = '__upload__';
@@ -148,6 +149,7 @@ function selectTab(name) {
   for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-selected', String(b.dataset.tab === name));
   for (const s of document.querySelectorAll('.tab')) s.hidden = s.id !== `tab-${name}`;
   if (name === 'view3d') renderView3d(app, true).catch((e) => app.error(e));
+  renderLive(app, name === 'live').catch((e) => app.error(e));
 }
 
 // What the cell runs on (perception and data), and why, under the bar.
@@ -200,5 +202,5 @@ async function init() {
   await poll();
 }
 
-window.semcell = { app, canvasStats, selectTab };
+window.semcell = { app, canvasStats, liveStats, selectTab };
 init();

@@ -5,6 +5,7 @@
 // Usage: node tests/e2e.mjs BASE_URL OUT_DIR [DYNAMIC STATIC TASK [PERCEPTION]]
 // PERCEPTION: a text the page's "Perception" line must contain (e.g. "oracle").
 // E2E_JOB_TIMEOUT_MS: how long a survey or reconstruction may take (default 60000).
+// E2E_LIVE_INSTANCES: the instances the cell's live map holds (unset: it has none).
 // Started by crates/server/tests/browser.rs (the README's test command runs it).
 import { chromium } from 'playwright-core';
 import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
@@ -134,6 +135,25 @@ try {
   }
   check(!!picked, `picking a point shows "${picked}"`);
   await shot('7-3d');
+
+  // Live map: E2E_LIVE_INSTANCES instances in the cell's live map, or none (no map).
+  await tab('live');
+  const liveWant = process.env.E2E_LIVE_INSTANCES;
+  await page.waitForFunction(() => document.getElementById('live-summary').textContent !== '' || !document.getElementById('live-empty').hidden, null, { timeout: 30000 });
+  if (liveWant) {
+    await page.waitForFunction((n) => document.querySelectorAll('#live-rows tr').length === n, Number(liveWant), { timeout: 30000 });
+    const rows = await page.locator('#live-rows tr').allTextContents();
+    check(rows.length === Number(liveWant), `live map lists ${liveWant} instances (${rows.slice(0, 3).join(' | ')} ...)`);
+    await page.waitForFunction(() => {
+      const s = window.semcell.liveStats();
+      return s.width > 0 && s.foreground > 0.02 * s.width * s.height;
+    }, null, { timeout: 30000 });
+    const live = await page.evaluate(() => window.semcell.liveStats());
+    check(live.foreground > 0.02 * live.width * live.height, `live 3D canvas ${live.width}x${live.height}, ${live.foreground} foreground pixels`);
+  } else {
+    check(await page.locator('#live-empty').isVisible(), 'no live map: the tab says how to make one');
+  }
+  await shot('8-live');
   check(errors.length === 0, `no page errors (${errors.join(' | ')})`);
   log('passed');
 } catch (e) {

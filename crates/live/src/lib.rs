@@ -13,7 +13,9 @@
 //! - [`LiveMap::step`]: one frame with perception only where it is needed ([`gate`]:
 //!   the map rendered into the view, changed regions, requested objects, keyframes),
 //!   with its [`FrameCost`];
-//! - [`run`]: the loop over a frame source with a perceiver, saving every N frames.
+//! - [`run`]: the loop over a frame source with a perceiver, saving every N frames;
+//! - [`LiveMap::view`] / [`LiveMap::occupied_leaves`]: what a viewer shows (the
+//!   operator page's "Live map" tab).
 //!
 //! # Coordinate system
 //! World frame of the posed frames (`world_from_camera`), z up for the oriented boxes.
@@ -35,6 +37,7 @@ mod persist;
 mod project;
 mod run;
 mod step;
+mod view;
 
 pub use config::LiveConfig;
 pub use gate::GateConfig;
@@ -45,6 +48,7 @@ pub use persist::{LIVE_FORMAT, LIVE_VERSION};
 pub use project::DepthVotes;
 pub use run::{run, PathCost, RunOptions, RunSummary};
 pub use step::{FrameCost, GatePlan, PerceptionPath};
+pub use view::{LiveClass, LiveInstance, LiveLeaf, LiveView};
 
 use std::path::PathBuf;
 

@@ -155,7 +155,7 @@ impl App {
 
 /// Every route as `(method, path)`, exactly as `api/openapi.yaml` lists them (a test
 /// checks both directions, and that each one is routed).
-pub const ROUTES: [(&str, &str); 14] = [
+pub const ROUTES: [(&str, &str); 16] = [
     ("get", "/api/state"),
     ("get", "/api/cell"),
     ("post", "/api/survey"),
@@ -167,6 +167,8 @@ pub const ROUTES: [(&str, &str); 14] = [
     ("delete", "/api/ontology/{dynamic}"),
     ("get", "/api/results/{kind}"),
     ("get", "/api/results/{kind}/{file}"),
+    ("get", "/api/live"),
+    ("get", "/api/live/leaves.bin"),
     ("get", "/api/openapi.yaml"),
     ("get", "/"),
     ("get", "/assets/{file}"),
@@ -189,6 +191,8 @@ pub fn router(app: Arc<App>) -> Router {
         .route("/api/ontology/{dynamic}", delete(api::ontology::remove))
         .route("/api/results/{kind}", get(api::results::json))
         .route("/api/results/{kind}/{file}", get(api::results::file))
+        .route("/api/live", get(api::live::json))
+        .route("/api/live/leaves.bin", get(api::live::leaves))
         .route("/api/openapi.yaml", get(assets::openapi))
         .route("/", get(assets::index))
         .route("/assets/{file}", get(assets::asset))

@@ -225,3 +225,22 @@ pub struct OnlineResult {
     #[serde(skip)]
     pub scene: Scene3d,
 }
+
+/// The cell's live map as the page shows it (`GET /api/live`): what
+/// [`semcell_live::LiveMap::view`] gives of the map `semcell live` saved in
+/// `<cell>/live`, and its occupied leaves (`GET /api/live/leaves.bin`).
+///
+/// # Coordinate system
+/// World frame of the posed frames the map was built from (z up), metres.
+#[derive(Debug, Clone, Serialize)]
+pub struct LiveSnapshot {
+    /// Changes whenever the saved map does: its instances file's modification time,
+    /// nanoseconds since the Unix epoch.
+    pub version: u64,
+    /// Counts, classes and instances.
+    #[serde(flatten)]
+    pub view: semcell_live::LiveView,
+    /// The occupied leaves with their labels.
+    #[serde(skip)]
+    pub leaves: Vec<semcell_live::LiveLeaf>,
+}

@@ -52,17 +52,19 @@ pub fn cloud_ply(scene: &Scene3d) -> Result<Vec<u8>, ServiceError> {
 
 /// The leaves as packed records of [`OCTREE_RECORD_BYTES`] bytes, little-endian.
 pub fn octree_bin(scene: &Scene3d) -> Vec<u8> {
-    let mut out = Vec::with_capacity(scene.leaves.len() * OCTREE_RECORD_BYTES);
-    for leaf in &scene.leaves {
-        for v in [
-            leaf.center_m[0],
-            leaf.center_m[1],
-            leaf.center_m[2],
-            leaf.size_m,
-        ] {
+    leaf_records(scene.leaves.iter().map(|l| (l.center_m, l.size_m, l.label)))
+}
+
+/// Leaves `(centre, edge, label)` as packed records of [`OCTREE_RECORD_BYTES`] bytes,
+/// little-endian: `f32 x, y, z, size`, `u16 label`, `u16` zero (the result scenes' and
+/// the live map's leaves alike).
+pub fn leaf_records(leaves: impl ExactSizeIterator<Item = ([f32; 3], f32, u16)>) -> Vec<u8> {
+    let mut out = Vec::with_capacity(leaves.len() * OCTREE_RECORD_BYTES);
+    for (center, size, label) in leaves {
+        for v in [center[0], center[1], center[2], size] {
             out.extend_from_slice(&v.to_le_bytes());
         }
-        out.extend_from_slice(&leaf.label.to_le_bytes());
+        out.extend_from_slice(&label.to_le_bytes());
         out.extend_from_slice(&[0, 0]);
     }
     out

@@ -13,7 +13,7 @@ use serde::Serialize;
 
 use semcell_ontology::Relation;
 
-use crate::dto::{CellInfo, FrameOption, Labels, OnlineResult, SurveyResult};
+use crate::dto::{CellInfo, FrameOption, Labels, LiveSnapshot, OnlineResult, SurveyResult};
 use crate::error::ServiceError;
 
 /// Where the frame of a survey or reconstruction comes from.
@@ -150,6 +150,12 @@ pub trait CellService: Send + Sync + 'static {
         frame: &FrameSource,
         progress: &Progress,
     ) -> Result<SurveyResult, ServiceError>;
+
+    /// The live map `semcell live` saved in the cell, as the page shows it; `None` when
+    /// the cell has none (the default: a service without a cell store).
+    fn live_map(&self) -> Result<Option<Arc<LiveSnapshot>>, ServiceError> {
+        Ok(None)
+    }
 
     /// Online stage: searches `frame` for `object` (or, with `None`, for every dynamic
     /// object the ontology names) in the regions the ontology gives, and builds the

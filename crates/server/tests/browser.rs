@@ -6,6 +6,9 @@
 //! - the synthetic work cell with oracle perception (no model needed), asking for a
 //!   tool the truth places on its related static object;
 //! - a real TUM fr1/desk frame with the default detector: `keyboard -> surface -> typing`.
+//!
+//! The synthetic cell also holds a live map (the first frames of a synthetic sequence
+//! fused with oracle perception), which the "Live map" tab must list and draw.
 
 mod common;
 
@@ -43,6 +46,7 @@ fn run_e2e(
     out: &Path,
     triple: [&str; 3],
     perception: &str,
+    live_instances: Option<usize>,
 ) {
     let _one = BROWSER.lock().unwrap_or_else(|e| e.into_inner());
     let _ = std::fs::remove_dir_all(out);
@@ -55,6 +59,7 @@ fn run_e2e(
         .arg(perception)
         // A real survey or reconstruction on a busy 2-core machine: minutes at worst.
         .env("E2E_JOB_TIMEOUT_MS", "300000")
+        .envs(live_instances.map(|n| ("E2E_LIVE_INSTANCES", n.to_string())))
         .status()
         .expect("run node");
     assert!(
@@ -70,6 +75,7 @@ fn run_e2e(
         "5-detections-online",
         "6-masks-online",
         "7-3d",
+        "8-live",
     ] {
         let png = out.join(format!("{name}.png"));
         let len = std::fs::metadata(&png).map(|m| m.len()).unwrap_or(0);
@@ -91,12 +97,16 @@ fn page_on_the_synthetic_cell_with_oracle_perception() {
     let ((dynamic, statik, task), _) = common::engine::findable_tool(&common::engine::synth_cell());
     let tmp = tempfile::tempdir().unwrap();
     let server = common::engine::synthetic_server(tmp.path());
+    // A live map written into the cell while the server runs, as `semcell live` beside
+    // it would: the "Live map" tab must list and draw it.
+    let live = common::engine::live_map_in(&tmp.path().join("cell"));
     run_e2e(
         &web,
         server.addr,
         &out_dir("synthetic"),
         [&dynamic, &statik, &task],
         "oracle",
+        Some(live),
     );
 }
 
@@ -116,6 +126,7 @@ fn page_on_a_real_tum_frame_with_the_default_detector() {
         &out_dir("tum"),
         ["keyboard", "surface", "typing"],
         "yolov12n",
+        None,
     );
 }
 

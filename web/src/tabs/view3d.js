@@ -17,7 +17,7 @@ const RECORD_BYTES = 20; // f32 x, y, z, size; u16 label; u16 zero
 
 let view = null;
 
-function createView(container) {
+export function createView(container) {
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.setClearColor(BACKGROUND);
@@ -115,7 +115,7 @@ function setLayers(v) {
   }
 }
 
-function classColors(classes) {
+export function classColors(classes) {
   const colors = new Map();
   for (const c of classes) colors.set(c.id, new THREE.Color().setRGB(c.color[0] / 255, c.color[1] / 255, c.color[2] / 255, THREE.SRGBColorSpace));
   return colors;
@@ -186,7 +186,7 @@ function pointSpacing(pos) {
   return d.length ? d[Math.floor(d.length / 2)] : 0;
 }
 
-function voxelMesh(buffer, colors) {
+export function voxelMesh(buffer, colors) {
   const n = Math.floor(buffer.byteLength / RECORD_BYTES);
   if (n === 0) return null;
   const dv = new DataView(buffer);
@@ -220,9 +220,9 @@ export async function renderView3d(app, visible) {
 
 // Non-background pixels of the 3D canvas (for the browser tests and for humans
 // wondering why it looks empty).
-export function canvasStats() {
-  if (!view) return { width: 0, height: 0, foreground: 0 };
-  const src = view.renderer.domElement;
+export function canvasStats(of = view) {
+  if (!of) return { width: 0, height: 0, foreground: 0 };
+  const src = of.renderer.domElement;
   const c = document.createElement('canvas');
   c.width = src.width;
   c.height = src.height;

@@ -3,6 +3,7 @@
 
 pub mod body;
 pub mod jobs;
+pub mod live;
 pub mod ontology;
 pub mod results;
 

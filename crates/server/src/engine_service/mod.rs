@@ -23,6 +23,7 @@
 mod convert;
 pub mod frames;
 mod images;
+mod live;
 mod setup;
 mod upload;
 
@@ -40,7 +41,7 @@ pub use setup::{PerceptionChoice, SYNTHETIC_FRAMES};
 
 use semcell_ontology::Relation;
 
-use crate::dto::{CellInfo, FrameOption, Labels, OnlineResult, SurveyResult};
+use crate::dto::{CellInfo, FrameOption, Labels, LiveSnapshot, OnlineResult, SurveyResult};
 use crate::error::ServiceError;
 use crate::service::{CellService, FrameSource, Progress};
 
@@ -79,6 +80,7 @@ impl Default for EngineServiceConfig {
 /// A real cell behind the HTTP server.
 pub struct EngineService {
     engine: Engine,
+    live: live::LiveCache,
     frames: frames::Frames,
     info: CellInfo,
     background: Vec<String>,
@@ -129,8 +131,10 @@ impl EngineService {
             info.perception,
             info.data
         );
+        let live = live::LiveCache::new(&engine.store().dir().join("live"));
         Ok(Self {
             engine,
+            live,
             frames,
             info,
             background: chosen.background,
@@ -178,6 +182,10 @@ impl CellService for EngineService {
 
     fn frames(&self) -> Result<Vec<FrameOption>, ServiceError> {
         Ok(self.frames.options())
+    }
+
+    fn live_map(&self) -> Result<Option<std::sync::Arc<LiveSnapshot>>, ServiceError> {
+        self.live.get()
     }
 
     fn stored_survey(&self) -> Result<Option<SurveyResult>, ServiceError> {

@@ -130,3 +130,22 @@ pub fn tum_server(tmp: &Path, test: &str) -> Option<Running> {
     };
     Some(super::start(Arc::new(service), config))
 }
+
+/// Fuses the first 24 frames of synthetic sequence 1 with oracle perception into a live
+/// map saved in `<cell>/live`, as `semcell live` does; returns its instance count.
+pub fn live_map_in(cell: &Path) -> usize {
+    use semcell_recon::Perceiver;
+    let seq = semcell_synth::Sequence::generate(&semcell_synth::SequenceConfig::with_seed(1))
+        .expect("synthetic sequence");
+    let oracle = semcell_recon::OraclePerceiver::from_cell(&seq.cell);
+    let labels = oracle.labels();
+    let mut map = semcell_live::LiveMap::new(semcell_live::LiveConfig::default()).unwrap();
+    for sf in seq.cell.frames.iter().take(24) {
+        let objects = oracle.perceive(&sf.frame, &labels, None).unwrap().objects;
+        map.process(&sf.frame, &objects).unwrap();
+    }
+    map.save(cell.join("live")).expect("save the live map");
+    let n = map.instances().len();
+    assert!(n > 0, "the live map has instances");
+    n
+}
