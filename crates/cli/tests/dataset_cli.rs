@@ -354,3 +354,64 @@ fn crops_cut_each_labelled_mask_at_the_segmenter_size() {
     );
     assert_bad_input(&o, &["--size"]);
 }
+
+#[test]
+fn crops_of_a_split_dataset_go_to_each_split_folder() {
+    let Some(rokey) = require("data/tools/rokey", "dataset_crops_split") else {
+        return;
+    };
+    // Two photos of rokey, one per split, in ultralytics' layout.
+    let tmp = tempfile::tempdir().unwrap();
+    let ds = tmp.path().join("ds");
+    for split in ["train", "valid"] {
+        let images = rokey.join(split).join("images");
+        let first = std::fs::read_dir(&images)
+            .unwrap()
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .min()
+            .unwrap();
+        let stem = first.file_stem().unwrap().to_str().unwrap().to_string();
+        for (sub, name) in [
+            (
+                "images",
+                first.file_name().unwrap().to_str().unwrap().to_string(),
+            ),
+            ("labels", format!("{stem}.txt")),
+        ] {
+            std::fs::create_dir_all(ds.join(split).join(sub)).unwrap();
+            let from = rokey.join(split).join(sub).join(&name);
+            std::fs::copy(&from, ds.join(split).join(sub).join(&name)).unwrap();
+        }
+    }
+    std::fs::copy(rokey.join("data.yaml"), ds.join("data.yaml")).unwrap();
+    let o = semcell(
+        &[
+            "dataset",
+            "crops",
+            "--format",
+            "ultralytics",
+            "ds",
+            "crops",
+            "--size",
+            "33",
+        ],
+        tmp.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let index: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(tmp.path().join("crops/crops.json")).unwrap(),
+    )
+    .unwrap();
+    let crops = index["crops"].as_array().unwrap();
+    for split in ["train", "valid"] {
+        let of_split: Vec<_> = crops.iter().filter(|c| c["split"] == split).collect();
+        assert!(!of_split.is_empty(), "no {split} crop in {crops:?}");
+        for c in of_split {
+            let file = c["file"].as_str().unwrap();
+            for sub in ["JPEGImages", "SegmentationClass"] {
+                let path = tmp.path().join("crops").join(split).join(sub).join(file);
+                assert!(path.is_file(), "{} missing", path.display());
+            }
+        }
+    }
+}

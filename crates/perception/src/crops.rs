@@ -48,7 +48,10 @@ pub struct CropCount {
 /// One crop's entry in `crops.json`.
 #[derive(Debug, serde::Serialize)]
 struct Entry {
+    /// The file name in `[SPLIT/]JPEGImages/` and `[SPLIT/]SegmentationClass/`.
     file: String,
+    /// The photo's split, when it has one.
+    split: Option<String>,
     source_image: String,
     object: usize,
     class: String,
@@ -60,7 +63,8 @@ struct Entry {
 /// (under the image's split when it has one; the object's
 /// class `i + 1`, 0 elsewhere, 255 where an ignore region covers it),
 /// `class_names.txt` (`_background_` first) and `crops.json` (config, counts, and per
-/// crop its photo, object index, class and window `[x0, y0, width, height]`).
+/// crop its file name, split, photo, object index, class and window
+/// `[x0, y0, width, height]`).
 pub fn write_crops(set: &LabelSet, config: &CropConfig, out: &Path) -> Result<CropCount, IoError> {
     semcell_io::atomic_dir(out, |dir| {
         let mut count = CropCount::default();
@@ -119,18 +123,18 @@ pub fn write_crops(set: &LabelSet, config: &CropConfig, out: &Path) -> Result<Cr
                     .crop(&window)
                     .map_err(|e| IoError::invalid(&image.file, e.to_string()))?;
                 let name = format!("{}_{k}.png", image.stem());
-                let rel = base.strip_prefix(dir).unwrap_or(Path::new("")).join(&name);
                 let n = config.size;
                 semcell_io::write_color_png(
-                    dir.join("JPEGImages").join(&name),
+                    base.join("JPEGImages").join(&name),
                     &crate::resize_bilinear(&crop, n, n),
                 )?;
                 write_voc_png(
-                    &dir.join("SegmentationClass").join(&name),
+                    &base.join("SegmentationClass").join(&name),
                     &resize_nearest(&labels, n, n),
                 )?;
                 entries.push(Entry {
-                    file: rel.display().to_string(),
+                    file: name,
+                    split: image.split.clone(),
                     source_image: image.file.display().to_string(),
                     object: k,
                     class: set.classes[class].clone(),
