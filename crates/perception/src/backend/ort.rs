@@ -158,10 +158,15 @@ impl OrtBackend {
                 .map_err(|e| not_onnx(e.to_string()))?
                 .with_intra_threads(threads)
                 .map_err(|e| not_onnx(e.to_string()))?
-                // Idle worker threads would otherwise spin after each run, taking the
-                // cores from the next model's run: the detector and the segmenter take
-                // turns in every frame.
-                .with_intra_op_spinning(false)
+                // Workers spin between the operators of a run (onnxruntime's default,
+                // what Python's sessions do: without it YOLOX-nano's two-thread detect
+                // took 1.22x Python's time), but stop when the run ends
+                // (`session.force_spinning_stop`): the detector and the segmenter's lanes
+                // take turns in every frame, and a spinning idle pool would take their
+                // cores.
+                .with_intra_op_spinning(true)
+                .map_err(|e| not_onnx(e.to_string()))?
+                .with_config_entry("session.force_spinning_stop", "1")
                 .map_err(|e| not_onnx(e.to_string()))?;
             match bytes {
                 Some(bytes) => builder.commit_from_memory(bytes),
