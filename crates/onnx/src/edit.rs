@@ -210,7 +210,7 @@ pub fn split_at(model: &ModelProto, cut: &str) -> Result<(ModelProto, ModelProto
 }
 
 /// A float tensor of unknown shape called `name`.
-fn float_tensor(name: &str) -> ValueInfoProto {
+pub fn float_tensor(name: &str) -> ValueInfoProto {
     ValueInfoProto {
         name: Some(name.to_string()),
         r#type: Some(TypeProto {

@@ -31,9 +31,11 @@ pub mod head_graph;
 pub mod loss;
 pub mod optim;
 mod request;
+pub mod segmenter;
 pub mod trainer;
 pub mod validate;
 
 pub use config::TrainConfig;
 pub use error::{Result, TrainError};
+pub use segmenter::{train_segmenter, SegmenterOutcome, SegmenterRequest};
 pub use trainer::{train_detector, Progress, Quiet, TrainOutcome, TrainRequest};

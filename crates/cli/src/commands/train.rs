@@ -1,5 +1,8 @@
-//! `semcell train detector`: a new YOLOX head for the user's classes, trained on a CPU
-//! (`semcell_train`), exported as a normal model.
+//! `semcell train detector`: a new YOLOX head for the user's classes, and `semcell train
+//! segmenter` (`segmenter.rs`): a new DeepLabV3 classifier, each trained on a CPU
+//! (`semcell_train`) and exported as a normal model.
+
+mod segmenter;
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -65,6 +68,9 @@ enum Which {
     /// Train a new head of a YOLOX detector for a labelled dataset's classes.
     #[command(after_long_help = DETECTOR_HELP)]
     Detector(DetectorArgs),
+    /// Train a new classifier of a DeepLabV3 segmenter for a crops folder's classes.
+    #[command(after_long_help = segmenter::HELP)]
+    Segmenter(segmenter::SegmenterArgs),
 }
 
 /// Arguments of `semcell train detector`.
@@ -120,6 +126,7 @@ pub struct DetectorArgs {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     match args.which {
         Which::Detector(a) => detector(a),
+        Which::Segmenter(a) => segmenter::run(a),
     }
 }
 
@@ -196,7 +203,7 @@ fn detector(a: DetectorArgs) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn train_error(e: TrainError) -> anyhow::Error {
+pub(super) fn train_error(e: TrainError) -> anyhow::Error {
     if e.is_bad_input() {
         bad_input(e)
     } else {
@@ -206,7 +213,7 @@ fn train_error(e: TrainError) -> anyhow::Error {
 
 /// Progress bars on a terminal; one line per stage when piped.
 #[derive(Default)]
-struct Bars {
+pub(super) struct Bars {
     bar: Option<ProgressBar>,
     stage: String,
 }
