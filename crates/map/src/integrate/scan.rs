@@ -85,6 +85,8 @@ pub(super) fn scan_part(
     recent: &mut [u64],
 ) -> ScanPart {
     let (coder, origin) = (scan.coder, scan.origin);
+    // A fixed-size view, so that the slot index needs no bounds check.
+    let mut recent: Option<&mut [u64; RECENT]> = recent.try_into().ok();
     let mut part = ScanPart {
         free: Vec::new(),
         hits: Vec::with_capacity(ends.len()),
@@ -123,22 +125,45 @@ pub(super) fn scan_part(
             let end = [0, 1, 2].map(|a| origin[a] + (d[a] / len) * r);
             (end, coder.key_checked_f32(end))
         };
-        if !scan.ray_casting {
+        let Some(recent) = recent.as_deref_mut().filter(|_| scan.ray_casting) else {
             continue;
-        }
+        };
         let (Some(key_origin), Some(key_end)) = (scan.key_origin, key_end) else {
             part.rejected += usize::from(!within);
             continue;
         };
-        // Lane keys are cheap to hash; Morton codes are computed for the survivors.
-        let free = &mut part.free;
-        lane_keys_between(coder, origin, key_origin, end, key_end, |packed| {
-            let slot = &mut recent[(packed.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 48) as usize];
-            if *slot != packed {
-                *slot = packed;
-                free.push(packed);
-            }
-        });
+        trace_free(
+            coder,
+            origin,
+            key_origin,
+            end,
+            key_end,
+            recent,
+            &mut part.free,
+        );
     }
     part
+}
+
+/// One ray's free cells into `free`, repeats filtered through `recent`. Not inlined:
+/// on its own, the traversal keeps its whole state in registers (inlined into
+/// [`scan_part`], it was spilled to the stack at every step).
+#[inline(never)]
+fn trace_free(
+    coder: &KeyCoder,
+    origin: [f32; 3],
+    key_origin: OcTreeKey,
+    end: [f32; 3],
+    key_end: OcTreeKey,
+    recent: &mut [u64; RECENT],
+    free: &mut Vec<u64>,
+) {
+    // Lane keys are cheap to hash; Morton codes are computed for the survivors.
+    lane_keys_between(coder, origin, key_origin, end, key_end, |packed| {
+        let slot = &mut recent[(packed.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 48) as usize];
+        if *slot != packed {
+            *slot = packed;
+            free.push(packed);
+        }
+    });
 }

@@ -121,40 +121,52 @@ pub(crate) fn lane_keys_between(
         }
     }
 
-    // Incremental phase: OctoMap's axis choice (x if tMax x < y and x < z, ...), made
-    // branch-free with the three tMax values in registers; adding 0.0 to the axes not
-    // chosen leaves them bit for bit unchanged.
+    // Incremental phase. OctoMap, per step: choose the axis of the smallest tMax (x
+    // if tMax x < y and x < z, else y if y < z, else z, ties as written), step it;
+    // stop at the end cell; stop when min(tMax) > length (the ray left its length
+    // without meeting the end cell, accumulated rounding); else the cell is free.
+    // The min after a step is the tMax the next step chooses, so the check of a cell
+    // is made by the next step's choice, in its branch: one comparison tree per step.
+    // tMax, tDelta and the lane steps stay in registers.
     let length = length as f64;
     let end_lane = LaneKey::new(key_end).0;
     let mut current = LaneKey::new(key_origin).0;
     let [mut tx, mut ty, mut tz] = t_max;
     let [dx, dy, dz] = t_delta;
     let [sx, sy, sz] = step;
+    // `$check`: whether the cell entered by the previous step is checked and visited
+    // (not for the origin's cell, visited above).
+    macro_rules! step {
+        ($check:expr) => {
+            if tx < ty {
+                if tx < tz {
+                    step!(@axis $check, tx, dx, sx);
+                } else {
+                    step!(@axis $check, tz, dz, sz);
+                }
+            } else if ty < tz {
+                step!(@axis $check, ty, dy, sy);
+            } else {
+                step!(@axis $check, tz, dz, sz);
+            }
+            if current == end_lane {
+                return;
+            }
+        };
+        (@axis $check:expr, $t:ident, $d:ident, $s:ident) => {
+            if $check {
+                if $t > length {
+                    return;
+                }
+                visit(current);
+            }
+            current = current.wrapping_add($s);
+            $t += $d;
+        };
+    }
+    step!(false);
     loop {
-        let y_first = tx >= ty;
-        let t_first = if y_first { ty } else { tx };
-        let z = t_first >= tz;
-        let (x, y) = (!z & !y_first, !z & y_first);
-        current = current.wrapping_add(if z {
-            sz
-        } else if y_first {
-            sy
-        } else {
-            sx
-        });
-        tx += if x { dx } else { 0.0 };
-        ty += if y { dy } else { 0.0 };
-        tz += if z { dz } else { 0.0 };
-        if current == end_lane {
-            break;
-        }
-        // Past the end point without meeting its cell (accumulated rounding): stop.
-        let t_xy = if tx < ty { tx } else { ty };
-        let travelled = if t_xy < tz { t_xy } else { tz };
-        if travelled > length {
-            break;
-        }
-        visit(current);
+        step!(true);
     }
 }
 
