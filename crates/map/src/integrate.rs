@@ -27,7 +27,7 @@ use semcell_core::{PointCloud, Pose};
 use serde::{Deserialize, Serialize};
 
 use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
-use crate::octree::ray::LaneKey;
+use crate::octree::ray::{LaneKey, RayOrigin};
 use crate::octree::{Hit, OcTreeKey, Octree, Payload};
 use crate::voxel::voxel_down_sample;
 use scan::{scan_part, CellIndex, ScanPart, ScanSettings, NO_CELL, OUTSIDE, RECENT};
@@ -224,11 +224,13 @@ fn insert_f32<P: Payload>(
     // Without `discretize` the ends are the points: each keeps its index, so the hit
     // cells' attributes come from one sort instead of a lookup per point.
     let point_ends = !(config.discretize && config.ray_casting);
-    let key_origin = coder.key_checked_f32(origin);
+    let from = coder
+        .key_checked_f32(origin)
+        .map(|k| RayOrigin::new(&coder, origin, k));
     let scan = ScanSettings {
         coder: &coder,
         origin,
-        key_origin,
+        from,
         max_range,
         ray_casting: config.ray_casting,
         keep_outside: with_attrs && point_ends,

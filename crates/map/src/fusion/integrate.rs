@@ -103,12 +103,23 @@ pub fn labelled_cloud(
                 } else {
                     LABEL_NONE
                 });
-                weights.push((v.clamp(0.0, 1.0) * 65534.0).round() as u16 as f32 / 65534.0);
+                weights.push(quantised_score(v));
             }
             None => cloud.labels.push(labels[i]),
         }
     });
     Ok(LabelledCloud { cloud, weights })
+}
+
+/// A score clamped to `[0, 1]` and rounded to a multiple of 1 / 65534 (round half away
+/// from zero, as `f32::round`, without its libm call: for `x` in `[0, 65534]` the
+/// fraction `x - trunc(x)` is exact in f32). NaN gives 0, as `round` then `as u16`.
+#[inline]
+fn quantised_score(v: f32) -> f32 {
+    let x = v.clamp(0.0, 1.0) * 65534.0;
+    let t = x as u16;
+    let q = t + u16::from(x - t as f32 >= 0.5);
+    q as f32 / 65534.0
 }
 
 /// Fuses `frame` with its per-pixel `labels` ([`LABEL_NONE`] = no label) and `scores`
@@ -149,4 +160,20 @@ pub fn exclusion_mask(labels: &LabelImage, classes: &[u16], margin: u32) -> Imag
     Image::from_fn(w, h, |x, y| {
         (-m..=m).any(|d| rows.get_checked(x as i64, y as i64 + d) == Some(true))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::quantised_score;
+
+    #[test]
+    fn quantised_score_equals_round_on_every_f32_in_range() {
+        let round = |v: f32| (v.clamp(0.0, 1.0) * 65534.0).round() as u16 as f32 / 65534.0;
+        // Every f32 in [0, 1], then the clamped and the odd ones.
+        let unit = (0..=1.0f32.to_bits()).map(f32::from_bits);
+        let odd = [-0.0, -1e-30, -3.0, 1.0000001, 7.5, f32::INFINITY, f32::NAN];
+        for v in unit.chain(odd) {
+            assert_eq!(quantised_score(v).to_bits(), round(v).to_bits(), "{v:e}");
+        }
+    }
 }

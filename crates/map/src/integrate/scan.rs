@@ -2,7 +2,7 @@
 //! from the sensor origin's key ([`crate::octree::ray`]), repeated free cells filtered
 //! through a small cache; and the index that maps hit cells to their attributes.
 
-use crate::octree::ray::lane_keys_between;
+use crate::octree::ray::{lane_keys_between, RayOrigin};
 use crate::octree::{KeyCoder, OcTreeKey};
 
 /// Flag of a point's cell code when the point lies beyond the maximum range (its cell
@@ -58,8 +58,8 @@ impl CellIndex {
 pub(super) struct ScanSettings<'a> {
     pub(super) coder: &'a KeyCoder,
     pub(super) origin: [f32; 3],
-    /// The origin's key, `None` outside the tree (then no ray is cast).
-    pub(super) key_origin: Option<OcTreeKey>,
+    /// The origin and its key, `None` outside the tree (then no ray is cast).
+    pub(super) from: Option<RayOrigin>,
     pub(super) max_range: Option<f64>,
     pub(super) ray_casting: bool,
     /// Record one code per point (beyond the range flagged, none = [`NO_CELL`]) for
@@ -92,6 +92,7 @@ pub(super) fn scan_part(
         hits: Vec::with_capacity(ends.len()),
         rejected: 0,
     };
+    let mut traced = false;
     for &p in ends {
         let d = [p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]];
         // OctoMap: (p - origin).norm(), a float sum of float squares, in double.
@@ -128,19 +129,19 @@ pub(super) fn scan_part(
         let Some(recent) = recent.as_deref_mut().filter(|_| scan.ray_casting) else {
             continue;
         };
-        let (Some(key_origin), Some(key_end)) = (scan.key_origin, key_end) else {
+        let (Some(from), Some(key_end)) = (scan.from.as_ref(), key_end) else {
             part.rejected += usize::from(!within);
             continue;
         };
-        trace_free(
-            coder,
-            origin,
-            key_origin,
-            end,
-            key_end,
-            recent,
-            &mut part.free,
-        );
+        if from.key != key_end {
+            traced = true;
+            trace_free(from, end, key_end, recent, &mut part.free);
+        }
+    }
+    // OctoMap's rays each start with the origin's cell: it is free when any ray left
+    // it.
+    if let Some(from) = scan.from.as_ref().filter(|_| traced) {
+        part.free.push(from.lane);
     }
     part
 }
@@ -150,16 +151,14 @@ pub(super) fn scan_part(
 /// [`scan_part`], it was spilled to the stack at every step).
 #[inline(never)]
 fn trace_free(
-    coder: &KeyCoder,
-    origin: [f32; 3],
-    key_origin: OcTreeKey,
+    from: &RayOrigin,
     end: [f32; 3],
     key_end: OcTreeKey,
     recent: &mut [u64; RECENT],
     free: &mut Vec<u64>,
 ) {
     // Lane keys are cheap to hash; Morton codes are computed for the survivors.
-    lane_keys_between(coder, origin, key_origin, end, key_end, |packed| {
+    lane_keys_between(from, end, key_end, |packed| {
         let slot = &mut recent[(packed.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 48) as usize];
         if *slot != packed {
             *slot = packed;

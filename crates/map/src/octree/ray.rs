@@ -65,33 +65,67 @@ pub(crate) fn for_each_ray_lane_key(
     coder: &KeyCoder,
     origin: [f32; 3],
     end: [f32; 3],
-    visit: impl FnMut(u64),
+    mut visit: impl FnMut(u64),
 ) -> bool {
     let (Some(key_origin), Some(key_end)) =
         (coder.key_checked_f32(origin), coder.key_checked_f32(end))
     else {
         return false;
     };
-    lane_keys_between(coder, origin, key_origin, end, key_end, visit);
+    let from = RayOrigin::new(coder, origin, key_origin);
+    if key_origin != key_end {
+        visit(from.lane);
+        lane_keys_between(&from, end, key_end, visit);
+    }
     true
 }
 
-/// [`for_each_ray_lane_key`] with the keys of `origin` and `end` already computed (an
-/// integrator keys the sensor origin once per scan and each end point once).
+/// What every ray of a scan shares: the sensor origin, its key, and per axis the
+/// numerator of OctoMap's first tMax for a positive and a negative step,
+/// `voxelBorder - origin(i)` with `voxelBorder = keyToCoord(key_origin[i]) + (float)
+/// (step * resolution * 0.5)` (computed once per scan instead of once per ray).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct RayOrigin {
+    pub(crate) origin: [f32; 3],
+    pub(crate) key: OcTreeKey,
+    /// The origin's lane key.
+    pub(crate) lane: u64,
+    /// `[positive step, negative step]` per axis.
+    border_offset: [[f64; 2]; 3],
+    resolution: f64,
+}
+
+impl RayOrigin {
+    pub(crate) fn new(coder: &KeyCoder, origin: [f32; 3], key: OcTreeKey) -> Self {
+        let res = coder.resolution();
+        let border_offset = [0, 1, 2].map(|i| {
+            [1.0f64, -1.0].map(|s| {
+                let border = coder.axis_center(key.0[i]) + (s * res * 0.5) as f32 as f64;
+                border - origin[i] as f64
+            })
+        });
+        Self {
+            origin,
+            key,
+            lane: LaneKey::new(key).0,
+            border_offset,
+            resolution: res,
+        }
+    }
+}
+
+/// The cells after the origin's on the ray from `from` to `end` (key `key_end`, not
+/// the origin's key), as [`LaneKey`] values in order: OctoMap's `computeRayKeys` less
+/// its first key (an integrator visits the origin's cell once per scan, and keys each
+/// end point once).
 #[inline]
 pub(crate) fn lane_keys_between(
-    coder: &KeyCoder,
-    origin: [f32; 3],
-    key_origin: OcTreeKey,
+    from: &RayOrigin,
     end: [f32; 3],
     key_end: OcTreeKey,
     mut visit: impl FnMut(u64),
 ) {
-    if key_origin == key_end {
-        return;
-    }
-    visit(LaneKey::new(key_origin).0);
-
+    let origin = from.origin;
     // Initialisation: direction and length in f32, tMax/tDelta in f64 (as OctoMap).
     let mut dir = [end[0] - origin[0], end[1] - origin[1], end[2] - origin[2]];
     let norm_sq: f32 = dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2];
@@ -99,26 +133,21 @@ pub(crate) fn lane_keys_between(
     for d in &mut dir {
         *d /= length;
     }
-    let res = coder.resolution();
     // Per axis: the lane increment of one step (two's complement for -1).
     let mut step = [0u64; 3];
     let mut t_max = [f64::MAX; 3];
     let mut t_delta = [f64::MAX; 3];
     for i in 0..3 {
-        let s: i32 = if dir[i] > 0.0 {
-            1
+        let (sign, offset) = if dir[i] > 0.0 {
+            (1i64, from.border_offset[i][0])
         } else if dir[i] < 0.0 {
-            -1
+            (-1, from.border_offset[i][1])
         } else {
-            0
+            continue;
         };
-        if s != 0 {
-            // Corner of the voxel in the direction of the ray.
-            let border = coder.axis_center(key_origin.0[i]) + (s as f64 * res * 0.5) as f32 as f64;
-            t_max[i] = (border - origin[i] as f64) / dir[i] as f64;
-            t_delta[i] = res / (dir[i] as f64).abs();
-            step[i] = ((s as i64) << (i as u32 * LANE_BITS)) as u64;
-        }
+        t_max[i] = offset / dir[i] as f64;
+        t_delta[i] = from.resolution / (dir[i] as f64).abs();
+        step[i] = (sign << (i as u32 * LANE_BITS)) as u64;
     }
 
     // Incremental phase. OctoMap, per step: choose the axis of the smallest tMax (x
@@ -130,12 +159,12 @@ pub(crate) fn lane_keys_between(
     // tMax, tDelta and the lane steps stay in registers.
     let length = length as f64;
     let end_lane = LaneKey::new(key_end).0;
-    let mut current = LaneKey::new(key_origin).0;
+    let mut current = from.lane;
     let [mut tx, mut ty, mut tz] = t_max;
     let [dx, dy, dz] = t_delta;
     let [sx, sy, sz] = step;
     // `$check`: whether the cell entered by the previous step is checked and visited
-    // (not for the origin's cell, visited above).
+    // (not the origin's cell: the caller visits it).
     macro_rules! step {
         ($check:expr) => {
             if tx < ty {
