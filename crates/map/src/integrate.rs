@@ -30,7 +30,7 @@ use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
 use crate::octree::ray::{LaneKey, RayOrigin};
 use crate::octree::{Hit, OcTreeKey, Octree, Payload};
 use crate::voxel::voxel_down_sample;
-use scan::{scan_part, CellIndex, ScanPart, ScanSettings, NO_CELL, OUTSIDE, RECENT};
+use scan::{scan_part, unhash_lane, CellIndex, ScanPart, ScanSettings, NO_CELL, OUTSIDE, RECENT};
 
 mod scan;
 use semcell_core::{LabelImage, RgbdFrame};
@@ -292,7 +292,7 @@ fn insert_f32<P: Payload>(
         .map(|(i, &m)| (m, i as u32))
         .collect();
     free.par_iter_mut()
-        .for_each(|p| *p = LaneKey(*p).key().morton());
+        .for_each(|p| *p = LaneKey(unhash_lane(*p)).key().morton());
     free.par_sort_unstable();
     free.dedup();
     let free_only = count_free_only(&free, &occ);

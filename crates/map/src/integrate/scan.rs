@@ -141,12 +141,13 @@ pub(super) fn scan_part(
     // OctoMap's rays each start with the origin's cell: it is free when any ray left
     // it.
     if let Some(from) = scan.from.as_ref().filter(|_| traced) {
-        part.free.push(from.lane);
+        part.free.push(from.lane.wrapping_mul(LANE_HASH));
     }
     part
 }
 
-/// One ray's free cells into `free`, repeats filtered through `recent`. Not inlined:
+/// One ray's free cells into `free` (lane keys times [`LANE_HASH`]), repeats filtered
+/// through `recent`. Not inlined:
 /// on its own, the traversal keeps its whole state in registers (inlined into
 /// [`scan_part`], it was spilled to the stack at every step).
 #[inline(never)]
@@ -157,12 +158,52 @@ fn trace_free(
     recent: &mut [u64; RECENT],
     free: &mut Vec<u64>,
 ) {
-    // Lane keys are cheap to hash; Morton codes are computed for the survivors.
-    lane_keys_between(from, end, key_end, |packed| {
-        let slot = &mut recent[(packed.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 48) as usize];
-        if *slot != packed {
-            *slot = packed;
-            free.push(packed);
+    // The lane keys times an odd constant (Fibonacci hashing): the top 16 bits are
+    // the cache slot, and stepping stays one addition. Morton codes are computed for
+    // the survivors ([`unhash_lane`]).
+    lane_keys_between(from, end, key_end, LANE_HASH, |hashed| {
+        let slot = &mut recent[(hashed >> 48) as usize];
+        if *slot != hashed {
+            *slot = hashed;
+            free.push(hashed);
         }
     });
+}
+
+/// The multiplier of the free cells' lane keys (2^64 / golden ratio, odd).
+const LANE_HASH: u64 = 0x9E37_79B9_7F4A_7C15;
+
+/// Its inverse modulo 2^64 (Newton's iteration `x <- x (2 - a x)` doubles the correct
+/// low bits; `a` itself is correct to 3 bits for odd `a`).
+const LANE_UNHASH: u64 = {
+    let mut x = LANE_HASH;
+    let mut i = 0;
+    while i < 5 {
+        x = x.wrapping_mul(2u64.wrapping_sub(LANE_HASH.wrapping_mul(x)));
+        i += 1;
+    }
+    x
+};
+
+/// A collected free value back to its lane key.
+#[inline]
+pub(super) fn unhash_lane(hashed: u64) -> u64 {
+    hashed.wrapping_mul(LANE_UNHASH)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::octree::ray::LaneKey;
+
+    #[test]
+    fn lane_hash_is_inverted() {
+        assert_eq!(LANE_HASH.wrapping_mul(LANE_UNHASH), 1);
+        for lane in [0u64, 1, 0x0002_0000_2000_0200, u64::MAX >> 4] {
+            assert_eq!(unhash_lane(lane.wrapping_mul(LANE_HASH)), lane);
+        }
+        // The cache's empty mark is no cell's hashed lane key.
+        let empty = LaneKey(unhash_lane(u64::MAX));
+        assert_ne!(LaneKey::new(empty.key()), empty);
+    }
 }

@@ -75,7 +75,7 @@ pub(crate) fn for_each_ray_lane_key(
     let from = RayOrigin::new(coder, origin, key_origin);
     if key_origin != key_end {
         visit(from.lane);
-        lane_keys_between(&from, end, key_end, visit);
+        lane_keys_between(&from, end, key_end, 1, visit);
     }
     true
 }
@@ -115,14 +115,16 @@ impl RayOrigin {
 }
 
 /// The cells after the origin's on the ray from `from` to `end` (key `key_end`, not
-/// the origin's key), as [`LaneKey`] values in order: OctoMap's `computeRayKeys` less
-/// its first key (an integrator visits the origin's cell once per scan, and keys each
-/// end point once).
+/// the origin's key), as [`LaneKey`] values times `scale` (wrapping; an odd `scale`
+/// is invertible, and makes the value its own hash) in order: OctoMap's
+/// `computeRayKeys` less its first key (an integrator visits the origin's cell once
+/// per scan, and keys each end point once).
 #[inline]
 pub(crate) fn lane_keys_between(
     from: &RayOrigin,
     end: [f32; 3],
     key_end: OcTreeKey,
+    scale: u64,
     mut visit: impl FnMut(u64),
 ) {
     let origin = from.origin;
@@ -158,11 +160,11 @@ pub(crate) fn lane_keys_between(
     // is made by the next step's choice, in its branch: one comparison tree per step.
     // tMax, tDelta and the lane steps stay in registers.
     let length = length as f64;
-    let end_lane = LaneKey::new(key_end).0;
-    let mut current = from.lane;
+    let end_lane = LaneKey::new(key_end).0.wrapping_mul(scale);
+    let mut current = from.lane.wrapping_mul(scale);
     let [mut tx, mut ty, mut tz] = t_max;
     let [dx, dy, dz] = t_delta;
-    let [sx, sy, sz] = step;
+    let [sx, sy, sz] = step.map(|s| s.wrapping_mul(scale));
     // `$check`: whether the cell entered by the previous step is checked and visited
     // (not the origin's cell: the caller visits it).
     macro_rules! step {
