@@ -254,20 +254,29 @@ fn insert_f32<P: Payload>(
     }
     // Occupied cells, sorted by Morton code, each with the attributes of every
     // original point in it (with `discretize` too). Neighbouring pixels mostly share
-    // a cell: dropping repeats in a row first shortens the sort.
+    // a cell: dropping repeats in a row first shortens the sort (and the Morton
+    // coding, done on the packed keys that remain).
     let mut cells: Vec<u64> = codes
         .iter()
         .copied()
         .filter(|&c| c & OUTSIDE == 0)
         .collect();
     cells.dedup();
+    for c in &mut cells {
+        *c = OcTreeKey::from_packed(*c).morton();
+    }
     cells.par_sort_unstable();
     cells.dedup();
     let mut hits: Vec<P::Hit> = vec![P::Hit::default(); cells.len()];
     // Occupancy-only payloads keep no attributes: skip the pass.
     if with_attrs && point_ends {
-        // `codes` has one entry per point: its cell (flagged beyond the range) or none.
-        let index = CellIndex::new(&cells);
+        // `codes` has one entry per point: its cell's packed key (flagged beyond the
+        // range) or none.
+        let packed: Vec<u64> = cells
+            .iter()
+            .map(|&m| OcTreeKey::from_morton(m).packed())
+            .collect();
+        let index = CellIndex::new(&packed);
         for (i, &c) in codes.iter().enumerate() {
             if c == NO_CELL {
                 continue;

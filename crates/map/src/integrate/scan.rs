@@ -11,7 +11,7 @@ pub(super) const OUTSIDE: u64 = 1 << 63;
 /// "No cell": the point is outside the tree. Has [`OUTSIDE`] set.
 pub(super) const NO_CELL: u64 = u64::MAX;
 
-/// Sorted distinct cell codes to their positions: open addressing, linear probing, at
+/// Distinct cell codes to their positions: open addressing, linear probing, at
 /// most half full (a lookup per point instead of a binary search).
 pub(super) struct CellIndex {
     slots: Vec<(u64, u32)>,
@@ -69,7 +69,10 @@ pub(super) struct ScanSettings<'a> {
 
 /// One worker's share of a scan.
 pub(super) struct ScanPart {
+    /// Free cells, hashed lane keys ([`unhash_lane`]).
     pub(super) free: Vec<u64>,
+    /// End cells, packed keys ([`crate::octree::OcTreeKey::packed`]; Morton codes are
+    /// computed for the distinct ones).
     pub(super) hits: Vec<u64>,
     pub(super) rejected: usize,
 }
@@ -101,7 +104,7 @@ pub(super) fn scan_part(
         let (end, key_end) = if within {
             match coder.key_checked_f32(p) {
                 Some(k) => {
-                    part.hits.push(k.morton());
+                    part.hits.push(k.packed());
                     (p, Some(k))
                 }
                 None => {
@@ -117,7 +120,7 @@ pub(super) fn scan_part(
                 part.hits.push(
                     coder
                         .key_checked_f32(p)
-                        .map_or(NO_CELL, |k| k.morton() | OUTSIDE),
+                        .map_or(NO_CELL, |k| k.packed() | OUTSIDE),
                 );
             }
             // OctoMap: origin + (p - origin).normalized() * (float) maxrange.
