@@ -78,7 +78,7 @@ pub(super) struct ScanPart {
 }
 
 /// Entries of the per-worker cache of recently collected free cells.
-pub(super) const RECENT: usize = 1 << 16;
+pub(super) const RECENT: usize = 1 << 14;
 
 /// Traces the rays to `ends`, filtering repeated free cells through `recent` (a
 /// direct-mapped cache of [`RECENT`] lane keys).
@@ -165,7 +165,7 @@ fn trace_free(
     // the cache slot, and stepping stays one addition. Morton codes are computed for
     // the survivors ([`unhash_lane`]).
     lane_keys_between(from, end, key_end, LANE_HASH, |hashed| {
-        let slot = &mut recent[(hashed >> 48) as usize];
+        let slot = &mut recent[(hashed >> 50) as usize];
         if *slot != hashed {
             *slot = hashed;
             free.push(hashed);
