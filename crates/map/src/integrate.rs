@@ -16,10 +16,14 @@
 //! cell (checked against pyoctomap in `tests/octree_octomap.rs`).
 //!
 //! # Speed
-//! Rays are traced in parallel (rayon); each worker filters repeated cells through a
-//! small direct-mapped cache before collecting them, the survivors are sorted in
-//! Morton order and deduplicated (OctoMap hashes every traversed key into a `KeySet`),
-//! and the sorted keys are applied in one tree walk ([`Octree::apply_scan`]).
+//! Rays are traced in parallel (rayon); each worker traces one ray at a time in a
+//! function of its own, so that the traversal's state stays in registers
+//! (`scan::trace_free`; the per-scan part of the setup in [`crate::octree::ray`]'s
+//! `RayOrigin`), filters repeated cells through a small direct-mapped cache (the lane
+//! keys are traced times an odd constant, so each value is its own hash) before
+//! collecting them; the survivors are sorted in Morton order and deduplicated
+//! (OctoMap hashes every traversed key into a `KeySet`), and the sorted keys are
+//! applied in one tree walk ([`Octree::apply_scan`]).
 
 use rayon::prelude::*;
 use semcell_core::glam::DVec3;
