@@ -32,10 +32,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
 use crate::octree::ray::{LaneKey, RayOrigin};
-use crate::octree::{Hit, OcTreeKey, Octree, Payload};
+use crate::octree::{OcTreeKey, Octree, Payload};
 use crate::voxel::voxel_down_sample;
-use scan::{scan_part, unhash_lane, CellIndex, ScanPart, ScanSettings, NO_CELL, OUTSIDE, RECENT};
+use cells::{count_free_only, occupied_cells, Attributes};
+use scan::{scan_part, unhash_lane, ScanPart, ScanSettings, RECENT};
 
+mod cells;
 mod scan;
 use semcell_core::{LabelImage, RgbdFrame};
 
@@ -256,49 +258,12 @@ fn insert_f32<P: Payload>(
         free.extend(part.free);
         codes.extend(part.hits);
     }
-    // Occupied cells, sorted by Morton code, each with the attributes of every
-    // original point in it (with `discretize` too). Neighbouring pixels mostly share
-    // a cell: dropping repeats in a row first shortens the sort (and the Morton
-    // coding, done on the packed keys that remain).
-    let mut cells: Vec<u64> = codes
-        .iter()
-        .copied()
-        .filter(|&c| c & OUTSIDE == 0)
-        .collect();
-    cells.dedup();
-    for c in &mut cells {
-        *c = OcTreeKey::from_packed(*c).morton();
-    }
-    cells.par_sort_unstable();
-    cells.dedup();
-    let mut hits: Vec<P::Hit> = vec![P::Hit::default(); cells.len()];
-    // Occupancy-only payloads keep no attributes: skip the pass.
-    if with_attrs && point_ends {
-        // `codes` has one entry per point: its cell's packed key (flagged beyond the
-        // range) or none.
-        let packed: Vec<u64> = cells
-            .iter()
-            .map(|&m| OcTreeKey::from_morton(m).packed())
-            .collect();
-        let index = CellIndex::new(&packed);
-        for (i, &c) in codes.iter().enumerate() {
-            if c == NO_CELL {
-                continue;
-            }
-            if let Some(k) = index.get(c & !OUTSIDE) {
-                add_attributes(&mut hits[k], i, colors, labels, weights);
-            }
-        }
-    } else if with_attrs {
-        for (i, p) in points.iter().enumerate() {
-            let Some(k) = coder.key_checked_f32(*p) else {
-                continue;
-            };
-            if let Ok(c) = cells.binary_search(&k.morton()) {
-                add_attributes(&mut hits[c], i, colors, labels, weights);
-            }
-        }
-    }
+    let attributes = with_attrs.then_some(Attributes {
+        colors,
+        labels,
+        weights,
+    });
+    let (cells, hits) = occupied_cells::<P::Hit>(&codes, points, &coder, attributes, point_ends);
     let occ: Vec<(u64, u32)> = cells
         .iter()
         .enumerate()
@@ -318,35 +283,4 @@ fn insert_f32<P: Payload>(
     };
     tracing::debug!(?stats, "inserted scan");
     stats
-}
-
-/// Free codes that are not also occupied.
-fn count_free_only(free: &[u64], occ: &[(u64, u32)]) -> usize {
-    let mut j = 0;
-    let mut both = 0;
-    for &f in free {
-        while j < occ.len() && occ[j].0 < f {
-            j += 1;
-        }
-        if j < occ.len() && occ[j].0 == f {
-            both += 1;
-        }
-    }
-    free.len() - both
-}
-
-/// Adds point `i`'s colour, label and weight to `hit`.
-#[inline]
-fn add_attributes<H: Hit>(
-    hit: &mut H,
-    i: usize,
-    colors: Option<&[[u8; 3]]>,
-    labels: Option<&[u16]>,
-    weights: Option<&[f32]>,
-) {
-    let (color, label) = (colors.map(|c| c[i]), labels.map(|l| l[i]));
-    match weights {
-        Some(w) => hit.add_weighted_point(color, label, w[i]),
-        None => hit.add_point(color, label),
-    }
 }

@@ -1,6 +1,6 @@
 //! The ray casting of one scan, per worker: each end point keyed once, the rays traced
 //! from the sensor origin's key ([`crate::octree::ray`]), repeated free cells filtered
-//! through a small cache; and the index that maps hit cells to their attributes.
+//! through a small cache.
 
 use crate::octree::ray::{lane_keys_between, RayOrigin};
 use crate::octree::{KeyCoder, OcTreeKey};
@@ -10,49 +10,6 @@ use crate::octree::{KeyCoder, OcTreeKey};
 pub(super) const OUTSIDE: u64 = 1 << 63;
 /// "No cell": the point is outside the tree. Has [`OUTSIDE`] set.
 pub(super) const NO_CELL: u64 = u64::MAX;
-
-/// Distinct cell codes to their positions: open addressing, linear probing, at
-/// most half full (a lookup per point instead of a binary search).
-pub(super) struct CellIndex {
-    slots: Vec<(u64, u32)>,
-    mask: usize,
-}
-
-impl CellIndex {
-    pub(super) fn new(cells: &[u64]) -> Self {
-        let size = (2 * cells.len()).next_power_of_two().max(16);
-        let mut slots = vec![(NO_CELL, 0u32); size];
-        let mask = size - 1;
-        for (i, &c) in cells.iter().enumerate() {
-            let mut s = Self::slot(c, mask);
-            while slots[s].0 != NO_CELL {
-                s = (s + 1) & mask;
-            }
-            slots[s] = (c, i as u32);
-        }
-        Self { slots, mask }
-    }
-
-    #[inline]
-    fn slot(code: u64, mask: usize) -> usize {
-        (code.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) as usize & mask
-    }
-
-    #[inline]
-    pub(super) fn get(&self, code: u64) -> Option<usize> {
-        let mut s = Self::slot(code, self.mask);
-        loop {
-            let (c, i) = self.slots[s];
-            if c == code {
-                return Some(i as usize);
-            }
-            if c == NO_CELL {
-                return None;
-            }
-            s = (s + 1) & self.mask;
-        }
-    }
-}
 
 /// What every worker of a scan shares.
 pub(super) struct ScanSettings<'a> {
