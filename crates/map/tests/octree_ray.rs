@@ -1,5 +1,5 @@
 //! The fast ray casting against a literal port of OctoMap's `computeRayKeys` and
-//! `computeUpdate` (`OcTreeBaseImpl.hxx`, `OccupancyOcTreeBase.hxx`, OctoMap 1.9: the
+//! `computeUpdate` (`OcTreeBaseImpl.hxx`, `OccupancyOcTreeBase.hxx`: the
 //! same float/double mix, array-indexed axes, the explicit `min(min(tMax))` length
 //! check; the algorithm before the traversal was specialised), on seeded random rays
 //! and scans, exact: the same keys in the same order, and the same trees leaf for
