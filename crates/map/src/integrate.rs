@@ -16,10 +16,14 @@
 //! cell (checked against pyoctomap in `tests/octree_octomap.rs`).
 //!
 //! # Speed
-//! Rays are traced in parallel (rayon); each worker filters repeated cells through a
-//! small direct-mapped cache before collecting them, the survivors are sorted in
-//! Morton order and deduplicated (OctoMap hashes every traversed key into a `KeySet`),
-//! and the sorted keys are applied in one tree walk ([`Octree::apply_scan`]).
+//! Rays are traced in parallel (rayon); each worker traces one ray at a time in a
+//! function of its own, so that the traversal's state stays in registers
+//! (`scan::trace_free`; the per-scan part of the setup in [`crate::octree::ray`]'s
+//! `RayOrigin`), filters repeated cells through a small direct-mapped cache (the lane
+//! keys are traced times an odd constant, so each value is its own hash) before
+//! collecting them; the survivors are sorted in Morton order and deduplicated
+//! (OctoMap hashes every traversed key into a `KeySet`), and the sorted keys are
+//! applied in one tree walk ([`Octree::apply_scan`]).
 
 use rayon::prelude::*;
 use semcell_core::glam::DVec3;
@@ -27,11 +31,13 @@ use semcell_core::{PointCloud, Pose};
 use serde::{Deserialize, Serialize};
 
 use crate::cloud::{cloud_from_rgbd, CloudConfig, CloudError};
-use crate::octree::ray::LaneKey;
-use crate::octree::{Hit, OcTreeKey, Octree, Payload};
+use crate::octree::ray::{LaneKey, RayOrigin};
+use crate::octree::{OcTreeKey, Octree, Payload};
 use crate::voxel::voxel_down_sample;
-use scan::{scan_part, CellIndex, ScanPart, ScanSettings, NO_CELL, OUTSIDE, RECENT};
+use cells::{count_free_only, occupied_cells, Attributes};
+use scan::{scan_part, unhash_lane, ScanPart, ScanSettings, RECENT};
 
+mod cells;
 mod scan;
 use semcell_core::{LabelImage, RgbdFrame};
 
@@ -224,11 +230,13 @@ fn insert_f32<P: Payload>(
     // Without `discretize` the ends are the points: each keeps its index, so the hit
     // cells' attributes come from one sort instead of a lookup per point.
     let point_ends = !(config.discretize && config.ray_casting);
-    let key_origin = coder.key_checked_f32(origin);
+    let from = coder
+        .key_checked_f32(origin)
+        .map(|k| RayOrigin::new(&coder, origin, k));
     let scan = ScanSettings {
         coder: &coder,
         origin,
-        key_origin,
+        from,
         max_range,
         ray_casting: config.ray_casting,
         keep_outside: with_attrs && point_ends,
@@ -250,47 +258,19 @@ fn insert_f32<P: Payload>(
         free.extend(part.free);
         codes.extend(part.hits);
     }
-    // Occupied cells, sorted by Morton code, each with the attributes of every
-    // original point in it (with `discretize` too). Neighbouring pixels mostly share
-    // a cell: dropping repeats in a row first shortens the sort.
-    let mut cells: Vec<u64> = codes
-        .iter()
-        .copied()
-        .filter(|&c| c & OUTSIDE == 0)
-        .collect();
-    cells.dedup();
-    cells.par_sort_unstable();
-    cells.dedup();
-    let mut hits: Vec<P::Hit> = vec![P::Hit::default(); cells.len()];
-    // Occupancy-only payloads keep no attributes: skip the pass.
-    if with_attrs && point_ends {
-        // `codes` has one entry per point: its cell (flagged beyond the range) or none.
-        let index = CellIndex::new(&cells);
-        for (i, &c) in codes.iter().enumerate() {
-            if c == NO_CELL {
-                continue;
-            }
-            if let Some(k) = index.get(c & !OUTSIDE) {
-                add_attributes(&mut hits[k], i, colors, labels, weights);
-            }
-        }
-    } else if with_attrs {
-        for (i, p) in points.iter().enumerate() {
-            let Some(k) = coder.key_checked_f32(*p) else {
-                continue;
-            };
-            if let Ok(c) = cells.binary_search(&k.morton()) {
-                add_attributes(&mut hits[c], i, colors, labels, weights);
-            }
-        }
-    }
+    let attributes = with_attrs.then_some(Attributes {
+        colors,
+        labels,
+        weights,
+    });
+    let (cells, hits) = occupied_cells::<P::Hit>(&codes, points, &coder, attributes, point_ends);
     let occ: Vec<(u64, u32)> = cells
         .iter()
         .enumerate()
         .map(|(i, &m)| (m, i as u32))
         .collect();
     free.par_iter_mut()
-        .for_each(|p| *p = LaneKey(*p).key().morton());
+        .for_each(|p| *p = LaneKey(unhash_lane(*p)).key().morton());
     free.par_sort_unstable();
     free.dedup();
     let free_only = count_free_only(&free, &occ);
@@ -303,35 +283,4 @@ fn insert_f32<P: Payload>(
     };
     tracing::debug!(?stats, "inserted scan");
     stats
-}
-
-/// Free codes that are not also occupied.
-fn count_free_only(free: &[u64], occ: &[(u64, u32)]) -> usize {
-    let mut j = 0;
-    let mut both = 0;
-    for &f in free {
-        while j < occ.len() && occ[j].0 < f {
-            j += 1;
-        }
-        if j < occ.len() && occ[j].0 == f {
-            both += 1;
-        }
-    }
-    free.len() - both
-}
-
-/// Adds point `i`'s colour, label and weight to `hit`.
-#[inline]
-fn add_attributes<H: Hit>(
-    hit: &mut H,
-    i: usize,
-    colors: Option<&[[u8; 3]]>,
-    labels: Option<&[u16]>,
-    weights: Option<&[f32]>,
-) {
-    let (color, label) = (colors.map(|c| c[i]), labels.map(|l| l[i]));
-    match weights {
-        Some(w) => hit.add_weighted_point(color, label, w[i]),
-        None => hit.add_point(color, label),
-    }
 }

@@ -1,8 +1,8 @@
 //! The ray casting of one scan, per worker: each end point keyed once, the rays traced
 //! from the sensor origin's key ([`crate::octree::ray`]), repeated free cells filtered
-//! through a small cache; and the index that maps hit cells to their attributes.
+//! through a small cache.
 
-use crate::octree::ray::lane_keys_between;
+use crate::octree::ray::{lane_keys_between, RayOrigin};
 use crate::octree::{KeyCoder, OcTreeKey};
 
 /// Flag of a point's cell code when the point lies beyond the maximum range (its cell
@@ -11,55 +11,12 @@ pub(super) const OUTSIDE: u64 = 1 << 63;
 /// "No cell": the point is outside the tree. Has [`OUTSIDE`] set.
 pub(super) const NO_CELL: u64 = u64::MAX;
 
-/// Sorted distinct cell codes to their positions: open addressing, linear probing, at
-/// most half full (a lookup per point instead of a binary search).
-pub(super) struct CellIndex {
-    slots: Vec<(u64, u32)>,
-    mask: usize,
-}
-
-impl CellIndex {
-    pub(super) fn new(cells: &[u64]) -> Self {
-        let size = (2 * cells.len()).next_power_of_two().max(16);
-        let mut slots = vec![(NO_CELL, 0u32); size];
-        let mask = size - 1;
-        for (i, &c) in cells.iter().enumerate() {
-            let mut s = Self::slot(c, mask);
-            while slots[s].0 != NO_CELL {
-                s = (s + 1) & mask;
-            }
-            slots[s] = (c, i as u32);
-        }
-        Self { slots, mask }
-    }
-
-    #[inline]
-    fn slot(code: u64, mask: usize) -> usize {
-        (code.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 40) as usize & mask
-    }
-
-    #[inline]
-    pub(super) fn get(&self, code: u64) -> Option<usize> {
-        let mut s = Self::slot(code, self.mask);
-        loop {
-            let (c, i) = self.slots[s];
-            if c == code {
-                return Some(i as usize);
-            }
-            if c == NO_CELL {
-                return None;
-            }
-            s = (s + 1) & self.mask;
-        }
-    }
-}
-
 /// What every worker of a scan shares.
 pub(super) struct ScanSettings<'a> {
     pub(super) coder: &'a KeyCoder,
     pub(super) origin: [f32; 3],
-    /// The origin's key, `None` outside the tree (then no ray is cast).
-    pub(super) key_origin: Option<OcTreeKey>,
+    /// The origin and its key, `None` outside the tree (then no ray is cast).
+    pub(super) from: Option<RayOrigin>,
     pub(super) max_range: Option<f64>,
     pub(super) ray_casting: bool,
     /// Record one code per point (beyond the range flagged, none = [`NO_CELL`]) for
@@ -69,13 +26,16 @@ pub(super) struct ScanSettings<'a> {
 
 /// One worker's share of a scan.
 pub(super) struct ScanPart {
+    /// Free cells, hashed lane keys ([`unhash_lane`]).
     pub(super) free: Vec<u64>,
+    /// End cells, packed keys ([`crate::octree::OcTreeKey::packed`]; Morton codes are
+    /// computed for the distinct ones).
     pub(super) hits: Vec<u64>,
     pub(super) rejected: usize,
 }
 
 /// Entries of the per-worker cache of recently collected free cells.
-pub(super) const RECENT: usize = 1 << 16;
+pub(super) const RECENT: usize = 1 << 14;
 
 /// Traces the rays to `ends`, filtering repeated free cells through `recent` (a
 /// direct-mapped cache of [`RECENT`] lane keys).
@@ -85,11 +45,14 @@ pub(super) fn scan_part(
     recent: &mut [u64],
 ) -> ScanPart {
     let (coder, origin) = (scan.coder, scan.origin);
+    // A fixed-size view, so that the slot index needs no bounds check.
+    let mut recent: Option<&mut [u64; RECENT]> = recent.try_into().ok();
     let mut part = ScanPart {
         free: Vec::new(),
         hits: Vec::with_capacity(ends.len()),
         rejected: 0,
     };
+    let mut traced = false;
     for &p in ends {
         let d = [p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]];
         // OctoMap: (p - origin).norm(), a float sum of float squares, in double.
@@ -98,7 +61,7 @@ pub(super) fn scan_part(
         let (end, key_end) = if within {
             match coder.key_checked_f32(p) {
                 Some(k) => {
-                    part.hits.push(k.morton());
+                    part.hits.push(k.packed());
                     (p, Some(k))
                 }
                 None => {
@@ -114,7 +77,7 @@ pub(super) fn scan_part(
                 part.hits.push(
                     coder
                         .key_checked_f32(p)
-                        .map_or(NO_CELL, |k| k.morton() | OUTSIDE),
+                        .map_or(NO_CELL, |k| k.packed() | OUTSIDE),
                 );
             }
             // OctoMap: origin + (p - origin).normalized() * (float) maxrange.
@@ -123,22 +86,84 @@ pub(super) fn scan_part(
             let end = [0, 1, 2].map(|a| origin[a] + (d[a] / len) * r);
             (end, coder.key_checked_f32(end))
         };
-        if !scan.ray_casting {
+        let Some(recent) = recent.as_deref_mut().filter(|_| scan.ray_casting) else {
             continue;
-        }
-        let (Some(key_origin), Some(key_end)) = (scan.key_origin, key_end) else {
+        };
+        let (Some(from), Some(key_end)) = (scan.from.as_ref(), key_end) else {
             part.rejected += usize::from(!within);
             continue;
         };
-        // Lane keys are cheap to hash; Morton codes are computed for the survivors.
-        let free = &mut part.free;
-        lane_keys_between(coder, origin, key_origin, end, key_end, |packed| {
-            let slot = &mut recent[(packed.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 48) as usize];
-            if *slot != packed {
-                *slot = packed;
-                free.push(packed);
-            }
-        });
+        if from.key != key_end {
+            traced = true;
+            trace_free(from, end, key_end, recent, &mut part.free);
+        }
+    }
+    // OctoMap's rays each start with the origin's cell: it is free when any ray left
+    // it.
+    if let Some(from) = scan.from.as_ref().filter(|_| traced) {
+        part.free.push(from.lane.wrapping_mul(LANE_HASH));
     }
     part
+}
+
+/// One ray's free cells into `free` (lane keys times [`LANE_HASH`]), repeats filtered
+/// through `recent`. Not inlined:
+/// on its own, the traversal keeps its whole state in registers (inlined into
+/// [`scan_part`], it was spilled to the stack at every step).
+#[inline(never)]
+fn trace_free(
+    from: &RayOrigin,
+    end: [f32; 3],
+    key_end: OcTreeKey,
+    recent: &mut [u64; RECENT],
+    free: &mut Vec<u64>,
+) {
+    // The lane keys times an odd constant (Fibonacci hashing): the top 16 bits are
+    // the cache slot, and stepping stays one addition. Morton codes are computed for
+    // the survivors ([`unhash_lane`]).
+    lane_keys_between(from, end, key_end, LANE_HASH, |hashed| {
+        let slot = &mut recent[(hashed >> 50) as usize];
+        if *slot != hashed {
+            *slot = hashed;
+            free.push(hashed);
+        }
+    });
+}
+
+/// The multiplier of the free cells' lane keys (2^64 / golden ratio, odd).
+const LANE_HASH: u64 = 0x9E37_79B9_7F4A_7C15;
+
+/// Its inverse modulo 2^64 (Newton's iteration `x <- x (2 - a x)` doubles the correct
+/// low bits; `a` itself is correct to 3 bits for odd `a`).
+const LANE_UNHASH: u64 = {
+    let mut x = LANE_HASH;
+    let mut i = 0;
+    while i < 5 {
+        x = x.wrapping_mul(2u64.wrapping_sub(LANE_HASH.wrapping_mul(x)));
+        i += 1;
+    }
+    x
+};
+
+/// A collected free value back to its lane key.
+#[inline]
+pub(super) fn unhash_lane(hashed: u64) -> u64 {
+    hashed.wrapping_mul(LANE_UNHASH)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::octree::ray::LaneKey;
+
+    #[test]
+    fn lane_hash_is_inverted() {
+        assert_eq!(LANE_HASH.wrapping_mul(LANE_UNHASH), 1);
+        for lane in [0u64, 1, 0x0002_0000_2000_0200, u64::MAX >> 4] {
+            assert_eq!(unhash_lane(lane.wrapping_mul(LANE_HASH)), lane);
+        }
+        // The cache's empty mark is no cell's hashed lane key.
+        let empty = LaneKey(unhash_lane(u64::MAX));
+        assert_ne!(LaneKey::new(empty.key()), empty);
+    }
 }
