@@ -3,6 +3,7 @@
 `semcell ros` against a peer nobody on the team wrote the transport of.
 
     reference/ros_zenoh_peer.py --port P --sample DIR --out RESULT.json [--node semcell]
+        [--pose-via pose|tf] [--cloud-out CLOUD.bin] [--flood N]
 
 Opens a Zenoh session in peer mode listening on tcp/127.0.0.1:P only, multicast and
 gossip scouting off, connecting nowhere (semcell connects to it). Everything it builds
@@ -16,15 +17,22 @@ typestore, vision_msgs/octomap_msgs/semcell_msgs registered from crates/msgs/int
 It waits for semcell's node token, checks semcell's tokens (node, publishers,
 subscriptions, services: keys, types, hashes, QoS strings), sends bad samples (malformed
 CDR, a wrong encoding, a size unlike the CameraInfo's, a stamp without a pose, a flood),
-then a posed RGB-D sequence (the TUM frame in DIR, bgr8 colour, 16UC1 depth, PoseStamped
-from its groundtruth), calls Survey until it succeeds, FindTool for the keyboard (and a
+then a posed RGB-D sequence (the TUM frame in DIR, bgr8 colour, 16UC1 depth, and the
+groundtruth pose as a PoseStamped, or with `--pose-via tf` as tf2 would carry it: a
+`map -> odom` transform on /tf_static, published latched (an advanced publisher with a
+1-sample cache, as rmw_zenoh's transient-local publishers) before semcell has joined, and
+`odom -> camera_color_optical_frame` on /tf, so that their composition is the
+groundtruth), calls Survey until it succeeds, FindTool for the keyboard (and a
 second FindTool at once, which must be refused as busy), decodes the PointCloud2,
 Detection3DArray, Detection2DArray and MarkerArray it receives, joins the latched
 LabelInfo and Octomap late through zenoh-ext's advanced subscriber, and calls
-GetOctomap. Each check goes into RESULT.json as {name, ok, detail}; exit code 1 when one
-failed.
+GetOctomap. Each check goes into RESULT.json as {name, ok, detail}, with every payload it
+received on semcell's topics (`received`: topic -> list of sha256 of the CDR bytes, in
+arrival order); the last PointCloud2's point data goes to CLOUD.bin; exit code 1 when a
+check failed.
 """
 import argparse
+import hashlib
 import json
 import sys
 import time
@@ -111,9 +119,20 @@ class Peer:
         self.keep = getattr(self, "keep", []) + [self.s.liveliness().declare_token(k)]
         return k
 
-    def publisher(self, topic, ros_type):
-        tok = self.token("MP", (topic, ros_type, STORE.hash_rihs01(ros_type), "::,10:,:,:,,"))
-        self.pubs[topic] = (self.s.declare_publisher(key(topic, ros_type)), gid(tok), ros_type)
+    def publisher(self, topic, ros_type, latched=False):
+        """A publisher; `latched`: transient local, depth 1 (tf2_ros's StaticBroadcasterQoS),
+        as rmw_zenoh declares one: an advanced publisher with a cache, publisher detection
+        and sporadic heartbeats (rmw_publisher_data.cpp)."""
+        qos = ":1:,1:,:,:,," if latched else "::,10:,:,:,,"
+        tok = self.token("MP", (topic, ros_type, STORE.hash_rihs01(ros_type), qos))
+        if latched:
+            pub = zenoh.ext.declare_advanced_publisher(
+                self.s, key(topic, ros_type), cache=zenoh.ext.CacheConfig(max_samples=1),
+                sample_miss_detection=zenoh.ext.MissDetectionConfig(sporadic_heartbeat=0.5),
+                publisher_detection=True)
+        else:
+            pub = self.s.declare_publisher(key(topic, ros_type))
+        self.pubs[topic] = (pub, gid(tok), ros_type)
         self.seq[topic] = 1
 
     def put(self, topic, msg=None, raw=None):
@@ -148,6 +167,8 @@ def main():
     ap.add_argument("--node", default="semcell")
     ap.add_argument("--timeout", type=float, default=90.0)
     ap.add_argument("--flood", type=int, default=0, help="colour images to flood with at the end")
+    ap.add_argument("--pose-via", choices=["pose", "tf"], default="pose")
+    ap.add_argument("--cloud-out", type=Path)
     a = ap.parse_args()
 
     conf = zenoh.Config()
@@ -160,10 +181,11 @@ def main():
     s = zenoh.open(conf)
     print(f"peer: ready on tcp/127.0.0.1:{a.port}", flush=True)
     deadline = time.time() + a.timeout
+    received = {}
     try:
-        run(s, a, deadline)
+        run(s, a, deadline, received)
     finally:
-        a.out.write_text(json.dumps({"checks": CHECKS}, indent=1))
+        a.out.write_text(json.dumps({"checks": CHECKS, "received": received}, indent=1))
         s.close()
     sys.exit(0 if CHECKS and all(c["ok"] for c in CHECKS) else 1)
 
@@ -172,7 +194,37 @@ def graph(s):
     return sorted(str(r.ok.key_expr) for r in s.liveliness().get(f"@ros2_lv/{DOMAIN}/**", timeout=2.0) if r.ok)
 
 
-def run(s, a, deadline):
+def qmul(a, b):
+    """Hamilton product of quaternions (x, y, z, w)."""
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return np.array([aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+                     aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz])
+
+
+def qrot(q, v):
+    """v rotated by the unit quaternion q."""
+    qc = np.array([-q[0], -q[1], -q[2], q[3]])
+    return qmul(qmul(q, np.array([v[0], v[1], v[2], 0.0])), qc)[:3]
+
+
+# map_from_odom of the tf run: 30 degrees about z and an offset (any rigid motion will do).
+MAP_FROM_ODOM = (np.array([0.5, -0.2, 0.1]), np.array([0.0, 0.0, np.sin(np.pi / 12), np.cos(np.pi / 12)]))
+
+
+def transform(parent, child, t, v, q):
+    TS, TR = T["geometry_msgs/msg/TransformStamped"], T["geometry_msgs/msg/Transform"]
+    V, Q = T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Quaternion"]
+    return TS(header=header(t, parent), child_frame_id=child, transform=TR(
+        translation=V(x=v[0], y=v[1], z=v[2]), rotation=Q(x=q[0], y=q[1], z=q[2], w=q[3])))
+
+
+def run(s, a, deadline, received):
+    me = Peer(s, "camera_peer")
+    if a.pose_via == "tf":
+        # Latched before semcell joins: it must fetch this from the publisher's cache.
+        me.publisher("/tf_static", "tf2_msgs/msg/TFMessage", latched=True)
+        me.put("/tf_static", T["tf2_msgs/msg/TFMessage"](transforms=[transform("map", "odom", 0.0, *MAP_FROM_ODOM)]))
     tokens = []
     while time.time() < deadline:
         tokens = [t for t in graph(s) if t.split("/")[8:9] == [a.node]]
@@ -195,7 +247,14 @@ def run(s, a, deadline):
             "/semcell/label_info": ("vision_msgs/msg/LabelInfo", ":1:,1:,:,:,,"),
             "/semcell/octomap_binary": ("octomap_msgs/msg/Octomap", ":1:,1:,:,:,,")}
     ins = {"/rgb": "sensor_msgs/msg/Image", "/depth": "sensor_msgs/msg/Image",
-           "/rgb/camera_info": "sensor_msgs/msg/CameraInfo", "/pose": "geometry_msgs/msg/PoseStamped"}
+           "/rgb/camera_info": "sensor_msgs/msg/CameraInfo"}
+    in_qos = {t: "::,10:,:,:,," for t in ins}
+    if a.pose_via == "tf":  # tf2_ros's listener QoS: Dynamic (depth 100), Static (transient local, 100)
+        ins.update({"/tf": "tf2_msgs/msg/TFMessage", "/tf_static": "tf2_msgs/msg/TFMessage"})
+        in_qos.update({"/tf": "::,100:,:,:,,", "/tf_static": ":1:,100:,:,:,,"})
+    else:
+        ins["/pose"] = "geometry_msgs/msg/PoseStamped"
+        in_qos["/pose"] = "::,10:,:,:,,"
     srvs = {"/semcell/find_tool": "semcell_msgs/srv/FindTool", "/semcell/survey": "semcell_msgs/srv/Survey",
             "/semcell/reconstruct": "semcell_msgs/srv/Reconstruct", "/semcell/octomap_binary": "octomap_msgs/srv/GetOctomap"}
     node_tok = [t for t in tokens if t.split("/")[5] == "NN"][0].split("/")
@@ -206,7 +265,7 @@ def run(s, a, deadline):
         check(f"publisher token {topic}", p and p[10] == dds(ros_type) and p[11] == STORE.hash_rihs01(ros_type) and p[12] == qos, p)
     for topic, ros_type in ins.items():
         p = by.get(("MS", topic))
-        check(f"subscription token {topic}", p and p[10] == dds(ros_type) and p[11] == STORE.hash_rihs01(ros_type) and p[12] == "::,10:,:,:,,", p)
+        check(f"subscription token {topic}", p and p[10] == dds(ros_type) and p[11] == STORE.hash_rihs01(ros_type) and p[12] == in_qos[topic], p)
     srv_hash = {}
     for name, ros_type in srvs.items():
         p = by.get(("SS", name))
@@ -216,12 +275,18 @@ def run(s, a, deadline):
             srv_hash[name] = p[11]
     mp_token = {topic: "/".join(by[("MP", topic)]) for topic in outs if ("MP", topic) in by}
 
-    me = Peer(s, "camera_peer")
     for topic, ros_type in ins.items():
-        me.publisher(topic, ros_type)
+        if topic not in me.pubs:
+            me.publisher(topic, ros_type)
     got = {t: [] for t in outs}
-    subs = [s.declare_subscriber(key(t, outs[t][0]), lambda smp, t=t: got[t].append(smp)) for t in outs
-            if not outs[t][1].startswith(":1")]
+
+    def on_sample(smp, t):
+        got[t].append(smp)
+        received.setdefault(t, []).append(hashlib.sha256(bytes(smp.payload.to_bytes())).hexdigest())
+
+    # Every output live (the latched ones too, to count what semcell published), and the
+    # latched ones again later through late advanced subscribers.
+    subs = [s.declare_subscriber(key(t, outs[t][0]), lambda smp, t=t: on_sample(smp, t)) for t in outs]
     time.sleep(1.0)  # let the declarations propagate
 
     color, depth, t0, pos, quat = tum_frame(a.sample)
@@ -232,6 +297,17 @@ def run(s, a, deadline):
         p=np.array([525.0, 0, 319.5, 0, 0, 525.0, 239.5, 0, 0, 0, 1, 0]), binning_x=0, binning_y=0,
         roi=T["sensor_msgs/msg/RegionOfInterest"](x_offset=0, y_offset=0, height=0, width=0, do_rectify=False))
     bgr = np.ascontiguousarray(color[:, :, ::-1]).tobytes()
+
+    def pose_msgs(t):
+        """The camera pose at t as (topic, message) pairs of the chosen transport."""
+        if a.pose_via == "tf":
+            v_mo, q_mo = MAP_FROM_ODOM
+            q_om = np.array([-q_mo[0], -q_mo[1], -q_mo[2], q_mo[3]])
+            v = qrot(q_om, np.asarray(pos) - v_mo)
+            q = qmul(q_om, np.asarray(quat))
+            return [("/tf", T["tf2_msgs/msg/TFMessage"](transforms=[
+                transform("odom", "camera_color_optical_frame", t, v, q)]))]
+        return [("/pose", pose(t))]
 
     def pose(t):
         P, Q = T["geometry_msgs/msg/Point"], T["geometry_msgs/msg/Quaternion"]
@@ -267,7 +343,8 @@ def run(s, a, deadline):
     # The sequence: 3 posed frames 0.1 s apart (same images), then Survey until it succeeds.
     for k in range(3):
         t = t0 + 0.1 * k
-        me.put("/pose", pose(t))
+        for topic, msg in pose_msgs(t):
+            me.put(topic, msg)
         me.put("/depth", image(t, w, h, "16UC1", depth.tobytes(), w * 2))
         me.put("/rgb", image(t, w, h, "bgr8", bgr, w * 3))
         time.sleep(0.05)
@@ -324,7 +401,7 @@ def run(s, a, deadline):
         time.sleep(0.1)
 
     for topic, (ros_type, _) in outs.items():
-        samples = got.get(topic) or latched.get(topic) or []
+        samples = latched[topic] if topic in latched else got.get(topic, [])
         if not check(f"received {topic}", samples, len(samples)):
             continue
         smp = samples[-1]
@@ -334,6 +411,8 @@ def run(s, a, deadline):
         msg = STORE.deserialize_cdr(bytes(smp.payload.to_bytes()), ros_type)
         if topic == "/semcell/semantic_cloud":
             names = [(f.name, f.offset, f.datatype) for f in msg.fields]
+            if a.cloud_out:
+                a.cloud_out.write_bytes(bytes(msg.data))
             pts = np.frombuffer(bytes(msg.data), dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("rgb", "<u4"), ("label", "<u4"), ("instance", "<u4")])
             labels = latched.get("/semcell/label_info") or []
             kb = None

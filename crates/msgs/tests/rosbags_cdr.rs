@@ -210,7 +210,38 @@ fn rosbags_decodes_what_we_encode() {
         text: "screwdriver".into(),
         ..Default::default()
     };
+    // The pose as tf carries it (`semcell ros --pose-from tf`): two links in one message.
+    let link = |parent: &str, child: &str, x: f64| geometry_msgs::TransformStamped {
+        header: std_msgs::Header {
+            stamp: builtin_interfaces::Time {
+                sec: 1_305_031_453,
+                nanosec: 559_684_000,
+            },
+            frame_id: parent.into(),
+        },
+        child_frame_id: child.into(),
+        transform: geometry_msgs::Transform {
+            translation: geometry_msgs::Vector3 { x, y: -0.2, z: 0.1 },
+            rotation: geometry_msgs::Quaternion {
+                x: 0.0,
+                y: 0.0,
+                z: 0.258_819_045_102_520_76,
+                w: 0.965_925_826_289_068_3,
+            },
+        },
+    };
+    let tf = tf2_msgs::TFMessage {
+        transforms: vec![
+            link("map", "odom", 0.5),
+            link("odom", "camera_color_optical_frame", -1.25),
+        ],
+    };
     let ours: Vec<(&str, Vec<u8>, Value)> = vec![
+        (
+            tf2_msgs::TFMessage::TYPE_NAME,
+            tf.to_cdr(),
+            serde_json::to_value(&tf).unwrap(),
+        ),
         (
             sensor_msgs::PointCloud2::TYPE_NAME,
             cloud.to_cdr(),

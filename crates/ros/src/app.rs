@@ -7,6 +7,7 @@
 //! names and the octomap. Defaults of every name are in [`Topics::default`]; relative
 //! names resolve in the node's namespace.
 
+use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -14,6 +15,7 @@ use std::time::Duration;
 use semcell_msgs::types::geometry_msgs::PoseStamped;
 use semcell_msgs::types::octomap_msgs::Octomap;
 use semcell_msgs::types::sensor_msgs::{CameraInfo, CompressedImage, Image, PointCloud2};
+use semcell_msgs::types::tf2_msgs::TFMessage;
 use semcell_msgs::types::vision_msgs::{Detection2DArray, Detection3DArray, LabelInfo};
 use semcell_msgs::types::visualization_msgs::MarkerArray;
 use semcell_recon::Engine;
@@ -21,10 +23,14 @@ use semcell_recon::Engine;
 use crate::frames::{Assembler, PairingConfig};
 use crate::names::{NodeName, Qos};
 use crate::node::{Node, Publisher, Subscription};
+use crate::record::Recorder;
 use crate::RosError;
 
+mod every_frame;
 mod jobs;
 mod services;
+
+pub use every_frame::FrameLatency;
 
 /// Topic and service names (remappable from the command line).
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -37,8 +43,11 @@ pub struct Topics {
     pub depth: String,
     /// The colour camera's `CameraInfo`.
     pub camera_info: String,
-    /// `geometry_msgs/PoseStamped` holding `world_from_camera`; `None`: frames unposed.
+    /// `geometry_msgs/PoseStamped` holding `world_from_camera`; `None`: not subscribed.
     pub pose: Option<String>,
+    /// The tf topics (`tf2_msgs/TFMessage`); `None`: not subscribed. With neither a pose
+    /// topic nor these, frames are unposed.
+    pub tf: Option<TfTopics>,
     /// Published: the semantic `PointCloud2`.
     pub cloud: String,
     /// Published: `visualization_msgs/MarkerArray`.
@@ -61,6 +70,28 @@ pub struct Topics {
     pub get_octomap: String,
 }
 
+/// The tf topics, as tf2_ros's `TransformListener` subscribes them (ros2/geometry2
+/// `tf2_ros/include/tf2_ros/qos.hpp`): `/tf` reliable, volatile, keep last 100
+/// (`DynamicListenerQoS`); `/tf_static` reliable, transient local, keep last 100
+/// (`StaticListenerQoS`), so the transforms a `StaticTransformBroadcaster` latched
+/// (transient local, depth 1) before semcell joined arrive.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TfTopics {
+    /// Dynamic transforms.
+    pub tf: String,
+    /// Static (latched) transforms.
+    pub tf_static: String,
+}
+
+impl Default for TfTopics {
+    fn default() -> Self {
+        Self {
+            tf: "/tf".into(),
+            tf_static: "/tf_static".into(),
+        }
+    }
+}
+
 impl Default for Topics {
     /// The RealSense ROS 2 wrapper's topics (`realsense2_camera`, `align_depth` on,
     /// as `semcell_io::rosbag::BagTopics`) and `~`-style outputs under `semcell/`.
@@ -71,6 +102,7 @@ impl Default for Topics {
             depth: "/camera/camera/aligned_depth_to_color/image_raw".into(),
             camera_info: "/camera/camera/color/camera_info".into(),
             pose: Some("/camera/pose".into()),
+            tf: None,
             cloud: "semcell/semantic_cloud".into(),
             markers: "semcell/markers".into(),
             detections_3d: "semcell/detections_3d".into(),
@@ -100,6 +132,24 @@ pub struct AppConfig {
     pub map_frame: String,
     /// At most one log line per problem per this period.
     pub log_every: Duration,
+    /// Record every published message to this rosbag2 MCAP file ([`crate::record`]).
+    pub record: Option<PathBuf>,
+    /// Run the online stage on every new frame (skipping frames while busy) and measure
+    /// each one's arrival-to-cloud latency.
+    pub cloud_every_frame: bool,
+}
+
+/// What a run did, for the exit log and the summary.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RunReport {
+    /// Frames assembled.
+    pub frames_made: u64,
+    /// Samples dropped, by reason.
+    pub dropped: Vec<(&'static str, u64)>,
+    /// The per-frame mode's counts and latencies (empty without it).
+    pub every_frame: FrameLatency,
+    /// Messages recorded (`--record`), when the bag was finished.
+    pub recorded: Option<u64>,
 }
 
 /// The outputs' publishers.
@@ -129,21 +179,30 @@ pub fn run(
     engine: Arc<Engine>,
     stop: &AtomicBool,
     on_ready: impl FnOnce(&Node),
-) -> Result<(), RosError> {
+) -> Result<RunReport, RosError> {
     let node = Node::open(config.zenoh.clone(), config.node.clone())?;
     let t = &config.topics;
     let frames = Arc::new(Mutex::new(Assembler::new(
         config.pairing.clone(),
         config.log_every,
     )));
+    let recorder = match &config.record {
+        Some(path) => Some(Arc::new(Recorder::create(path)?)),
+        None => None,
+    };
     let _subscriptions = subscribe(&node, t, &frames)?;
+    let r = recorder.as_ref();
     let outputs = Outputs {
-        cloud: node.publisher(&t.cloud, Qos::reliable(5))?,
-        markers: node.publisher(&t.markers, Qos::reliable(5))?,
-        detections_3d: node.publisher(&t.detections_3d, Qos::reliable(5))?,
-        detections_2d: node.publisher(&t.detections_2d, Qos::reliable(5))?,
-        label_info: node.publisher(&t.label_info, Qos::latched(1))?,
-        octomap: node.publisher(&t.octomap, Qos::latched(1))?,
+        cloud: node.publisher(&t.cloud, Qos::reliable(5))?.recorded(r),
+        markers: node.publisher(&t.markers, Qos::reliable(5))?.recorded(r),
+        detections_3d: node
+            .publisher(&t.detections_3d, Qos::reliable(5))?
+            .recorded(r),
+        detections_2d: node
+            .publisher(&t.detections_2d, Qos::reliable(5))?
+            .recorded(r),
+        label_info: node.publisher(&t.label_info, Qos::latched(1))?.recorded(r),
+        octomap: node.publisher(&t.octomap, Qos::latched(1))?.recorded(r),
     };
     let shared = Arc::new(Shared {
         engine,
@@ -155,10 +214,33 @@ pub fn run(
     });
     let servers = services::Servers::declare(&node, t)?;
     on_ready(&node);
-    services::serve(servers, &shared, stop);
-    let f = shared.frames.lock().unwrap_or_else(|e| e.into_inner());
-    tracing::info!(frames = f.frames_made(), dropped = ?f.dropped(), "semcell ros stopped");
-    Ok(())
+    let mut every = config
+        .cloud_every_frame
+        .then(every_frame::EveryFrame::default);
+    services::serve(servers, &shared, stop, every.as_mut());
+    // A per-frame job still running finishes (and is counted) before the report.
+    while shared.busy.load(std::sync::atomic::Ordering::Acquire) {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let mut report = {
+        let f = shared.frames.lock().unwrap_or_else(|e| e.into_inner());
+        tracing::info!(frames = f.frames_made(), dropped = ?f.dropped(), "semcell ros stopped");
+        RunReport {
+            frames_made: f.frames_made(),
+            dropped: f.dropped(),
+            ..Default::default()
+        }
+    };
+    if let Some(e) = &every {
+        report.every_frame = e.stats.lock().unwrap_or_else(|e| e.into_inner()).clone();
+    }
+    if let (Some(r), Some(path)) = (&recorder, &config.record) {
+        if r.finish()? {
+            tracing::info!(messages = r.written(), bag = %path.display(), "recorded");
+            report.recorded = Some(r.written());
+        }
+    }
+    Ok(report)
 }
 
 /// Subscribes the frame topics; the callbacks decode and hand each message to the
@@ -192,6 +274,22 @@ fn subscribe(
     sub!(t.camera_info, CameraInfo, "camera info", on_camera_info);
     if let Some(p) = &t.pose {
         sub!(p, PoseStamped, "pose", on_pose);
+    }
+    if let Some(tf) = &t.tf {
+        for (topic, is_static, qos) in [
+            (&tf.tf, false, Qos::reliable(100)),
+            (&tf.tf_static, true, Qos::latched(100)),
+        ] {
+            let f = frames.clone();
+            let name = topic.clone();
+            subs.push(node.subscribe::<TFMessage, _>(topic, qos, move |msg, _| {
+                let mut a = f.lock().unwrap_or_else(|e| e.into_inner());
+                match msg {
+                    Ok(m) => a.on_tf(&m, is_static),
+                    Err(e) => a.reject("malformed transform", || format!("{name}: {e}")),
+                }
+            })?);
+        }
     }
     Ok(subs)
 }

@@ -23,6 +23,14 @@ pub enum RosError {
         /// Zenoh's message.
         message: String,
     },
+    /// The recording (`--record`) could not be started or finished.
+    #[error("recording {path}: {message}")]
+    Record {
+        /// The bag.
+        path: String,
+        /// Why.
+        message: String,
+    },
     /// The engine failed.
     #[error(transparent)]
     Engine(#[from] ReconError),
@@ -33,7 +41,7 @@ impl RosError {
     pub fn is_bad_input(&self) -> bool {
         match self {
             RosError::Config { .. } => true,
-            RosError::Zenoh { .. } => false,
+            RosError::Zenoh { .. } | RosError::Record { .. } => false,
             RosError::Engine(e) => e.is_bad_input(),
         }
     }

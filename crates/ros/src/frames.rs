@@ -4,7 +4,9 @@
 //! The rules are the bag reader's (`semcell_io::rosbag`), applied as messages arrive:
 //! colour and depth pair when their stamps are strictly closer than `max_dt_s`; the pose
 //! at the colour stamp is the `PoseStamped` sample at that stamp, or interpolated between
-//! the two around it when both are closer than `max_dt_s` (`semcell_io::rosbag::Series`);
+//! the two around it when both are closer than `max_dt_s` (`semcell_io::rosbag::Series`),
+//! or, with [`PairingConfig::tf`], `map_from_camera` composed through the transforms of
+//! `/tf` and `/tf_static` by the same rule per link ([`tf::TfStore`]);
 //! intrinsics come from the latest `CameraInfo`. Images go through the bag reader's
 //! converters (colour `rgb8`/`bgr8`/`rgba8`/`bgra8`/`mono8` or JPEG/PNG; depth `16UC1`
 //! raw units or `32FC1` metres). A sample that cannot make a frame (bad encoding, size
@@ -20,13 +22,26 @@ use semcell_core::glam::{DQuat, DVec3};
 use semcell_core::{DepthImage, Intrinsics, RgbImage, RgbdFrame};
 use semcell_io::rosbag::{
     color_from_compressed, color_from_image, depth_from_image, intrinsics_from_camera_info,
-    parts_from_pose, Series,
+    parts_from_pose, parts_from_transform, Series,
 };
 use semcell_msgs::types::builtin_interfaces::Time;
 use semcell_msgs::types::geometry_msgs::PoseStamped;
 use semcell_msgs::types::sensor_msgs::{CameraInfo, CompressedImage, Image};
+use semcell_msgs::types::tf2_msgs::TFMessage;
 
 use crate::ratelimit::DropLog;
+
+pub mod tf;
+use tf::TfStore;
+
+/// The frames of a pose taken from `/tf` + `/tf_static`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TfFrames {
+    /// The map (world) frame: poses are `map_from_camera`.
+    pub map_frame: String,
+    /// The camera's optical frame; `None`: each colour image's `header.frame_id`.
+    pub camera_frame: Option<String>,
+}
 
 /// How frames are assembled.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,6 +55,8 @@ pub struct PairingConfig {
     pub require_pose: bool,
     /// Colour and depth messages waiting for their partners, at most.
     pub queue: usize,
+    /// Poses from the tf tree in these frames (else from `PoseStamped` messages).
+    pub tf: Option<TfFrames>,
 }
 
 impl Default for PairingConfig {
@@ -49,6 +66,7 @@ impl Default for PairingConfig {
             depth_scale: 1000.0,
             require_pose: true,
             queue: 8,
+            tf: None,
         }
     }
 }
@@ -71,6 +89,7 @@ pub struct Assembler {
     colours: VecDeque<Colour>,
     depths: VecDeque<(f64, DepthImage)>,
     poses: VecDeque<(f64, DVec3, DQuat)>,
+    transforms: TfStore,
     latest: Option<(RgbdFrame, Instant)>,
     made: u64,
     drops: DropLog,
@@ -80,6 +99,7 @@ impl Assembler {
     /// An empty assembler; problems are logged at most once per `log_every` per reason.
     pub fn new(config: PairingConfig, log_every: Duration) -> Self {
         Self {
+            transforms: TfStore::new(config.queue * 8),
             config,
             intrinsics: None,
             colours: VecDeque::new(),
@@ -171,6 +191,28 @@ impl Assembler {
         self.assemble();
     }
 
+    /// A `TFMessage` from `/tf` (`is_static` false) or `/tf_static` (true): each
+    /// transform is `header.frame_id`_from_`child_frame_id`.
+    pub fn on_tf(&mut self, msg: &TFMessage, is_static: bool) {
+        for tr in &msg.transforms {
+            let Some((v, q)) = parts_from_transform(&tr.transform) else {
+                self.reject("transform", || {
+                    format!(
+                        "{} -> {}: zero or non-finite transform",
+                        tr.header.frame_id, tr.child_frame_id
+                    )
+                });
+                continue;
+            };
+            let t = stamp_s(&tr.header.stamp);
+            let (parent, child) = (&tr.header.frame_id, &tr.child_frame_id);
+            if let Err(e) = self.transforms.insert(parent, child, t, v, q, is_static) {
+                self.reject("transform", || e);
+            }
+        }
+        self.assemble();
+    }
+
     /// False (and the sample dropped) when an image's size is not the `CameraInfo`'s.
     fn size_ok(&self, what: &str, t: f64, size: (u32, u32)) -> bool {
         let Some(k) = &self.intrinsics else {
@@ -218,22 +260,16 @@ impl Assembler {
         };
         let mut i = 0;
         while i < self.colours.len() {
-            let t = self.colours[i].t;
+            let (t, camera) = (self.colours[i].t, &self.colours[i].frame_id);
             let Some(d) = self.nearest_depth(t) else {
                 i += 1;
                 continue;
             };
-            let pose = if self.config.require_pose {
-                match self.pose_at(t) {
-                    Some(p) => Some(p),
-                    None => {
-                        i += 1;
-                        continue;
-                    }
-                }
-            } else {
-                self.pose_at(t)
-            };
+            let pose = self.pose_at(t, camera);
+            if pose.is_none() && self.config.require_pose {
+                i += 1;
+                continue;
+            }
             let Some(c) = self.colours.remove(i) else {
                 break;
             };
@@ -290,7 +326,14 @@ impl Assembler {
         (dt < self.config.max_dt_s).then_some(i)
     }
 
-    fn pose_at(&self, t: f64) -> Option<semcell_core::Pose> {
+    /// `world_from_camera` at `t` for a colour image in frame `camera`.
+    fn pose_at(&self, t: f64, camera: &str) -> Option<semcell_core::Pose> {
+        if let Some(f) = &self.config.tf {
+            let camera = f.camera_frame.as_deref().unwrap_or(camera);
+            return self
+                .transforms
+                .lookup(&f.map_frame, camera, t, self.config.max_dt_s);
+        }
         let mut series = Series::default();
         for &(tp, v, q) in &self.poses {
             series.push(tp, v, q);

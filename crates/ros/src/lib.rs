@@ -10,6 +10,7 @@
 //! - [`frames`]: colour, depth, `CameraInfo` and pose messages paired into frames, bounded;
 //! - [`outputs`]: the semantic `PointCloud2`, `MarkerArray`, detections, label names and
 //!   the octomap of an online result;
+//! - [`record`]: every published message into a rosbag2 MCAP file (`--record`);
 //! - [`app`]: the `semcell ros` node over the engine.
 //!
 //! ```
@@ -31,5 +32,6 @@ pub mod names;
 pub mod node;
 pub mod outputs;
 mod ratelimit;
+pub mod record;
 
 pub use error::RosError;

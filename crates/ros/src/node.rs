@@ -10,7 +10,11 @@
 //!   rmw_zenoh declares it, so late joiners' advanced subscribers fetch the cached
 //!   samples.
 //! - A subscription is a Zenoh subscriber whose callback hands the decoded message on;
-//!   the callback runs on Zenoh's receiving thread and must stay short and bounded.
+//!   the callback runs on Zenoh's receiving thread and must stay short and bounded. A
+//!   transient-local one (e.g. `/tf_static`) is zenoh-ext's advanced subscriber with
+//!   history (late publishers detected, `depth` samples fetched from their caches, no
+//!   query timeout), subscriber detection and, when reliable, heartbeat-based recovery of
+//!   missed samples: `SubscriptionData::init` in `rmw_subscription_data.cpp`.
 //! - A service is a *complete* queryable on the service's key; the request is the query's
 //!   payload, the response goes back with `Query::reply` on the same key, carrying the
 //!   request's sequence number and client GID (`docs/design.md`, "Service Servers").
@@ -21,10 +25,14 @@ use std::time::Duration;
 
 use semcell_msgs::{CdrError, Message, Service};
 use zenoh::Wait;
-use zenoh_ext::{AdvancedPublisherBuilderExt, CacheConfig, MissDetectionConfig};
+use zenoh_ext::{
+    AdvancedPublisherBuilderExt, AdvancedSubscriberBuilderExt, CacheConfig, HistoryConfig,
+    MissDetectionConfig, RecoveryConfig,
+};
 
 use crate::attachment::{gid_of, now_ns, Attachment, GID_LEN};
 use crate::names::{self, EntityKind, NodeName, Qos, TopicPart};
+use crate::record::Recorder;
 use crate::RosError;
 
 mod service;
@@ -168,6 +176,9 @@ impl Node {
         Ok(Publisher {
             inner,
             key,
+            topic: self.qualify(topic),
+            latched: qos.transient_local,
+            recorder: None,
             gid,
             sequence: AtomicI64::new(1),
             _type: std::marker::PhantomData,
@@ -193,19 +204,32 @@ impl Node {
             EntityKind::Subscription,
             qos,
         )?;
-        let subscriber = self
-            .session
-            .declare_subscriber(key.clone())
-            .callback(move |sample: zenoh::sample::Sample| {
+        let what = || format!("subscriber on {key}");
+        let builder = self.session.declare_subscriber(key.clone()).callback(
+            move |sample: zenoh::sample::Sample| {
                 let attachment = sample
                     .attachment()
                     .and_then(|a| Attachment::decode(&a.to_bytes()).ok());
                 on_message(M::from_cdr(&sample.payload().to_bytes()), attachment);
-            })
-            .wait()
-            .map_err(|e| RosError::zenoh(format!("subscriber on {key}"), e))?;
+            },
+        );
+        let inner = if qos.transient_local {
+            let history = HistoryConfig::default()
+                .detect_late_publishers()
+                .max_samples(qos.depth.max(1) as usize);
+            let mut adv = builder
+                .history(history)
+                .subscriber_detection()
+                .query_timeout(Duration::MAX);
+            if qos.reliable {
+                adv = adv.recovery(RecoveryConfig::default().heartbeat());
+            }
+            SubInner::Advanced(adv.wait().map_err(|e| RosError::zenoh(what(), e))?)
+        } else {
+            SubInner::Plain(builder.wait().map_err(|e| RosError::zenoh(what(), e))?)
+        };
         Ok(Subscription {
-            _subscriber: subscriber,
+            _subscriber: inner,
             key,
         })
     }
@@ -239,6 +263,9 @@ enum Inner {
 pub struct Publisher<M> {
     inner: Inner,
     key: String,
+    topic: String,
+    latched: bool,
+    recorder: Option<Arc<Recorder>>,
     gid: [u8; GID_LEN],
     sequence: AtomicI64,
     _type: std::marker::PhantomData<fn(M)>,
@@ -255,12 +282,26 @@ impl<M: Message> Publisher<M> {
         self.gid
     }
 
-    /// Publishes `msg` (CDR) with the attachment; returns its sequence number.
+    /// Also writes every message published to `recorder` (on the fully qualified topic,
+    /// latched when the publisher is).
+    pub fn recorded(mut self, recorder: Option<&Arc<Recorder>>) -> Self {
+        if let Some(r) = recorder {
+            if self.latched {
+                r.latch(&self.topic);
+            }
+            self.recorder = Some(r.clone());
+        }
+        self
+    }
+
+    /// Publishes `msg` (CDR) with the attachment, and records it when recording;
+    /// returns its sequence number.
     pub fn publish(&self, msg: &M) -> Result<i64, RosError> {
         let seq = self.sequence.fetch_add(1, Ordering::Relaxed);
+        let stamp_ns = now_ns();
         let attachment = Attachment {
             sequence_number: seq,
-            source_timestamp_ns: now_ns(),
+            source_timestamp_ns: stamp_ns,
             gid: self.gid,
         }
         .encode();
@@ -271,13 +312,23 @@ impl<M: Message> Publisher<M> {
             Inner::Cached(p) => p.put(payload).attachment(attachment).wait(),
         }
         .map_err(|e| RosError::zenoh(what(), e))?;
+        if let Some(r) = &self.recorder {
+            r.write(&self.topic, stamp_ns, msg);
+        }
         Ok(seq)
     }
 }
 
+/// The Zenoh subscriber behind a [`Subscription`], held so that it stays declared.
+#[allow(dead_code)]
+enum SubInner {
+    Plain(zenoh::pubsub::Subscriber<()>),
+    Advanced(zenoh_ext::AdvancedSubscriber<()>),
+}
+
 /// A subscription; dropping it undeclares the subscriber (its token stays with the node).
 pub struct Subscription {
-    _subscriber: zenoh::pubsub::Subscriber<()>,
+    _subscriber: SubInner,
     key: String,
 }
 

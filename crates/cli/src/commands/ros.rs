@@ -1,16 +1,16 @@
 //! `semcell ros`: the engine as a ROS 2 node over Zenoh (rmw_zenoh's wire format).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::Ordering;
 use std::sync::Arc;
 use std::time::Duration;
 
 use anyhow::Context;
 use semcell_recon::Engine;
-use semcell_ros::app::{AppConfig, Topics};
+use semcell_ros::app::{AppConfig, TfTopics, Topics};
 use semcell_ros::config::{domain_id_from_env, summary, ZenohOptions};
-use semcell_ros::frames::PairingConfig;
+use semcell_ros::frames::{PairingConfig, TfFrames};
 use semcell_ros::names::NodeName;
 use semcell_ros::RosError;
 
@@ -20,8 +20,9 @@ use crate::exit::{bad_input, ResultExt};
 const HELP: &str = "\
 A ROS 2 node over Zenoh with rmw_zenoh's wire format: ROS 2 nodes on rmw_zenoh_cpp (through
 the router `ros2 run rmw_zenoh_cpp rmw_zenohd`, tcp/localhost:7447) see its topics and
-services. It pairs colour, depth, CameraInfo and PoseStamped messages by stamp into
-frames; the services run the engine on the latest frame, one job at a time (a second
+services. It pairs colour, depth, CameraInfo and the camera pose (a PoseStamped topic,
+or with --pose-from tf the tf tree of /tf + /tf_static, map frame to camera frame) by
+stamp into frames; the services run the engine on the latest frame, one job at a time (a second
 request while one runs is answered at once with success false, \"busy\"):
   semcell/find_tool    semcell_msgs/srv/FindTool    find a tool (the online stage for it)
   semcell/survey       semcell_msgs/srv/Survey      survey the static objects
@@ -44,6 +45,10 @@ Examples:
   semcell ros --cell desk-cell -r /camera/camera/color/image_raw:=/rgb/image \\
       -r /camera/camera/aligned_depth_to_color/image_raw:=/depth/image \\
       -r /camera/camera/color/camera_info:=/rgb/camera_info -r /camera/pose:=/localiser/pose
+  # The pose from tf (e.g. map -> odom static, odom -> camera from odometry), composed
+  semcell ros --cell desk-cell --pose-from tf --map-frame map --camera-frame camera_color_optical_frame
+  # Record every message semcell publishes as a rosbag2 MCAP (finished on Ctrl-C)
+  semcell ros --cell desk-cell --record semcell-outputs.mcap
   # From ROS 2
   ros2 service call /semcell/find_tool semcell_msgs/srv/FindTool \"{tool_name: keyboard}\"
   # A router elsewhere, or a peer listening on a port
@@ -76,22 +81,53 @@ pub struct Args {
     #[arg(long, value_name = "TOPIC")]
     pub color_compressed: Option<String>,
     /// Frames without a pose: no pose topic (results in the camera frame).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "pose_from")]
     pub no_pose: bool,
+    /// Where the camera pose comes from: `pose` (a PoseStamped topic, /camera/pose) or
+    /// `tf` (/tf + /tf_static, `--map-frame` from `--camera-frame`, the chain composed).
+    #[arg(long, value_name = "pose|tf", default_value = "pose")]
+    pub pose_from: PoseFrom,
+    /// With `--pose-from tf`: the camera's frame [default: each colour image's
+    /// header.frame_id].
+    #[arg(long, value_name = "FRAME")]
+    pub camera_frame: Option<String>,
     /// Colour/depth/pose stamps pair when closer than this, seconds.
     #[arg(long, default_value_t = 0.02)]
     pub max_dt_s: f64,
     /// Units per metre of 16UC1 depth (REP-118: millimetres).
     #[arg(long, default_value_t = 1000.0)]
     pub depth_scale: f64,
-    /// The frame posed results are published in.
+    /// The frame posed results are published in (with `--pose-from tf`, the tf frame the
+    /// camera pose is looked up in).
     #[arg(long, default_value = "map")]
     pub map_frame: String,
-    /// Stop after this many seconds (tests, bounded runs) [default: run until killed].
+    /// Write every message semcell publishes to this rosbag2 MCAP file, finished when
+    /// the node stops (Ctrl-C, SIGTERM or --exit-after-secs).
+    #[arg(long, value_name = "FILE.mcap")]
+    pub record: Option<PathBuf>,
+    /// Run the online stage (every ontology tool) on each new frame and publish its
+    /// outputs, skipping frames that arrive while a job runs; the latency from a frame's
+    /// arrival to its cloud's publication is logged at exit (median, p90).
+    #[arg(long)]
+    pub cloud_every_frame: bool,
+    /// At exit, write a JSON summary here: frames, drops, per-frame latency, recording.
+    #[arg(long, value_name = "FILE.json")]
+    pub summary: Option<PathBuf>,
+    /// Stop after this many seconds (tests, bounded runs) [default: run until Ctrl-C or
+    /// SIGTERM].
     #[arg(long, value_name = "SECS")]
     pub exit_after_secs: Option<f64>,
     #[command(flatten)]
     pub perception: PerceptionArgs,
+}
+
+/// The source of the camera pose.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PoseFrom {
+    /// A `geometry_msgs/PoseStamped` topic.
+    Pose,
+    /// The tf tree of `/tf` and `/tf_static`.
+    Tf,
 }
 
 /// Runs `semcell ros`.
@@ -103,6 +139,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         .bad_input();
     }
     let topics = remapped(Topics::default(), &args)?;
+    for (flag, file) in [("--record", &args.record), ("--summary", &args.summary)] {
+        let parent = file.as_deref().and_then(|f| f.parent());
+        if parent.is_some_and(|p| !p.as_os_str().is_empty() && !p.is_dir()) {
+            return Err(anyhow::anyhow!(
+                "{flag} {}: its directory does not exist",
+                file.as_deref().unwrap_or(Path::new("")).display()
+            ))
+            .bad_input();
+        }
+    }
     let zenoh = ZenohOptions::from_env(args.connect.clone())
         .build()
         .map_err(ros_error)?;
@@ -130,34 +176,60 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             max_dt_s: args.max_dt_s,
             depth_scale: args.depth_scale,
             require_pose: !args.no_pose,
+            tf: (args.pose_from == PoseFrom::Tf && !args.no_pose).then(|| TfFrames {
+                map_frame: args.map_frame.clone(),
+                camera_frame: args.camera_frame.clone(),
+            }),
             ..Default::default()
         },
         map_frame: args.map_frame.clone(),
         log_every: Duration::from_secs(5),
+        record: args.record.clone(),
+        cloud_every_frame: args.cloud_every_frame,
     };
-    let stop = Arc::new(AtomicBool::new(false));
+    stop::install();
     if let Some(secs) = args.exit_after_secs {
-        let stop = stop.clone();
         std::thread::spawn(move || {
             std::thread::sleep(Duration::from_secs_f64(secs.max(0.0)));
-            stop.store(true, Ordering::Relaxed);
+            stop::STOP.store(true, Ordering::Relaxed);
         });
     }
-    semcell_ros::app::run(config, Arc::new(engine), &stop, |node| {
+    let report = semcell_ros::app::run(config, Arc::new(engine), &stop::STOP, |node| {
         for key in node.token_keys() {
             eprintln!("semcell: liveliness {key}");
         }
         eprintln!("semcell: node {} ready", node.qualify(&node.name().name));
     })
     .map_err(ros_error)?;
+    let summary = summary_json(&report);
+    if args.cloud_every_frame {
+        let l = &summary["every_frame"];
+        eprintln!(
+            "semcell: per-frame latency (arrival to cloud published): {} frames, median {:.1} ms, p90 {:.1} ms \
+             ({} skipped while busy, {} before a survey, {} failed)",
+            l["reconstructed"], l["latency"]["median_ms"], l["latency"]["p90_ms"],
+            l["skipped_busy"], l["skipped_no_survey"], l["failed"]
+        );
+    }
+    if let Some(path) = &args.summary {
+        semcell_io::atomic_write(path, |w| {
+            serde_json::to_writer_pretty(&mut *w, &summary).map_err(std::io::Error::other)
+        })
+        .with_context(|| format!("writing the summary {}", path.display()))?;
+    }
     Ok(ExitCode::SUCCESS)
 }
 
-/// The topics with `--remap`, `--color-compressed` and `--no-pose` applied.
+/// The topics with `--remap`, `--color-compressed`, `--pose-from` and `--no-pose` applied.
 fn remapped(mut t: Topics, args: &Args) -> anyhow::Result<Topics> {
     t.color_compressed = args.color_compressed.clone();
+    if args.pose_from == PoseFrom::Tf {
+        t.pose = None;
+        t.tf = Some(TfTopics::default());
+    }
     if args.no_pose {
         t.pose = None;
+        t.tf = None;
     }
     for r in &args.remaps {
         let Some((from, to)) = r
@@ -185,6 +257,9 @@ fn remapped(mut t: Topics, args: &Args) -> anyhow::Result<Topics> {
             &mut t.get_octomap,
         ];
         names.extend(t.pose.as_mut());
+        if let Some(tf) = t.tf.as_mut() {
+            names.extend([&mut tf.tf, &mut tf.tf_static]);
+        }
         for n in names {
             if n.trim_start_matches('/') == from.trim_start_matches('/') {
                 *n = to.to_string();
@@ -198,6 +273,60 @@ fn remapped(mut t: Topics, args: &Args) -> anyhow::Result<Topics> {
         }
     }
     Ok(t)
+}
+
+/// SIGINT and SIGTERM stop the node cleanly (services end, a `--record` bag is
+/// finished); a second signal acts as the default (ends the process at once).
+mod stop {
+    use std::sync::atomic::{AtomicBool, Ordering};
+
+    /// Set by the first SIGINT/SIGTERM or by `--exit-after-secs`.
+    pub static STOP: AtomicBool = AtomicBool::new(false);
+
+    extern "C" fn on_signal(signal: libc::c_int) {
+        STOP.store(true, Ordering::Relaxed);
+        // SAFETY: `signal` is async-signal-safe (POSIX.1-2008 §2.4.3), as is the store.
+        #[allow(unsafe_code)]
+        unsafe {
+            libc::signal(signal, libc::SIG_DFL);
+        }
+    }
+
+    /// Installs the handlers.
+    pub fn install() {
+        let handler = on_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
+        // SAFETY: the handler only stores to an atomic and resets itself, both
+        // async-signal-safe; nothing else in the process handles these signals.
+        #[allow(unsafe_code)]
+        unsafe {
+            libc::signal(libc::SIGINT, handler);
+            libc::signal(libc::SIGTERM, handler);
+        }
+    }
+}
+
+/// The run's summary: frames, drops by reason, the per-frame latency (numpy-linear
+/// median and p90, `semcell_bench::trials::Summary`), messages recorded.
+fn summary_json(r: &semcell_ros::app::RunReport) -> serde_json::Value {
+    let e = &r.every_frame;
+    let dropped: serde_json::Map<String, serde_json::Value> = r
+        .dropped
+        .iter()
+        .map(|(k, n)| (k.to_string(), (*n).into()))
+        .collect();
+    serde_json::json!({
+        "frames_made": r.frames_made,
+        "dropped": dropped,
+        "every_frame": {
+            "reconstructed": e.reconstructed,
+            "skipped_busy": e.skipped_busy,
+            "skipped_no_survey": e.skipped_no_survey,
+            "failed": e.failed,
+            "latency": semcell_bench::trials::Summary::or_zero(&e.latency_ms),
+            "latency_ms": e.latency_ms,
+        },
+        "recorded_messages": r.recorded,
+    })
 }
 
 fn ros_error(e: RosError) -> anyhow::Error {

@@ -1,6 +1,6 @@
 //! A rosbag2 MCAP writer (conventions in the module docs of [`super`]).
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
@@ -52,6 +52,7 @@ pub struct BagWriter {
     writer: mcap::Writer<BufWriter<File>>,
     schemas: BTreeMap<&'static str, u16>,
     topics: BTreeMap<String, Topic>,
+    latched: BTreeSet<String>,
     time_range: Option<(u64, u64)>,
     sequence: u32,
 }
@@ -79,9 +80,16 @@ impl BagWriter {
             writer,
             schemas: BTreeMap::new(),
             topics: BTreeMap::new(),
+            latched: BTreeSet::new(),
             time_range: None,
             sequence: 0,
         })
+    }
+
+    /// Records `topic` as latched (transient local, depth 1, as `/tf_static` always is);
+    /// call before its first message.
+    pub fn latch(&mut self, topic: &str) {
+        self.latched.insert(topic.to_string());
     }
 
     /// Writes `msg` on `topic` at `log_time_ns` (nanoseconds since the epoch). A topic
@@ -134,7 +142,7 @@ impl BagWriter {
                 id
             }
         };
-        let qos = qos_yaml(topic.ends_with("tf_static"));
+        let qos = qos_yaml(topic.ends_with("tf_static") || self.latched.contains(topic));
         let metadata = BTreeMap::from([
             ("offered_qos_profiles".to_string(), qos.clone()),
             ("topic_type_hash".to_string(), M::TYPE_HASH.to_string()),

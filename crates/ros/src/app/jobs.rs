@@ -36,6 +36,8 @@ pub(crate) struct Timing {
     pub job: Duration,
     /// Frame arrival to published.
     pub frame_age: Duration,
+    /// Frame arrival to its `PointCloud2` published (the per-frame latency).
+    pub cloud_age: Duration,
 }
 
 impl std::fmt::Display for Timing {
@@ -123,15 +125,17 @@ pub(crate) fn reconstruct(
         frame,
         output: run.output,
     });
-    publish(shared, &result)?;
+    let cloud_at = publish(shared, &result)?;
     let timing = Timing {
         job: started.elapsed(),
         frame_age: arrived.elapsed(),
+        cloud_age: cloud_at.saturating_duration_since(arrived),
     };
     tracing::info!(
         frame = %result.frame.name,
         job_ms = timing.job.as_secs_f64() * 1e3,
         frame_age_ms = timing.frame_age.as_secs_f64() * 1e3,
+        cloud_age_ms = timing.cloud_age.as_secs_f64() * 1e3,
         dir = %run.dir.display(),
         "reconstruction published"
     );
@@ -157,8 +161,9 @@ pub(crate) fn header(shared: &Shared, frame: &RgbdFrame, in_map: bool) -> Header
     }
 }
 
-/// Publishes a result's cloud, markers, detections, label names and octomap.
-fn publish(shared: &Shared, r: &Result) -> std::result::Result<(), String> {
+/// Publishes a result's cloud, markers, detections, label names and octomap; returns
+/// when the cloud was published.
+fn publish(shared: &Shared, r: &Result) -> std::result::Result<Instant, String> {
     let posed = r.posed();
     let config = &shared.engine.config().online;
     let (map, camera) = (
@@ -172,6 +177,7 @@ fn publish(shared: &Shared, r: &Result) -> std::result::Result<(), String> {
         .map_err(failed)?;
     let cloud = outputs::point_cloud(&r.frame, &r.output, config, map.clone())?;
     o.cloud.publish(&cloud).map_err(failed)?;
+    let cloud_at = Instant::now();
     o.detections_3d
         .publish(&outputs::detections_3d(&r.output, posed, map.clone()))
         .map_err(failed)?;
@@ -184,5 +190,5 @@ fn publish(shared: &Shared, r: &Result) -> std::result::Result<(), String> {
     o.octomap
         .publish(&outputs::octomap(&r.output, camera)?)
         .map_err(failed)?;
-    Ok(())
+    Ok(cloud_at)
 }

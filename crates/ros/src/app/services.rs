@@ -14,6 +14,7 @@ use semcell_msgs::types::semcell::{
 use semcell_msgs::types::vision_msgs::BoundingBox3D;
 use semcell_msgs::Service;
 
+use super::every_frame::EveryFrame;
 use super::jobs::{self, header, JobSlot, BUSY};
 use super::{Shared, Topics};
 use crate::node::{Node, Request, ServiceServer};
@@ -42,9 +43,18 @@ impl Servers {
 /// How long each queryable is polled before the next.
 const POLL: Duration = Duration::from_millis(20);
 
-/// Serves until `stop` is set.
-pub(crate) fn serve(s: Servers, shared: &Arc<Shared>, stop: &AtomicBool) {
+/// Serves until `stop` is set; with `every_frame`, also starts the online stage on each
+/// new frame.
+pub(crate) fn serve(
+    s: Servers,
+    shared: &Arc<Shared>,
+    stop: &AtomicBool,
+    mut every_frame: Option<&mut EveryFrame>,
+) {
     while !stop.load(Ordering::Relaxed) {
+        if let Some(e) = every_frame.as_deref_mut() {
+            e.poll(shared);
+        }
         if let Some(r) = s.find_tool.next(POLL) {
             job(shared, r, find_tool, |message| FindToolResponse {
                 message,
