@@ -3,7 +3,7 @@
 `semcell ros` against a peer nobody on the team wrote the transport of.
 
     reference/ros_zenoh_peer.py --port P --sample DIR --out RESULT.json [--node semcell]
-        [--pose-via pose|tf] [--cloud-out CLOUD.bin] [--flood N]
+        [--pose-via pose|tf] [--cloud-out CLOUD.bin] [--flood N] [--latency-frames N]
 
 Opens a Zenoh session in peer mode listening on tcp/127.0.0.1:P only, multicast and
 gossip scouting off, connecting nowhere (semcell connects to it). Everything it builds
@@ -29,7 +29,9 @@ LabelInfo and Octomap late through zenoh-ext's advanced subscriber, and calls
 GetOctomap. Each check goes into RESULT.json as {name, ok, detail}, with every payload it
 received on semcell's topics (`received`: topic -> list of sha256 of the CDR bytes, in
 arrival order); the last PointCloud2's point data goes to CLOUD.bin; exit code 1 when a
-check failed.
+check failed. With `--latency-frames N` (semcell run with `--cloud-every-frame`), it
+ends by streaming N more posed frames at 2 Hz and reports, for each cloud that came back,
+the time from sending the frame's last message to receiving its cloud (`latency`).
 """
 import argparse
 import hashlib
@@ -169,6 +171,7 @@ def main():
     ap.add_argument("--flood", type=int, default=0, help="colour images to flood with at the end")
     ap.add_argument("--pose-via", choices=["pose", "tf"], default="pose")
     ap.add_argument("--cloud-out", type=Path)
+    ap.add_argument("--latency-frames", type=int, default=0)
     a = ap.parse_args()
 
     conf = zenoh.Config()
@@ -181,11 +184,11 @@ def main():
     s = zenoh.open(conf)
     print(f"peer: ready on tcp/127.0.0.1:{a.port}", flush=True)
     deadline = time.time() + a.timeout
-    received = {}
+    received, latency = {}, {}
     try:
-        run(s, a, deadline, received)
+        run(s, a, deadline, received, latency)
     finally:
-        a.out.write_text(json.dumps({"checks": CHECKS, "received": received}, indent=1))
+        a.out.write_text(json.dumps({"checks": CHECKS, "received": received, "latency": latency}, indent=1))
         s.close()
     sys.exit(0 if CHECKS and all(c["ok"] for c in CHECKS) else 1)
 
@@ -219,7 +222,7 @@ def transform(parent, child, t, v, q):
         translation=V(x=v[0], y=v[1], z=v[2]), rotation=Q(x=q[0], y=q[1], z=q[2], w=q[3])))
 
 
-def run(s, a, deadline, received):
+def run(s, a, deadline, received, latency):
     me = Peer(s, "camera_peer")
     if a.pose_via == "tf":
         # Latched before semcell joins: it must fetch this from the publisher's cache.
@@ -279,8 +282,10 @@ def run(s, a, deadline, received):
         if topic not in me.pubs:
             me.publisher(topic, ros_type)
     got = {t: [] for t in outs}
+    got_at = {t: [] for t in outs}
 
     def on_sample(smp, t):
+        got_at[t].append(time.time())
         got[t].append(smp)
         received.setdefault(t, []).append(hashlib.sha256(bytes(smp.payload.to_bytes())).hexdigest())
 
@@ -455,6 +460,33 @@ def run(s, a, deadline, received):
         print(f"peer: flood done {a.flood} messages in {time.time() - t1:.1f} s", flush=True)
         check(f"semcell serves after a flood of {a.flood} images", resp is not None and len(resp.map.data) > 100,
               resp and len(resp.map.data))
+
+    if a.latency_frames:
+        cloud = "/semcell/semantic_cloud"
+        n0, sent = len(got[cloud]), {}
+        print(f"peer: latency frames {a.latency_frames} at 2 Hz", flush=True)
+        for k in range(a.latency_frames):
+            t = t0 + 200 + 0.5 * k
+            for topic, msg in pose_msgs(t):
+                me.put(topic, msg)
+            me.put("/depth", image(t, w, h, "16UC1", depth.tobytes(), w * 2))
+            me.put("/rgb", image(t, w, h, "bgr8", bgr, w * 3))
+            sent[stamp(t).sec, stamp(t).nanosec] = time.time()
+            time.sleep(0.5)
+        end = time.time() + 5
+        while time.time() < end and len(got[cloud]) - n0 < a.latency_frames:
+            time.sleep(0.1)
+        ms = []
+        for smp, at in zip(got[cloud][n0:], got_at[cloud][n0:]):
+            h = STORE.deserialize_cdr(bytes(smp.payload.to_bytes()), "sensor_msgs/msg/PointCloud2").header.stamp
+            if (h.sec, h.nanosec) in sent:
+                ms.append((at - sent[h.sec, h.nanosec]) * 1e3)
+        latency.update({"frames_sent": a.latency_frames, "clouds": len(ms), "ms": ms})
+        if ms:
+            print(f"peer: latency {len(ms)} clouds for {a.latency_frames} frames: median {np.median(ms):.1f} ms, "
+                  f"p90 {np.percentile(ms, 90):.1f} ms (frame sent to cloud received)", flush=True)
+        check("per-frame clouds come back for the streamed frames", ms and len(ms) == len(got[cloud]) - n0,
+              (len(ms), len(got[cloud]) - n0, a.latency_frames))
 
 
 if __name__ == "__main__":

@@ -17,7 +17,9 @@ semcell-io bag tests.
         Every message of BAG read with rosbags' Reader, decoded with types parsed from the
         bag's own schemas (an empty typestore: the schema text must be right), and
         serialised again: topic, type, log time, sha256 of the payload, whether it
-        re-serialised to the same bytes, and the message as JSON without its large arrays.
+        re-serialised to the same bytes, the message as JSON without its large arrays,
+        and the durability of the topic's first offered QoS profile as rosbags parsed it
+        from the channel metadata (`transient_local` for latched topics).
 """
 import hashlib
 import json
@@ -163,13 +165,17 @@ def dump(bag, out):
         for c in reader.connections:
             types.update(get_types_from_msg(c.msgdef.data, c.msgtype))
         store.register(types)
+        def durability(conn):
+            qos = getattr(conn.ext, "offered_qos_profiles", None) or []
+            return qos[0].durability.name.lower() if qos else None
+
         for conn, log_time, raw in reader.messages():
             msg = store.deserialize_cdr(raw, conn.msgtype)
             again = bytes(store.serialize_cdr(msg, conn.msgtype))
             result.append({
                 "topic": conn.topic, "type": conn.msgtype, "log_time": log_time,
                 "sha256": hashlib.sha256(bytes(raw)).hexdigest(), "reserialized_equal": again == bytes(raw),
-                "value": to_dict(store, msg, small=True),
+                "value": to_dict(store, msg, small=True), "durability": durability(conn),
             })
     Path(out).write_text(json.dumps(result))
 

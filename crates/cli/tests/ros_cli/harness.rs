@@ -116,6 +116,8 @@ pub struct Run {
     pub cloud: Vec<u8>,
     /// The run's directory (the cell, the log, anything semcell wrote).
     pub dir: PathBuf,
+    /// semcell's exit status after SIGINT (`None`: it did not stop within 30 s).
+    pub node_exit: Option<std::process::ExitStatus>,
 }
 
 impl Run {
@@ -130,9 +132,10 @@ impl Run {
     }
 }
 
-/// Runs the peer (`--pose-via pose_via`, `--flood flood`) and `semcell ros` in `dir`
-/// (created), semcell with the remaps for the peer's topics and `extra` arguments.
-pub fn interop_run(dir: &Path, pose_via: &str, flood: u32, extra: &[&str]) -> Run {
+/// Runs the peer (`--pose-via pose_via`, `--flood flood`, `--latency-frames latency`)
+/// and `semcell ros` in `dir` (created), semcell with the remaps for the peer's topics
+/// and `extra` arguments, stopped by SIGINT when the peer is done.
+pub fn interop_run(dir: &Path, pose_via: &str, flood: u32, latency: u32, extra: &[&str]) -> Run {
     let root = semcell_testkit::workspace_root();
     std::fs::create_dir_all(dir).unwrap();
     let d = dir;
@@ -149,6 +152,7 @@ pub fn interop_run(dir: &Path, pose_via: &str, flood: u32, extra: &[&str]) -> Ru
     peer.arg(root.join("reference/ros_zenoh_peer.py"))
         .args(["--port", &port.to_string(), "--timeout", "150"])
         .args(["--flood", &flood.to_string(), "--pose-via", pose_via])
+        .args(["--latency-frames", &latency.to_string()])
         .arg("--sample")
         .arg(root.join("data/sample"))
         .arg("--out")
@@ -229,6 +233,20 @@ pub fn interop_run(dir: &Path, pose_via: &str, flood: u32, extra: &[&str]) -> Ru
         }
     }
     let status = peer.0.wait().unwrap();
+    // A clean stop, as Ctrl-C gives: the node finishes its recording and summary.
+    let mut node = node;
+    let _ = Command::new("kill")
+        .args(["-INT", &pid.to_string()])
+        .status();
+    let waited = Instant::now();
+    let mut node_exit = None;
+    while waited.elapsed().as_secs() < 30 {
+        if let Some(s) = node.0.try_wait().unwrap() {
+            node_exit = Some(s);
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
     drop(node);
     let (tcp, udp, inodes) = sockets.unwrap_or_default();
     let log = plain(&std::fs::read_to_string(&log).unwrap_or_default());
@@ -248,5 +266,6 @@ pub fn interop_run(dir: &Path, pose_via: &str, flood: u32, extra: &[&str]) -> Ru
         rss_flood,
         cloud: std::fs::read(&cloud).unwrap_or_default(),
         dir: d.to_path_buf(),
+        node_exit,
     }
 }
