@@ -296,6 +296,13 @@ fn bad_zenoh_settings_are_one_line_errors() {
     assert_bad_input(&o, &["ROS_DOMAIN_ID", "banana"]);
     let o = semcell(&["ros", "--cell", "cell", "-r", "/nope:=/x"], d);
     assert_bad_input(&o, &["--remap", "/nope"]);
+    let o = semcell(
+        &["ros", "--cell", "cell", "--record", "no/such/dir/out.mcap"],
+        d,
+    );
+    assert_bad_input(&o, &["--record", "no/such/dir/out.mcap"]);
+    let o = semcell(&["ros", "--cell", "cell", "-r", "/tf:=/x"], d);
+    assert_bad_input(&o, &["--remap", "/tf"]);
     assert!(
         !Path::new(&d.join("cell")).exists(),
         "nothing written on bad input"

@@ -137,3 +137,58 @@ fn a_flood_without_partners_stays_bounded() {
     assert_eq!(p, 64);
     assert_eq!(a.dropped(), [("no partner", 10_000 - 8)]);
 }
+
+fn link(parent: &str, child: &str, t: f64, x: f64, w: f64) -> TFMessage {
+    use semcell_msgs::types::geometry_msgs::{Transform, TransformStamped, Vector3};
+    let mut h = header(t);
+    h.frame_id = parent.into();
+    TFMessage {
+        transforms: vec![TransformStamped {
+            header: h,
+            child_frame_id: child.into(),
+            transform: Transform {
+                translation: Vector3 { x, y: 0.0, z: 0.0 },
+                rotation: Quaternion {
+                    x: 0.0,
+                    y: 0.0,
+                    z: 0.0,
+                    w,
+                },
+            },
+        }],
+    }
+}
+
+#[test]
+fn poses_from_tf_compose_static_and_dynamic_links() {
+    let config = PairingConfig {
+        tf: Some(TfFrames {
+            map_frame: "map".into(),
+            camera_frame: None,
+        }),
+        ..Default::default()
+    };
+    let mut a = Assembler::new(config, Duration::from_secs(60));
+    a.on_camera_info(&info(4, 3));
+    a.on_tf(&link("map", "odom", 0.0, 1.0, 1.0), true);
+    a.on_tf(
+        &link("odom", "camera_color_optical_frame", 10.0, 0.25, 1.0),
+        false,
+    );
+    // A zero rotation is no transform: dropped and counted, nothing stored.
+    a.on_tf(&link("odom", "elsewhere", 10.0, 0.0, 0.0), false);
+    a.on_color(&colour(10.0, 4, 3));
+    a.on_depth(&depth(10.0, 4, 3));
+    let (f, _) = a
+        .latest()
+        .expect("a frame posed through map -> odom -> camera");
+    let p = f.world_from_camera.expect("posed");
+    assert!((p.translation.x - 1.25).abs() < 1e-12, "{p:?}");
+    assert_eq!(a.dropped(), [("transform", 1)]);
+    // A colour image in a frame the tree does not reach makes no frame.
+    let mut other = colour(10.5, 4, 3);
+    other.header.frame_id = "other_camera".into();
+    a.on_color(&other);
+    a.on_depth(&depth(10.5, 4, 3));
+    assert_eq!(a.frames_made(), 1);
+}
