@@ -22,54 +22,19 @@ use semcell_core::glam::{DQuat, DVec3};
 use semcell_core::{DepthImage, Intrinsics, RgbImage, RgbdFrame};
 use semcell_io::rosbag::{
     color_from_compressed, color_from_image, depth_from_image, intrinsics_from_camera_info,
-    parts_from_pose, parts_from_transform, Series,
+    parts_from_pose, Series,
 };
 use semcell_msgs::types::builtin_interfaces::Time;
 use semcell_msgs::types::geometry_msgs::PoseStamped;
 use semcell_msgs::types::sensor_msgs::{CameraInfo, CompressedImage, Image};
-use semcell_msgs::types::tf2_msgs::TFMessage;
 
 use crate::ratelimit::DropLog;
 
+mod config;
 pub mod tf;
+pub use config::PairingConfig;
+pub use tf::TfFrames;
 use tf::TfStore;
-
-/// The frames of a pose taken from `/tf` + `/tf_static`.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct TfFrames {
-    /// The map (world) frame: poses are `map_from_camera`.
-    pub map_frame: String,
-    /// The camera's optical frame; `None`: each colour image's `header.frame_id`.
-    pub camera_frame: Option<String>,
-}
-
-/// How frames are assembled.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PairingConfig {
-    /// Colour/depth and pose tolerance, seconds (the bag reader's 0.02 s by default).
-    pub max_dt_s: f64,
-    /// Units per metre of 16-bit depth (REP-118: millimetres, 1000); 32FC1 metres are
-    /// converted to these units.
-    pub depth_scale: f64,
-    /// Whether a frame needs a pose (else frames without one are made unposed).
-    pub require_pose: bool,
-    /// Colour and depth messages waiting for their partners, at most.
-    pub queue: usize,
-    /// Poses from the tf tree in these frames (else from `PoseStamped` messages).
-    pub tf: Option<TfFrames>,
-}
-
-impl Default for PairingConfig {
-    fn default() -> Self {
-        Self {
-            max_dt_s: semcell_io::rosbag::BagOptions::default().max_dt_s,
-            depth_scale: 1000.0,
-            require_pose: true,
-            queue: 8,
-            tf: None,
-        }
-    }
-}
 
 /// Seconds of a ROS time.
 pub fn stamp_s(t: &Time) -> f64 {
@@ -188,28 +153,6 @@ impl Assembler {
         };
         let cap = self.config.queue * 8;
         push_bounded(&mut self.poses, (stamp_s(&msg.header.stamp), v, q), cap);
-        self.assemble();
-    }
-
-    /// A `TFMessage` from `/tf` (`is_static` false) or `/tf_static` (true): each
-    /// transform is `header.frame_id`_from_`child_frame_id`.
-    pub fn on_tf(&mut self, msg: &TFMessage, is_static: bool) {
-        for tr in &msg.transforms {
-            let Some((v, q)) = parts_from_transform(&tr.transform) else {
-                self.reject("transform", || {
-                    format!(
-                        "{} -> {}: zero or non-finite transform",
-                        tr.header.frame_id, tr.child_frame_id
-                    )
-                });
-                continue;
-            };
-            let t = stamp_s(&tr.header.stamp);
-            let (parent, child) = (&tr.header.frame_id, &tr.child_frame_id);
-            if let Err(e) = self.transforms.insert(parent, child, t, v, q, is_static) {
-                self.reject("transform", || e);
-            }
-        }
         self.assemble();
     }
 

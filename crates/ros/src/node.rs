@@ -30,12 +30,14 @@ use zenoh_ext::{
     MissDetectionConfig, RecoveryConfig,
 };
 
-use crate::attachment::{gid_of, now_ns, Attachment, GID_LEN};
+use crate::attachment::{gid_of, Attachment, GID_LEN};
 use crate::names::{self, EntityKind, NodeName, Qos, TopicPart};
-use crate::record::Recorder;
 use crate::RosError;
 
+mod publisher;
 mod service;
+use publisher::Inner;
+pub use publisher::Publisher;
 pub use service::{Request, ServiceServer};
 
 /// The node: its session, its name and the tokens of its entities.
@@ -251,71 +253,6 @@ impl Node {
             .wait()
             .map_err(|e| RosError::zenoh(format!("queryable on {key}"), e))?;
         Ok(ServiceServer::new(queryable, key))
-    }
-}
-
-enum Inner {
-    Plain(zenoh::pubsub::Publisher<'static>),
-    Cached(zenoh_ext::AdvancedPublisher<'static>),
-}
-
-/// A typed publisher with its sequence counter and GID.
-pub struct Publisher<M> {
-    inner: Inner,
-    key: String,
-    topic: String,
-    latched: bool,
-    recorder: Option<Arc<Recorder>>,
-    gid: [u8; GID_LEN],
-    sequence: AtomicI64,
-    _type: std::marker::PhantomData<fn(M)>,
-}
-
-impl<M: Message> Publisher<M> {
-    /// The data key expression.
-    pub fn key(&self) -> &str {
-        &self.key
-    }
-
-    /// The publisher's GID.
-    pub fn gid(&self) -> [u8; GID_LEN] {
-        self.gid
-    }
-
-    /// Also writes every message published to `recorder` (on the fully qualified topic,
-    /// latched when the publisher is).
-    pub fn recorded(mut self, recorder: Option<&Arc<Recorder>>) -> Self {
-        if let Some(r) = recorder {
-            if self.latched {
-                r.latch(&self.topic);
-            }
-            self.recorder = Some(r.clone());
-        }
-        self
-    }
-
-    /// Publishes `msg` (CDR) with the attachment, and records it when recording;
-    /// returns its sequence number.
-    pub fn publish(&self, msg: &M) -> Result<i64, RosError> {
-        let seq = self.sequence.fetch_add(1, Ordering::Relaxed);
-        let stamp_ns = now_ns();
-        let attachment = Attachment {
-            sequence_number: seq,
-            source_timestamp_ns: stamp_ns,
-            gid: self.gid,
-        }
-        .encode();
-        let payload = msg.to_cdr();
-        let what = || format!("publishing on {}", self.key);
-        match &self.inner {
-            Inner::Plain(p) => p.put(payload).attachment(attachment).wait(),
-            Inner::Cached(p) => p.put(payload).attachment(attachment).wait(),
-        }
-        .map_err(|e| RosError::zenoh(what(), e))?;
-        if let Some(r) = &self.recorder {
-            r.write(&self.topic, stamp_ns, msg);
-        }
-        Ok(seq)
     }
 }
 

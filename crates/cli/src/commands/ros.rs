@@ -17,6 +17,10 @@ use semcell_ros::RosError;
 use super::offline::{recon_error, PerceptionArgs};
 use crate::exit::{bad_input, ResultExt};
 
+mod stop;
+mod summary;
+use summary::summary_json;
+
 const HELP: &str = "\
 A ROS 2 node over Zenoh with rmw_zenoh's wire format: ROS 2 nodes on rmw_zenoh_cpp (through
 the router `ros2 run rmw_zenoh_cpp rmw_zenohd`, tcp/localhost:7447) see its topics and
@@ -203,12 +207,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     .map_err(ros_error)?;
     let summary = summary_json(&report);
     if args.cloud_every_frame {
-        let l = &summary["every_frame"];
+        let e = &report.every_frame;
+        let l = semcell_bench::trials::Summary::or_zero(&e.latency_ms);
         eprintln!(
-            "semcell: per-frame latency (arrival to cloud published): {} frames, median {:.1} ms, p90 {:.1} ms \
-             ({} skipped while busy, {} before a survey, {} failed)",
-            l["reconstructed"], l["latency"]["median_ms"], l["latency"]["p90_ms"],
-            l["skipped_busy"], l["skipped_no_survey"], l["failed"]
+            "semcell: per-frame latency (arrival to cloud published): {} frames, median {:.1} ms, \
+             p90 {:.1} ms ({} skipped while busy, {} before a survey, {} failed)",
+            e.reconstructed, l.median_ms, l.p90_ms, e.skipped_busy, e.skipped_no_survey, e.failed
         );
     }
     if let Some(path) = &args.summary {
@@ -273,60 +277,6 @@ fn remapped(mut t: Topics, args: &Args) -> anyhow::Result<Topics> {
         }
     }
     Ok(t)
-}
-
-/// SIGINT and SIGTERM stop the node cleanly (services end, a `--record` bag is
-/// finished); a second signal acts as the default (ends the process at once).
-mod stop {
-    use std::sync::atomic::{AtomicBool, Ordering};
-
-    /// Set by the first SIGINT/SIGTERM or by `--exit-after-secs`.
-    pub static STOP: AtomicBool = AtomicBool::new(false);
-
-    extern "C" fn on_signal(signal: libc::c_int) {
-        STOP.store(true, Ordering::Relaxed);
-        // SAFETY: `signal` is async-signal-safe (POSIX.1-2008 §2.4.3), as is the store.
-        #[allow(unsafe_code)]
-        unsafe {
-            libc::signal(signal, libc::SIG_DFL);
-        }
-    }
-
-    /// Installs the handlers.
-    pub fn install() {
-        let handler = on_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
-        // SAFETY: the handler only stores to an atomic and resets itself, both
-        // async-signal-safe; nothing else in the process handles these signals.
-        #[allow(unsafe_code)]
-        unsafe {
-            libc::signal(libc::SIGINT, handler);
-            libc::signal(libc::SIGTERM, handler);
-        }
-    }
-}
-
-/// The run's summary: frames, drops by reason, the per-frame latency (numpy-linear
-/// median and p90, `semcell_bench::trials::Summary`), messages recorded.
-fn summary_json(r: &semcell_ros::app::RunReport) -> serde_json::Value {
-    let e = &r.every_frame;
-    let dropped: serde_json::Map<String, serde_json::Value> = r
-        .dropped
-        .iter()
-        .map(|(k, n)| (k.to_string(), (*n).into()))
-        .collect();
-    serde_json::json!({
-        "frames_made": r.frames_made,
-        "dropped": dropped,
-        "every_frame": {
-            "reconstructed": e.reconstructed,
-            "skipped_busy": e.skipped_busy,
-            "skipped_no_survey": e.skipped_no_survey,
-            "failed": e.failed,
-            "latency": semcell_bench::trials::Summary::or_zero(&e.latency_ms),
-            "latency_ms": e.latency_ms,
-        },
-        "recorded_messages": r.recorded,
-    })
 }
 
 fn ros_error(e: RosError) -> anyhow::Error {

@@ -3,9 +3,9 @@
 //!
 //! A frame "arrives" when its last message (colour, depth, camera info or pose) reaches
 //! the assembler and the frame is made; its cloud is "published" when the `PointCloud2`
-//! put returns. Frames made while a job runs (a service's, or the previous frame's) are
-//! skipped and counted, not queued: the node keeps up with the camera by dropping, never
-//! by lagging. Frames made before a survey is stored are skipped too (the online stage
+//! put returns (before a `--record` bag write). Frames made while a job runs (a
+//! service's, or the previous frame's) are skipped and counted, not queued: the node
+//! keeps up with the camera by dropping, never by lagging. Frames made before a survey is stored are skipped too (the online stage
 //! searches the surveyed regions).
 
 use std::sync::{Arc, Mutex};

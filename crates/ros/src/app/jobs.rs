@@ -176,8 +176,7 @@ fn publish(shared: &Shared, r: &Result) -> std::result::Result<Instant, String> 
         .publish(&outputs::label_info(&r.output, camera.clone()))
         .map_err(failed)?;
     let cloud = outputs::point_cloud(&r.frame, &r.output, config, map.clone())?;
-    o.cloud.publish(&cloud).map_err(failed)?;
-    let cloud_at = Instant::now();
+    let (_, cloud_at) = o.cloud.publish_timed(&cloud).map_err(failed)?;
     o.detections_3d
         .publish(&outputs::detections_3d(&r.output, posed, map.clone()))
         .map_err(failed)?;

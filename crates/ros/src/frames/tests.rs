@@ -3,6 +3,7 @@
 use super::*;
 use semcell_msgs::types::geometry_msgs::{Point, Pose as PoseMsg, Quaternion};
 use semcell_msgs::types::std_msgs::Header;
+use semcell_msgs::types::tf2_msgs::TFMessage;
 
 fn header(t: f64) -> Header {
     Header {

@@ -14,7 +14,10 @@ use std::collections::{BTreeMap, VecDeque};
 
 use semcell_core::glam::{DQuat, DVec3};
 use semcell_core::Pose;
-use semcell_io::rosbag::TfBuffer;
+use semcell_io::rosbag::{parts_from_transform, TfBuffer};
+use semcell_msgs::types::tf2_msgs::TFMessage;
+
+use super::{stamp_s, Assembler};
 
 /// Most child frames held (a robot's tf tree has tens; this bounds a peer that sends
 /// ever new frame names).
@@ -124,6 +127,39 @@ impl TfStore {
         }
         tf.finish();
         tf.lookup(frame(target), frame(source), t_s, max_dt_s)
+    }
+}
+
+/// The frames of a pose taken from `/tf` + `/tf_static`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TfFrames {
+    /// The map (world) frame: poses are `map_from_camera`.
+    pub map_frame: String,
+    /// The camera's optical frame; `None`: each colour image's `header.frame_id`.
+    pub camera_frame: Option<String>,
+}
+
+impl Assembler {
+    /// A `TFMessage` from `/tf` (`is_static` false) or `/tf_static` (true): each
+    /// transform is `header.frame_id`_from_`child_frame_id`.
+    pub fn on_tf(&mut self, msg: &TFMessage, is_static: bool) {
+        for tr in &msg.transforms {
+            let Some((v, q)) = parts_from_transform(&tr.transform) else {
+                self.reject("transform", || {
+                    format!(
+                        "{} -> {}: zero or non-finite transform",
+                        tr.header.frame_id, tr.child_frame_id
+                    )
+                });
+                continue;
+            };
+            let t = stamp_s(&tr.header.stamp);
+            let (parent, child) = (&tr.header.frame_id, &tr.child_frame_id);
+            if let Err(e) = self.transforms.insert(parent, child, t, v, q, is_static) {
+                self.reject("transform", || e);
+            }
+        }
+        self.assemble();
     }
 }
 
