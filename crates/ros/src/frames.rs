@@ -4,7 +4,9 @@
 //! The rules are the bag reader's (`semcell_io::rosbag`), applied as messages arrive:
 //! colour and depth pair when their stamps are strictly closer than `max_dt_s`; the pose
 //! at the colour stamp is the `PoseStamped` sample at that stamp, or interpolated between
-//! the two around it when both are closer than `max_dt_s` (`semcell_io::rosbag::Series`);
+//! the two around it when both are closer than `max_dt_s` (`semcell_io::rosbag::Series`),
+//! or, with [`PairingConfig::tf`], `map_from_camera` composed through the transforms of
+//! `/tf` and `/tf_static` by the same rule per link ([`tf::TfStore`]);
 //! intrinsics come from the latest `CameraInfo`. Images go through the bag reader's
 //! converters (colour `rgb8`/`bgr8`/`rgba8`/`bgra8`/`mono8` or JPEG/PNG; depth `16UC1`
 //! raw units or `32FC1` metres). A sample that cannot make a frame (bad encoding, size
@@ -28,30 +30,11 @@ use semcell_msgs::types::sensor_msgs::{CameraInfo, CompressedImage, Image};
 
 use crate::ratelimit::DropLog;
 
-/// How frames are assembled.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PairingConfig {
-    /// Colour/depth and pose tolerance, seconds (the bag reader's 0.02 s by default).
-    pub max_dt_s: f64,
-    /// Units per metre of 16-bit depth (REP-118: millimetres, 1000); 32FC1 metres are
-    /// converted to these units.
-    pub depth_scale: f64,
-    /// Whether a frame needs a pose (else frames without one are made unposed).
-    pub require_pose: bool,
-    /// Colour and depth messages waiting for their partners, at most.
-    pub queue: usize,
-}
-
-impl Default for PairingConfig {
-    fn default() -> Self {
-        Self {
-            max_dt_s: semcell_io::rosbag::BagOptions::default().max_dt_s,
-            depth_scale: 1000.0,
-            require_pose: true,
-            queue: 8,
-        }
-    }
-}
+mod config;
+pub mod tf;
+pub use config::PairingConfig;
+pub use tf::TfFrames;
+use tf::TfStore;
 
 /// Seconds of a ROS time.
 pub fn stamp_s(t: &Time) -> f64 {
@@ -71,6 +54,7 @@ pub struct Assembler {
     colours: VecDeque<Colour>,
     depths: VecDeque<(f64, DepthImage)>,
     poses: VecDeque<(f64, DVec3, DQuat)>,
+    transforms: TfStore,
     latest: Option<(RgbdFrame, Instant)>,
     made: u64,
     drops: DropLog,
@@ -80,6 +64,7 @@ impl Assembler {
     /// An empty assembler; problems are logged at most once per `log_every` per reason.
     pub fn new(config: PairingConfig, log_every: Duration) -> Self {
         Self {
+            transforms: TfStore::new(config.queue * 8),
             config,
             intrinsics: None,
             colours: VecDeque::new(),
@@ -218,22 +203,16 @@ impl Assembler {
         };
         let mut i = 0;
         while i < self.colours.len() {
-            let t = self.colours[i].t;
+            let (t, camera) = (self.colours[i].t, &self.colours[i].frame_id);
             let Some(d) = self.nearest_depth(t) else {
                 i += 1;
                 continue;
             };
-            let pose = if self.config.require_pose {
-                match self.pose_at(t) {
-                    Some(p) => Some(p),
-                    None => {
-                        i += 1;
-                        continue;
-                    }
-                }
-            } else {
-                self.pose_at(t)
-            };
+            let pose = self.pose_at(t, camera);
+            if pose.is_none() && self.config.require_pose {
+                i += 1;
+                continue;
+            }
             let Some(c) = self.colours.remove(i) else {
                 break;
             };
@@ -290,7 +269,14 @@ impl Assembler {
         (dt < self.config.max_dt_s).then_some(i)
     }
 
-    fn pose_at(&self, t: f64) -> Option<semcell_core::Pose> {
+    /// `world_from_camera` at `t` for a colour image in frame `camera`.
+    fn pose_at(&self, t: f64, camera: &str) -> Option<semcell_core::Pose> {
+        if let Some(f) = &self.config.tf {
+            let camera = f.camera_frame.as_deref().unwrap_or(camera);
+            return self
+                .transforms
+                .lookup(&f.map_frame, camera, t, self.config.max_dt_s);
+        }
         let mut series = Series::default();
         for &(tp, v, q) in &self.poses {
             series.push(tp, v, q);
