@@ -6,8 +6,9 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum TrainError {
-    /// The base model has no YOLOX head where one is expected.
-    #[error("{path}: no YOLOX head found: {reason}")]
+    /// The base model has no head of the kind trained (a YOLOX detector's, a
+    /// segmenter's last 1x1 convolution) where one is expected.
+    #[error("{path}: no head to train found: {reason}")]
     NoHead {
         /// The base model file.
         path: PathBuf,

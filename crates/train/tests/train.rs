@@ -395,7 +395,7 @@ fn bad_input_is_refused_naming_the_file_before_anything_is_written() {
         let err = refused(&req);
         assert!(
             err.starts_with(&models.join("other.onnx").display().to_string())
-                && err.contains("no YOLOX head"),
+                && err.contains("no head to train found"),
             "{err}"
         );
     }

@@ -88,6 +88,11 @@ pub enum MaskRule {
     /// The (interpolated) softmax probability of the class is at least
     /// [`SegmentConfig::min_probability`].
     Probability,
+    /// The pixel's (interpolated) arg-max class is not the background (class 0): for a
+    /// segmenter trained on the detector's own classes (`semcell train segmenter`), the
+    /// detector names the class and the segmenter gives the extent, so a tool pixel
+    /// the segmenter takes for another tool still counts.
+    Foreground,
 }
 
 /// Everything the two-stage and raw segmentation need besides the models. The

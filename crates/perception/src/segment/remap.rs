@@ -133,6 +133,8 @@ impl ResizeMap {
 enum Decision<'a> {
     /// `argmax == class`, from the cell arg-max grid and the scores.
     Argmax { class: usize, grid: &'a [u16] },
+    /// `argmax != 0` (not the background), likewise.
+    Foreground { grid: &'a [u16] },
     /// Interpolated probability of the class `>= min`.
     Probability { grid: &'a [f32], min: f32 },
 }
@@ -151,6 +153,25 @@ pub fn argmax_mask(
     remap_mask(
         scores,
         &Decision::Argmax { class, grid: &grid },
+        map,
+        sampling,
+        (image_width, image_height),
+    )
+}
+
+/// The full-image mask of pixels whose (interpolated) arg-max class is not the
+/// background (class 0), inside `map.crop` only ([`super::MaskRule::Foreground`]).
+pub fn foreground_mask(
+    scores: &ScoreMap,
+    map: &ResizeMap,
+    sampling: Sampling,
+    image_width: u32,
+    image_height: u32,
+) -> Mask {
+    let grid = argmax_of_sampled_cells(scores, map, sampling);
+    remap_mask(
+        scores,
+        &Decision::Foreground { grid: &grid },
         map,
         sampling,
         (image_width, image_height),
@@ -197,6 +218,7 @@ fn remap_mask(
             t.interpolate(at) >= *min
         }
         Decision::Argmax { class, grid } => interpolated_argmax(scores, grid, t) as usize == *class,
+        Decision::Foreground { grid } => interpolated_argmax(scores, grid, t) != 0,
     });
     mask
 }

@@ -9,7 +9,7 @@ use semcell_core::{
 };
 
 use super::lanes::segmenter_masks;
-use super::remap::{argmax_mask, probability_mask};
+use super::remap::{argmax_mask, foreground_mask, probability_mask};
 use super::SegmenterOutput;
 use super::{
     depth, DepthView, MaskRule, Method, ResizeMap, SegmentConfig, SegmentError, Segmenter,
@@ -276,6 +276,7 @@ pub(super) fn crop_output_mask(
     let map = ResizeMap::new(*window, scores.width() as u32, scores.height() as u32);
     let mut mask = match config.mask_rule {
         MaskRule::Argmax => argmax_mask(&scores, class, &map, config.sampling, w, h),
+        MaskRule::Foreground => foreground_mask(&scores, &map, config.sampling, w, h),
         MaskRule::Probability => {
             let grid = if seg.outputs_logits() {
                 scores.probability_grid(class)

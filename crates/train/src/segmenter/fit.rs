@@ -3,8 +3,12 @@
 //! per-cell softmax cross-entropy (Eq. S.1), AdamW ([`crate::optim`]) with the
 //! warm-up + cosine rate, and the grid-level confusion matrix for validation.
 //!
-//! Eq. S.1 `L = -1/|V| sum_{i in V} log softmax(z_i)_{t_i}`, `z_i = W^T f_i + b`, over
-//! the cells `V` whose target is not void.
+//! Eq. S.1 `L = -(sum_{i in V} w_{t_i} log softmax(z_i)_{t_i}) / sum_{i in V} w_{t_i}`,
+//! `z_i = W^T f_i + b`, over the cells `V` whose target is not void, with median
+//! frequency balancing (Eigen & Fergus 2015, "Predicting Depth, Surface Normals and
+//! Semantic Labels", Sec. 4.2.2): `w_c = median_k(freq_k) / freq_c`, `freq_c` the share
+//! of class `c` among the training cells (classes without cells get weight 0), so
+//! that the background, most of every crop, does not drown the tools.
 //!
 //! The start: the background row is the base model's background classifier (VOC's
 //! class 0), every other row zero, so the first epoch starts from "all background" and
@@ -95,30 +99,56 @@ fn stack(batch: &[&CropSample], channels: usize) -> Result<(Tensor, Vec<u16>)> {
     Ok((x, t))
 }
 
-/// Eq. S.1 on logits `[rows, classes]` and targets.
-pub fn cross_entropy(logits: &Tensor, targets: &[u16], classes: usize) -> Result<Tensor> {
+/// Eq. S.1's class weights from the training targets.
+pub fn class_weights(samples: &[CropSample], classes: usize) -> Vec<f32> {
+    let mut counts = vec![0u64; classes];
+    for t in samples.iter().flat_map(|s| &s.targets) {
+        if *t != IGNORE {
+            counts[*t as usize] += 1;
+        }
+    }
+    let total = counts.iter().sum::<u64>().max(1) as f64;
+    let mut seen: Vec<f64> = counts
+        .iter()
+        .filter(|&&n| n > 0)
+        .map(|&n| n as f64 / total)
+        .collect();
+    seen.sort_by(f64::total_cmp);
+    let median = seen.get(seen.len() / 2).copied().unwrap_or(1.0);
+    counts
+        .iter()
+        .map(|&n| match n {
+            0 => 0.0,
+            n => (median / (n as f64 / total)) as f32,
+        })
+        .collect()
+}
+
+/// Eq. S.1 on logits `[rows, classes]` and targets, with class weights `weights`.
+pub fn cross_entropy(logits: &Tensor, targets: &[u16], weights: &[f32]) -> Result<Tensor> {
+    let classes = weights.len();
     let mut onehot = vec![0.0f32; targets.len() * classes];
-    let mut valid = 0usize;
+    let mut total = 0.0f64;
     for (i, &t) in targets.iter().enumerate() {
         if t != IGNORE {
-            onehot[i * classes + t as usize] = 1.0;
-            valid += 1;
+            onehot[i * classes + t as usize] = weights[t as usize];
+            total += weights[t as usize] as f64;
         }
     }
     let onehot = Tensor::from_vec(onehot, (targets.len(), classes), &Device::Cpu)?;
     let logp = candle_nn::ops::log_softmax(logits, 1)?;
-    Ok((logp * onehot)?
-        .sum_all()?
-        .affine(-1.0 / valid.max(1) as f64, 0.0)?)
+    let scale = if total > 0.0 { -1.0 / total } else { 0.0 };
+    Ok((logp * onehot)?.sum_all()?.affine(scale, 0.0)?)
 }
 
-/// One epoch over `samples` in a seeded order, in batches of `batch` crops; steps
+/// One epoch over `samples` (class weights `weights`, Eq. S.1) in a seeded order, in batches of `batch` crops; steps
 /// `first_step..` of `total_steps` of the rate schedule. Returns the mean loss.
 #[allow(clippy::too_many_arguments)]
 pub fn epoch(
     head: &SegHead,
     opt: &mut AdamW,
     samples: &[CropSample],
+    weights: &[f32],
     batch: usize,
     (lr, first_step, total_steps, warmup): (f64, u64, u64, u64),
     seed: u64,
@@ -130,7 +160,7 @@ pub fn epoch(
     for (k, chunk) in order.chunks(batch.max(1)).enumerate() {
         let group: Vec<&CropSample> = chunk.iter().map(|&i| &samples[i]).collect();
         let (x, t) = stack(&group, head.channels)?;
-        let loss = cross_entropy(&head.logits(&x)?, &t, head.classes)?;
+        let loss = cross_entropy(&head.logits(&x)?, &t, weights)?;
         let grads = loss.backward()?;
         let at = rate(lr, first_step + k as u64, total_steps, warmup);
         opt.step(&head.vars(), &grads, at)?;

@@ -79,8 +79,16 @@ pub struct SegmenterOutcome {
     pub history: Vec<SegEpoch>,
     /// The epoch whose classifier was exported.
     pub best_epoch: usize,
-    /// The exported model on the validation crops, full resolution.
+    /// The exported model on the validation crops, full resolution: the label of
+    /// every pixel its arg-max (the segmenter alone, the design's Table 5.2).
     pub tuned: MaskMetrics,
+    /// The same runs as the two-stage pipeline uses them for a box of class `c`
+    /// (`MaskRule::Argmax`): the pixels whose arg-max is `c` are `c`, the rest
+    /// background. Compare with [`SegmenterOutcome::boxes`].
+    pub tuned_in_box: MaskMetrics,
+    /// The same runs with `MaskRule::Foreground`: the pixels whose arg-max is any
+    /// class but the background are `c` (the detector names the class).
+    pub tuned_foreground: MaskMetrics,
     /// The box masks on the same crops (the base knows none of the classes).
     pub boxes: MaskMetrics,
     /// Training and validation crops.
@@ -135,6 +143,8 @@ pub fn train_segmenter(
         pb[0],
     )?;
     let mut opt = AdamW::new(&head.vars(), 1e-4)?;
+    let weights = fit::class_weights(&train_samples, classes);
+    tracing::info!(?weights, "class weights (median frequency balancing)");
     let steps_per_epoch = train_samples.len().div_ceil(req.batch.max(1)) as u64;
     let total = steps_per_epoch * req.epochs as u64;
     let names: BTreeMap<u16, String> = train
@@ -158,6 +168,7 @@ pub fn train_segmenter(
             &head,
             &mut opt,
             &train_samples,
+            &weights,
             req.batch,
             schedule,
             req.seed + e as u64,
@@ -191,13 +202,16 @@ pub fn train_segmenter(
         path: spec_path.clone(),
         reason: format!("the exported segmenter does not load: {e}"),
     })?;
-    let (tuned, boxes) = evaluate(&tuned, &valid, &names, || progress.step(""))?;
+    let [tuned, tuned_in_box, tuned_foreground, boxes] =
+        evaluate(&tuned, &valid, &names, || progress.step(""))?;
     progress.finish("evaluated");
     Ok(SegmenterOutcome {
         spec: spec_path,
         history,
         best_epoch,
         tuned,
+        tuned_in_box,
+        tuned_foreground,
         boxes,
         crops: (train_samples.len(), valid_samples.len()),
         seconds: (t_features, t_epochs, start.elapsed().as_secs_f64()),
@@ -257,25 +271,25 @@ fn export(
     Ok(spec_path)
 }
 
-/// The exported segmenter's argmax labels on each validation crop against its mask,
-/// and the box masks' (the crop's box, its margin taken off, as the crop's class).
+/// The exported segmenter on each validation crop against its mask: its arg-max
+/// labels, the same kept only where they are the crop's class (`MaskRule::Argmax`),
+/// every non-background pixel as the crop's class (`MaskRule::Foreground`), and the
+/// box masks (the crop's box, its margin taken off, as the crop's class).
 fn evaluate(
     seg: &Segmenter,
     valid: &CropSet,
     names: &BTreeMap<u16, String>,
     mut step: impl FnMut(),
-) -> Result<(MaskMetrics, MaskMetrics)> {
-    let (mut tuned, mut boxes) = (
-        ConfusionMatrix::new(&[IGNORE]),
-        ConfusionMatrix::new(&[IGNORE]),
-    );
+) -> Result<[MaskMetrics; 4]> {
+    let mut m: [ConfusionMatrix; 4] = std::array::from_fn(|_| ConfusionMatrix::new(&[IGNORE]));
     for (image, mask) in &valid.pairs {
+        let bad = |e: String| TrainError::Data {
+            path: image.clone(),
+            reason: e,
+        };
         let img = semcell_io::read_color(image)?;
         let gt = semcell_io::labels::palette::read_label_png(mask)?;
-        let out = seg.run(&img).map_err(|e| TrainError::Data {
-            path: image.clone(),
-            reason: e.to_string(),
-        })?;
+        let out = seg.run(&img).map_err(|e| bad(e.to_string()))?;
         let scores = out.scores();
         let (sw, sh) = (scores.width(), scores.height());
         let grid = scores.argmax_grid();
@@ -286,36 +300,39 @@ fn evaluate(
             let sy = (y as usize * sh / h as usize).min(sh - 1);
             grid[sy * sw + sx]
         });
+        let class = crop_class(&gt);
+        let in_box = Image::from_fn(w, h, |x, y| if pred.get(x, y) == class { class } else { 0 });
         let what = image.display().to_string();
-        tuned.add(&gt, &pred, &what).map_err(|e| TrainError::Data {
-            path: image.clone(),
-            reason: e.to_string(),
-        })?;
-        boxes
-            .add(&gt, &box_labels(&gt), &what)
-            .map_err(|e| TrainError::Data {
-                path: image.clone(),
-                reason: e.to_string(),
-            })?;
+        let foreground = Image::from_fn(w, h, |x, y| if pred.get(x, y) != 0 { class } else { 0 });
+        for (k, p) in [pred, in_box, foreground, box_labels(&gt, class)]
+            .iter()
+            .enumerate()
+        {
+            m[k].add(&gt, p, &what).map_err(|e| bad(e.to_string()))?;
+        }
         step();
     }
-    Ok((tuned.metrics(names), boxes.metrics(names)))
+    Ok(m.map(|m| m.metrics(names)))
 }
 
-/// The box of a crop made with the default margin (`semcell dataset crops`: 10 % of
-/// the box on each side, so the box is the middle `1 / 1.2` of each axis), labelled
-/// with the crop's class (its mask's most frequent non-background label).
-fn box_labels(gt: &semcell_core::LabelImage) -> semcell_core::LabelImage {
+/// A crop's class: its mask's most frequent label other than background and void.
+fn crop_class(gt: &semcell_core::LabelImage) -> u16 {
     let mut counts = BTreeMap::new();
     for &v in gt.pixels() {
         if v != 0 && v != IGNORE {
             *counts.entry(v).or_insert(0usize) += 1;
         }
     }
-    let class = counts
+    counts
         .into_iter()
         .max_by_key(|&(_, n)| n)
-        .map_or(0, |(v, _)| v);
+        .map_or(0, |(v, _)| v)
+}
+
+/// The box of a crop made with the default margin (`semcell dataset crops`: 10 % of
+/// the box on each side, so the box is the middle `1 / 1.2` of each axis), labelled
+/// `class`.
+fn box_labels(gt: &semcell_core::LabelImage, class: u16) -> semcell_core::LabelImage {
     let (w, h) = gt.size();
     let m = 0.1 / 1.2;
     let inside = |i: u32, n: u32| {

@@ -21,8 +21,12 @@ the pixel each cell stands for; void 255 ignored) and AdamW with warm-up and cos
 decay. Each epoch the validation mIoU on the grid picks the best classifier; training
 stops after --patience epochs without a better one. The exported model is then run by
 semcell's own segmenter on every validation crop, and PA, mPA, mIoU and fwIoU are
-reported at full resolution beside the box masks (what the two-stage pipeline uses
-for classes the base does not know).
+reported at full resolution: for its arg-max labels; as the two-stage pipeline uses
+a segmenter for a box of the crop's class, with `mask_rule = \"argmax\"` (the pixels
+whose arg-max is that class) and `mask_rule = \"foreground\"` (those whose arg-max is
+not the background: the detector names the class, the segmenter gives the extent;
+the rule to use with a segmenter trained here); and for the box masks (what the
+pipeline uses for classes the base does not know).
 
 Default recipe: --epochs 20 --batch 16 --lr 0.003 --patience 5 --seed 0, weight
 decay 1e-4.
@@ -115,6 +119,8 @@ pub(super) fn run(a: SegmenterArgs) -> anyhow::Result<ExitCode> {
         )
     };
     row("valid crops, trained", &outcome.tuned);
+    row("  argmax is the crop's class", &outcome.tuned_in_box);
+    row("  argmax is not background", &outcome.tuned_foreground);
     row("valid crops, box masks", &outcome.boxes);
     let report = a.out.join("report.json");
     let text = serde_json::to_string_pretty(&outcome)?;

@@ -166,3 +166,25 @@ fn large_input_to_small_crop_keeps_the_stripe_width() {
     }
     assert_eq!(mask.count(), 50 * 50);
 }
+
+#[test]
+fn foreground_is_every_class_but_the_background() {
+    // Three classes: the cells of class 1 and of class 2 together, by hand.
+    let grid = [[1, 0, 2], [0, 2, 0], [0, 0, 1], [2, 1, 0]];
+    let mut data = Vec::new();
+    for row in grid {
+        for c in row {
+            let mut cell = [0.0f32; 3];
+            cell[c] = 1.0;
+            data.extend(cell);
+        }
+    }
+    let scores = ScoreMap::nhwc(&data, 3, 4, 3).unwrap();
+    let m = map();
+    let fg = foreground_mask(&scores, &m, Sampling::Nearest, 18, 24);
+    // Cells read (module docs): columns 0,0,1,1,2,2 of rows 0, 2, 3.
+    assert_eq!(crop_rows(&fg, &m), ["110011", "000011", "111100"]);
+    let one = argmax_mask(&scores, 1, &m, Sampling::Nearest, 18, 24);
+    let two = argmax_mask(&scores, 2, &m, Sampling::Nearest, 18, 24);
+    assert_eq!(fg.count(), one.count() + two.count());
+}
