@@ -141,9 +141,12 @@ fn interop_with_an_rmw_zenoh_style_peer() {
         .lines()
         .filter(|l| l.contains("reason=\"no partner\""))
         .count();
+    // The node logs a reason at most once per 5 s (`semcell ros`'s `log_every`): a
+    // flood costs lines by its duration, not by its messages.
     assert!(
-        partner_lines <= 3,
-        "the 200-message flood logged {partner_lines} lines"
+        partner_lines as f64 <= 3.0 + run.secs / 5.0,
+        "the flood logged {partner_lines} lines in {:.1} s",
+        run.secs
     );
 
     // The same sequence with the pose as tf carries it: map -> odom latched on /tf_static

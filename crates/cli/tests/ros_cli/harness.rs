@@ -118,6 +118,8 @@ pub struct Run {
     pub dir: PathBuf,
     /// semcell's exit status after SIGINT (`None`: it did not stop within 30 s).
     pub node_exit: Option<std::process::ExitStatus>,
+    /// How long the node ran, seconds.
+    pub secs: f64,
 }
 
 impl Run {
@@ -257,6 +259,7 @@ pub fn interop_run(dir: &Path, pose_via: &str, flood: u32, latency: u32, extra: 
     let report = serde_json::from_str(&std::fs::read_to_string(&result).unwrap_or_default())
         .unwrap_or(serde_json::Value::Null);
     Run {
+        secs: started.elapsed().as_secs_f64(),
         peer_ok: status.success(),
         report,
         log,
