@@ -170,20 +170,7 @@ pub fn load_lanes(
     lanes: usize,
 ) -> Result<Box<dyn Backend>, PerceptionError> {
     check_onnx_header(model_path)?;
-    match options.kind {
-        BackendKind::Tract => Ok(Box::new(TractBackend::load(
-            model_path, input_name, shape, options, lanes,
-        )?)),
-        #[cfg(feature = "ort")]
-        BackendKind::Ort => Ok(Box::new(OrtBackend::load(
-            model_path, input_name, shape, options, lanes,
-        )?)),
-        #[cfg(not(feature = "ort"))]
-        BackendKind::Ort => Err(PerceptionError::BackendUnavailable {
-            backend: "ort".into(),
-            reason: "this build has no ONNX Runtime support (rebuild with `--features ort`)".into(),
-        }),
-    }
+    load_from(model_path, None, input_name, shape, options, lanes)
 }
 
 /// A model cut in two at one inner tensor ([`semcell_onnx::edit::split_at`]): `head`
@@ -239,7 +226,7 @@ pub fn load_split(
     let (head, mut tail) =
         semcell_onnx::edit::split_at(&model, cut).map_err(|e| cannot(e.to_string()))?;
     let head = semcell_onnx::Model(head).to_bytes();
-    let head = load_from(model_path, &head, input_name, shape, options)?;
+    let head = load_from(model_path, Some(&head), input_name, shape, options, 1)?;
     let declared: Option<Vec<usize>> = head
         .outputs()
         .first()
@@ -261,7 +248,7 @@ pub fn load_split(
         g.input[0] = semcell_onnx::value_info(cut, &dims);
     }
     let tail = semcell_onnx::Model(tail).to_bytes();
-    let tail = load_from(model_path, &tail, cut, &middle, options)?;
+    let tail = load_from(model_path, Some(&tail), cut, &middle, options, 1)?;
     Ok(SplitModel {
         head,
         tail,
@@ -269,31 +256,23 @@ pub fn load_split(
     })
 }
 
-/// One lane of `options.kind` from a model in memory (`path` names it in messages).
+/// `lanes` of `options.kind` for the model in `bytes` when given (a model made in
+/// memory; `path` names it in messages), else in the file `path`.
 fn load_from(
     path: &Path,
-    bytes: &[u8],
+    bytes: Option<&[u8]>,
     input_name: &str,
     shape: &[usize],
     options: &BackendOptions,
+    lanes: usize,
 ) -> Result<Box<dyn Backend>, PerceptionError> {
     match options.kind {
         BackendKind::Tract => Ok(Box::new(TractBackend::load_from(
-            path,
-            Some(bytes),
-            input_name,
-            shape,
-            options,
-            1,
+            path, bytes, input_name, shape, options, lanes,
         )?)),
         #[cfg(feature = "ort")]
         BackendKind::Ort => Ok(Box::new(OrtBackend::load_from(
-            path,
-            Some(bytes),
-            input_name,
-            shape,
-            options,
-            1,
+            path, bytes, input_name, shape, options, lanes,
         )?)),
         #[cfg(not(feature = "ort"))]
         BackendKind::Ort => Err(PerceptionError::BackendUnavailable {

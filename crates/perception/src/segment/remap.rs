@@ -131,10 +131,12 @@ impl ResizeMap {
 
 /// Per-pixel decision read back through a [`ResizeMap`].
 enum Decision<'a> {
-    /// `argmax == class`, from the cell arg-max grid and the scores.
-    Argmax { class: usize, grid: &'a [u16] },
-    /// `argmax != 0` (not the background), likewise.
-    Foreground { grid: &'a [u16] },
+    /// `argmax == class` (`None`: `argmax != 0`, not the background), from the cell
+    /// arg-max grid and the scores.
+    Argmax {
+        class: Option<usize>,
+        grid: &'a [u16],
+    },
     /// Interpolated probability of the class `>= min`.
     Probability { grid: &'a [f32], min: f32 },
 }
@@ -149,10 +151,9 @@ pub fn argmax_mask(
     image_width: u32,
     image_height: u32,
 ) -> Mask {
-    let grid = argmax_of_sampled_cells(scores, map, sampling);
-    remap_mask(
+    sampled_argmax_mask(
         scores,
-        &Decision::Argmax { class, grid: &grid },
+        Some(class),
         map,
         sampling,
         (image_width, image_height),
@@ -168,13 +169,24 @@ pub fn foreground_mask(
     image_width: u32,
     image_height: u32,
 ) -> Mask {
+    sampled_argmax_mask(scores, None, map, sampling, (image_width, image_height))
+}
+
+/// [`argmax_mask`] for `Some(class)`, [`foreground_mask`] for `None`.
+fn sampled_argmax_mask(
+    scores: &ScoreMap,
+    class: Option<usize>,
+    map: &ResizeMap,
+    sampling: Sampling,
+    size: (u32, u32),
+) -> Mask {
     let grid = argmax_of_sampled_cells(scores, map, sampling);
     remap_mask(
         scores,
-        &Decision::Foreground { grid: &grid },
+        &Decision::Argmax { class, grid: &grid },
         map,
         sampling,
-        (image_width, image_height),
+        size,
     )
 }
 
@@ -217,8 +229,10 @@ fn remap_mask(
             let at = |a: usize, b: usize| grid[b * w + a];
             t.interpolate(at) >= *min
         }
-        Decision::Argmax { class, grid } => interpolated_argmax(scores, grid, t) as usize == *class,
-        Decision::Foreground { grid } => interpolated_argmax(scores, grid, t) != 0,
+        Decision::Argmax { class, grid } => {
+            let a = interpolated_argmax(scores, grid, t) as usize;
+            class.map_or(a != 0, |c| a == c)
+        }
     });
     mask
 }

@@ -91,9 +91,8 @@ pub fn samples(
     input: &InputSpec,
     channels: usize,
     mut step: impl FnMut(),
-) -> Result<(Vec<CropSample>, (usize, usize))> {
+) -> Result<Vec<CropSample>> {
     let mut out = Vec::with_capacity(set.pairs.len());
-    let mut grid = (0, 0);
     for (image, mask) in &set.pairs {
         let img = semcell_io::read_color(image)?;
         let labels = semcell_io::labels::palette::read_label_png(mask)?;
@@ -121,7 +120,6 @@ pub fn samples(
                 reason: format!("features of {c} channels, the classifier reads {channels}"),
             });
         }
-        grid = (w, h);
         let data = t.data();
         let mut features = vec![f16::ZERO; w * h * c];
         for ch in 0..c {
@@ -135,7 +133,7 @@ pub fn samples(
         });
         step();
     }
-    Ok((out, grid))
+    Ok(out)
 }
 
 /// The label at the pixel each cell of a `w x h` grid stands for (module docs);

@@ -131,8 +131,8 @@ pub fn train_segmenter(
         progress.finish(what);
         r
     };
-    let (train_samples, _) = extract(&train, "train")?;
-    let (valid_samples, _) = extract(&valid, "valid")?;
+    let train_samples = extract(&train, "train")?;
+    let valid_samples = extract(&valid, "valid")?;
     let t_features = start.elapsed().as_secs_f64();
 
     let (pw, pb) = &classifier.pretrained;
