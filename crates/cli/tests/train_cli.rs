@@ -46,21 +46,3 @@ fn a_training_folder_without_labels_exits_2_naming_it() {
     assert!(!out.exists(), "--out was written");
 }
 
-#[test]
-fn train_convs_is_refused_until_it_exists() {
-    let tmp = tempfile::tempdir().unwrap();
-    let o = semcell(
-        &[
-            "train",
-            "detector",
-            "--data",
-            "d",
-            "--out",
-            "o",
-            "--train-convs",
-        ],
-        tmp.path(),
-    );
-    assert_bad_input(&o, &["--train-convs"]);
-    assert!(!tmp.path().join("o").exists());
-}

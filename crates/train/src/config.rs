@@ -33,6 +33,11 @@ pub struct TrainConfig {
     pub valid_score: f32,
     /// Threads of the backbone's runs and of candle (0: all cores).
     pub threads: usize,
+    /// Also train the branch convolutions (`cls_convs`, `reg_convs`) from their
+    /// pretrained weights, on the cached stem feature.
+    pub branches: bool,
+    /// The branch convolutions' learning rate as a fraction of `lr`.
+    pub branch_lr: f64,
     /// The augmentation.
     pub augment: AugmentConfig,
 }
@@ -51,6 +56,8 @@ impl Default for TrainConfig {
             min_instances: 10,
             valid_score: 0.01,
             threads: 0,
+            branches: false,
+            branch_lr: 0.1,
             augment: AugmentConfig::default(),
         }
     }

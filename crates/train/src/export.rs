@@ -1,5 +1,6 @@
 //! The trained head as a normal semcell model: the base graph cut before its head
-//! ([`HeadGraph`]), then new nodes written with semcell-onnx's builder, per level
+//! ([`HeadGraph`]), then new nodes written with semcell-onnx's builder, per level (the
+//! trained branch convolutions on the stem feature, when they were trained, then)
 //! `Conv(reg)`, `Sigmoid(Conv(obj))`, `Sigmoid(Conv(cls))`, `Concat` on channels,
 //! `Reshape [1, 5 + C, -1]`, then `Concat` on anchors and `Transpose [0, 2, 1]`: the
 //! `[1, N, 5 + C]` layout of the base export, which the `yolox` decoder reads. Written
@@ -14,6 +15,7 @@ use semcell_onnx::{Attr, GraphBuilder};
 use semcell_perception::decode::DecoderSpec;
 use semcell_perception::{ModelSpec, Thresholds};
 
+use crate::branch_graph::Block;
 use crate::head::Head;
 use crate::head_graph::{Conv1x1, HeadGraph};
 use crate::{Result, TrainError};
@@ -34,7 +36,7 @@ pub struct Exported {
 /// The exported graph: the base network up to the features, then the trained head,
 /// ending in `output` (the base decoder's output name).
 pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelProto> {
-    let features = graph.features_model()?;
+    let features = graph.features_model(head.trains_branches())?;
     let mut g = features.graph.expect("features_model has a graph");
     g.output.clear();
     let mut b = GraphBuilder::from_graph(g);
@@ -68,9 +70,16 @@ pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelP
             format!("{p}.obj_logit"),
             format!("{p}.cls_logit"),
         );
-        conv(&mut b, &level.reg_feature, &reg, &reg_out);
-        conv(&mut b, &level.reg_feature, &obj, &obj_logit);
-        conv(&mut b, &level.cls_feature, &cls, &cls_logit);
+        let (cls_feature, reg_feature) = match (head.level_branches(i)?, &level.branches) {
+            (Some((cls, reg)), Ok(found)) => (
+                branch_nodes(&mut b, &found.stem, &cls, &format!("{p}.cls")),
+                branch_nodes(&mut b, &found.stem, &reg, &format!("{p}.reg")),
+            ),
+            _ => (level.cls_feature.clone(), level.reg_feature.clone()),
+        };
+        conv(&mut b, &reg_feature, &reg, &reg_out);
+        conv(&mut b, &reg_feature, &obj, &obj_logit);
+        conv(&mut b, &cls_feature, &cls, &cls_logit);
         let (obj_out, cls_out) = (format!("{p}.obj"), format!("{p}.cls"));
         b.node("Sigmoid", &[&obj_logit], &[&obj_out], vec![]);
         b.node("Sigmoid", &[&cls_logit], &[&cls_out], vec![]);
@@ -101,6 +110,42 @@ pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelP
     );
     b.output(output, &[1, graph.anchors() as i64, width as i64]);
     Ok(graph.with_graph(b.into_graph()))
+}
+
+/// A trained branch from `input`: per block `Conv` (depthwise 3x3, `group = C`, pads 1)
+/// and `Conv` (1x1), each followed by SiLU as the base export writes it, `Mul(x,
+/// Sigmoid(x))`. Returns the branch's output tensor.
+fn branch_nodes(b: &mut GraphBuilder, input: &str, blocks: &[Block], name: &str) -> String {
+    let mut x = input.to_string();
+    for (k, block) in blocks.iter().enumerate() {
+        let c = block.dw.channels as i64;
+        let (o, i) = (block.pw.out as i64, block.pw.inp as i64);
+        for (part, shape, weight, bias, kernel, group, pad) in [
+            ("dw", [c, 1, 3, 3], &block.dw.weight, &block.dw.bias, 3, c, 1),
+            ("pw", [o, i, 1, 1], &block.pw.weight, &block.pw.bias, 1, 1, 0),
+        ] {
+            let n = format!("{name}{k}.{part}");
+            let w = b.initializer_f32(&format!("{n}.weight"), &shape, weight);
+            let bias = b.initializer_f32(&format!("{n}.bias"), &[shape[0]], bias);
+            let (conv, sig) = (format!("{n}.conv"), format!("{n}.sigmoid"));
+            b.node(
+                "Conv",
+                &[&x, &w, &bias],
+                &[&conv],
+                vec![
+                    Attr::ints("kernel_shape", &[kernel, kernel]),
+                    Attr::ints("strides", &[1, 1]),
+                    Attr::ints("pads", &[pad, pad, pad, pad]),
+                    Attr::ints("dilations", &[1, 1]),
+                    Attr::int("group", group),
+                ],
+            );
+            b.node("Sigmoid", &[&conv], &[&sig], vec![]);
+            b.node("Mul", &[&conv, &sig], &[&n], vec![]);
+            x = n;
+        }
+    }
+    x
 }
 
 /// The exported model's spec: the base's input and decoder, new file names.

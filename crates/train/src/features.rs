@@ -1,6 +1,7 @@
 //! The frozen network's features, computed once per (augmented) image and kept in
 //! memory as `f16`: for every level the classification and regression branch features
-//! feeding the 1x1 predictions, anchor-major (`[gh * gw, channels]`, row `gy * gw + gx`,
+//! feeding the 1x1 predictions, or the stem feature both branches read when their
+//! convolutions are trained, anchor-major (`[gh * gw, channels]`, row `gy * gw + gx`,
 //! the output's row order).
 //!
 //! The features graph ([`HeadGraph::features_model`]) is written into the run folder
@@ -28,8 +29,9 @@ pub struct Sample {
     pub boxes: Vec<ClassBox>,
     /// The letterbox of the (augmented) image.
     pub letterbox: Letterbox,
-    /// Per level `[cls, reg]`, each `anchors x channels` row-major.
-    pub features: Vec<[Vec<f16>; 2]>,
+    /// Per level its features (`[cls, reg]` or `[stem]`), each `anchors x channels`
+    /// row-major.
+    pub features: Vec<Vec<Vec<f16>>>,
 }
 
 /// Runs the features graph of a head.
@@ -37,18 +39,20 @@ pub struct FeatureExtractor {
     backend: Box<dyn Backend>,
     input: InputSpec,
     levels: Vec<(usize, usize)>,
-    names: Vec<String>,
+    names: Vec<Vec<String>>,
 }
 
 impl FeatureExtractor {
-    /// Writes the features graph of `head` to `path` and loads it.
+    /// Writes the features graph of `head` (with `branches`, the stem features) to
+    /// `path` and loads it.
     pub fn new(
         head: &HeadGraph,
+        branches: bool,
         input: &InputSpec,
         path: &Path,
         options: &BackendOptions,
     ) -> Result<Self> {
-        let model = head.features_model()?;
+        let model = head.features_model(branches)?;
         let bytes = semcell_onnx::Model(model).to_bytes();
         semcell_io::atomic_write(path, |w| std::io::Write::write_all(w, &bytes))?;
         let backend = backend::load(path, &input.name, &input.shape(), options)?;
@@ -60,7 +64,11 @@ impl FeatureExtractor {
                 .iter()
                 .map(|l| (l.grid.0 * l.grid.1, l.channels))
                 .collect(),
-            names: head.feature_names().iter().map(|s| s.to_string()).collect(),
+            names: head
+                .feature_names(branches)?
+                .iter()
+                .map(|l| l.iter().map(|s| s.to_string()).collect())
+                .collect(),
         })
     }
 
@@ -80,7 +88,7 @@ impl FeatureExtractor {
         let (raw, letterbox) = self.features_f32(img)?;
         let features = raw
             .into_iter()
-            .map(|[c, r]| [to_f16(&c), to_f16(&r)])
+            .map(|level| level.iter().map(|f| to_f16(f)).collect())
             .collect();
         Ok(Sample {
             image,
@@ -94,16 +102,15 @@ impl FeatureExtractor {
         })
     }
 
-    /// The features of `img` in `f32`, per level `[cls, reg]` anchor-major, and the
-    /// letterbox (what [`FeatureExtractor::sample`] rounds to `f16`).
-    pub fn features_f32(&self, img: &RgbImage) -> Result<(Vec<[Vec<f32>; 2]>, Letterbox)> {
+    /// The features of `img` in `f32`, per level anchor-major, and the letterbox (what
+    /// [`FeatureExtractor::sample`] rounds to `f16`).
+    pub fn features_f32(&self, img: &RgbImage) -> Result<(Vec<Vec<Vec<f32>>>, Letterbox)> {
         let (tensor, letterbox) = prepare(img, &self.input);
         let outputs = self.backend.run(tensor)?;
         let mut features = Vec::with_capacity(self.levels.len());
         for (l, &(anchors, channels)) in self.levels.iter().enumerate() {
-            let mut pair: [Vec<f32>; 2] = [Vec::new(), Vec::new()];
-            for (k, slot) in pair.iter_mut().enumerate() {
-                let name = &self.names[2 * l + k];
+            let mut level = Vec::with_capacity(self.names[l].len());
+            for name in &self.names[l] {
                 let t = outputs.get(name).ok_or_else(|| TrainError::Data {
                     path: "features graph".into(),
                     reason: format!("output {name:?} missing"),
@@ -114,9 +121,9 @@ impl FeatureExtractor {
                         reason: format!("output {name:?} has shape {:?}", t.shape()),
                     });
                 }
-                *slot = to_anchor_major(t.data(), channels, anchors);
+                level.push(to_anchor_major(t.data(), channels, anchors));
             }
-            features.push(pair);
+            features.push(level);
         }
         Ok((features, letterbox))
     }

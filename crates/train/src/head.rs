@@ -5,10 +5,17 @@
 //! uniform in `+-1/sqrt(channels)` (PyTorch's default for a 1x1 conv, seeded
 //! SplitMix64), bias `-ln((1 - p) / p)` with prior `p = 0.01` (Lin et al. 2017, Focal
 //! Loss, Sec. 4.1; YOLOX's `initialize_biases`).
+//!
+//! With the branches trained too (`TrainConfig::branches`), each level also holds the
+//! pretrained `cls_convs` and `reg_convs` (`branch_graph`): per block the depthwise 3x3
+//! convolution (Eq. D.1, `dwconv`) and the 1x1 convolution as a product, each with its
+//! bias and SiLU, `x sigmoid(x)`, on the stem feature `[B, gh, gw, C]`.
 
 use candle_core::{DType, Device, Tensor, Var};
 use semcell_core::rng::SplitMix64;
 
+use crate::branch_graph::Block;
+pub use crate::branch_vars::BlockVars;
 use crate::head_graph::{Conv1x1, HeadGraph};
 use crate::Result;
 
@@ -29,6 +36,20 @@ pub struct LevelVars {
     pub cls_w: Var,
     /// `[C]`.
     pub cls_b: Var,
+    /// The trained branches, `(cls, reg)` blocks, and the grid `(gw, gh)`.
+    pub branches: Option<(Vec<BlockVars>, Vec<BlockVars>, (usize, usize))>,
+}
+
+/// A product's `[in, out]` matrix and bias back as a 1x1 convolution.
+pub(crate) fn conv_of(w: &Var, b: &Var) -> Result<Conv1x1> {
+    let (inp, out) = w.as_tensor().dims2()?;
+    let wt: Vec<f32> = w.as_tensor().t()?.contiguous()?.flatten_all()?.to_vec1()?;
+    Ok(Conv1x1 {
+        out,
+        inp,
+        weight: wt,
+        bias: b.as_tensor().to_vec1()?,
+    })
 }
 
 /// The head: its levels, classes, device.
@@ -42,7 +63,7 @@ pub struct Head {
 }
 
 /// A conv's weight `[out][in]` as the `[in, out]` matrix of the product.
-fn matrix(c: &Conv1x1, device: &Device) -> Result<(Var, Var)> {
+pub(crate) fn matrix(c: &Conv1x1, device: &Device) -> Result<(Var, Var)> {
     let mut t = vec![0.0f32; c.out * c.inp];
     for o in 0..c.out {
         for i in 0..c.inp {
@@ -56,8 +77,11 @@ fn matrix(c: &Conv1x1, device: &Device) -> Result<(Var, Var)> {
 }
 
 impl Head {
-    /// A new head for `classes` classes on `graph`'s features, seeded by `seed`.
-    pub fn new(graph: &HeadGraph, classes: usize, seed: u64) -> Result<Self> {
+    /// A new head for `classes` classes on `graph`'s features, seeded by `seed`, with
+    /// the branch convolutions among its parameters if `branches` (they must have been
+    /// found: [`HeadGraph::feature_names`] says why not).
+    pub fn new(graph: &HeadGraph, classes: usize, seed: u64, branches: bool) -> Result<Self> {
+        graph.feature_names(branches)?;
         let device = Device::Cpu;
         let mut rng = SplitMix64::stream(seed, 0xc1a5);
         let mut levels = Vec::new();
@@ -74,7 +98,17 @@ impl Head {
                 bias: vec![-((1.0 - PRIOR) / PRIOR).ln() as f32; classes],
             };
             let (cls_w, cls_b) = matrix(&cls, &device)?;
+            let branches = match (&l.branches, branches) {
+                (Ok(b), true) => {
+                    let vars = |bs: &[Block]| -> Result<Vec<BlockVars>> {
+                        bs.iter().map(|b| BlockVars::new(b, &device)).collect()
+                    };
+                    Some((vars(&b.cls)?, vars(&b.reg)?, l.grid))
+                }
+                _ => None,
+            };
             levels.push(LevelVars {
+                branches,
                 reg_w,
                 reg_b,
                 obj_w,
@@ -104,15 +138,64 @@ impl Head {
             ] {
                 out.push((format!("l{i}.{n}"), v));
             }
+            if let Some((cls, reg, _)) = &l.branches {
+                for (side, blocks) in [("cls", cls), ("reg", reg)] {
+                    for (k, b) in blocks.iter().enumerate() {
+                        for (n, v) in [
+                            ("dw_w", &b.dw_w),
+                            ("pw_w", &b.pw_w),
+                            ("dw_b", &b.dw_b),
+                            ("pw_b", &b.pw_b),
+                        ] {
+                            out.push((format!("l{i}.branch.{side}{k}.{n}"), v));
+                        }
+                    }
+                }
+            }
         }
         out
     }
 
+    /// Whether a name of [`Head::named_vars`] is a branch convolution's.
+    pub fn is_branch(name: &str) -> bool {
+        name.contains(".branch.")
+    }
+
+    /// Whether the branch convolutions are parameters.
+    pub fn trains_branches(&self) -> bool {
+        self.levels.iter().any(|l| l.branches.is_some())
+    }
+
+    /// The features of a level that the 1x1 predictions read, `(cls, reg)` `[B * A, C]`:
+    /// the cached ones, or the branches run on the cached stem.
+    fn branch_features(
+        &self,
+        l: &LevelVars,
+        features: &[Tensor],
+        batch: usize,
+    ) -> Result<(Tensor, Tensor)> {
+        let Some((cls, reg, (gw, gh))) = &l.branches else {
+            return Ok((features[0].clone(), features[1].clone()));
+        };
+        let c = features[0].dim(1)?;
+        let stem = features[0].reshape((batch, *gh, *gw, c))?;
+        let run = |blocks: &[BlockVars]| -> Result<Tensor> {
+            let mut x = stem.clone();
+            for b in blocks {
+                x = b.forward(&x)?;
+            }
+            Ok(x.reshape((batch * gh * gw, c))?)
+        };
+        Ok((run(cls)?, run(reg)?))
+    }
+
     /// Raw predictions `[B, N, 5 + C]` (box, objectness logit, class logits) from
-    /// per-level features `[B * A_l, channels]` (cls, reg).
-    pub fn forward(&self, features: &[(Tensor, Tensor)], batch: usize) -> Result<Tensor> {
+    /// per-level features `[B * A_l, channels]` (`[cls, reg]`, or `[stem]` when the
+    /// branches are trained).
+    pub fn forward(&self, features: &[Vec<Tensor>], batch: usize) -> Result<Tensor> {
         let mut parts = Vec::with_capacity(self.levels.len());
-        for (l, (cls_f, reg_f)) in self.levels.iter().zip(features) {
+        for (l, f) in self.levels.iter().zip(features) {
+            let (cls_f, reg_f) = self.branch_features(l, f, batch)?;
             let reg = reg_f
                 .matmul(l.reg_w.as_tensor())?
                 .broadcast_add(l.reg_b.as_tensor())?;
@@ -135,46 +218,43 @@ impl Head {
     /// A level's trained convolutions as `[out][in]` weights (ONNX's OIHW with 1x1).
     pub fn level_convs(&self, level: usize) -> Result<[Conv1x1; 3]> {
         let l = &self.levels[level];
-        let conv = |w: &Var, b: &Var| -> Result<Conv1x1> {
-            let (inp, out) = w.as_tensor().dims2()?;
-            let wt: Vec<f32> = w.as_tensor().t()?.contiguous()?.flatten_all()?.to_vec1()?;
-            Ok(Conv1x1 {
-                out,
-                inp,
-                weight: wt,
-                bias: b.as_tensor().to_vec1()?,
-            })
-        };
         Ok([
-            conv(&l.reg_w, &l.reg_b)?,
-            conv(&l.obj_w, &l.obj_b)?,
-            conv(&l.cls_w, &l.cls_b)?,
+            conv_of(&l.reg_w, &l.reg_b)?,
+            conv_of(&l.obj_w, &l.obj_b)?,
+            conv_of(&l.cls_w, &l.cls_b)?,
         ])
+    }
+
+    /// A level's trained branches `(cls, reg)` in ONNX layouts, if they are trained.
+    pub fn level_branches(&self, level: usize) -> Result<Option<(Vec<Block>, Vec<Block>)>> {
+        let Some((cls, reg, _)) = &self.levels[level].branches else {
+            return Ok(None);
+        };
+        let blocks = |bs: &[BlockVars]| bs.iter().map(BlockVars::block).collect::<Result<Vec<_>>>();
+        Ok(Some((blocks(cls)?, blocks(reg)?)))
     }
 }
 
-/// Features of a batch as candle tensors: per level `(cls, reg)`, `[B * A_l, C_l]`
-/// (`channels[l]` = `C_l`).
+/// Features of a batch as candle tensors: per level its features (`[cls, reg]` or
+/// `[stem]`), `[B * A_l, C_l]` each (`channels[l]` = `C_l`).
 pub fn batch_features(
     samples: &[&crate::features::Sample],
     channels: &[usize],
     device: &Device,
-) -> Result<Vec<(Tensor, Tensor)>> {
+) -> Result<Vec<Vec<Tensor>>> {
     let mut out = Vec::with_capacity(channels.len());
     for (l, &c) in channels.iter().enumerate() {
-        let mut pair = Vec::with_capacity(2);
-        for k in 0..2 {
+        let mut level = Vec::new();
+        for k in 0..samples[0].features[l].len() {
             let len = samples[0].features[l][k].len();
             let mut data = Vec::with_capacity(len * samples.len());
             for s in samples {
                 data.extend(s.features[l][k].iter().map(|v| v.to_f32()));
             }
             let rows = data.len() / c;
-            pair.push(Tensor::from_vec(data, (rows, c), device)?);
+            level.push(Tensor::from_vec(data, (rows, c), device)?);
         }
-        let reg = pair.pop().expect("two");
-        let cls = pair.pop().expect("two");
-        out.push((cls, reg));
+        out.push(level);
     }
     Ok(out)
 }

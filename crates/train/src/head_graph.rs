@@ -8,7 +8,8 @@
 //! `Concat` on the anchors, `Transpose [0, 2, 1]` into the `[1, N, 5 + C]` output the
 //! `yolox` decoder reads. [`find_head`] walks that pattern back from the output; the
 //! features graph ([`HeadGraph::features_model`]) is the network pruned to the two branch
-//! features of every stride.
+//! features of every stride, or to the stem feature both branches read when the branch
+//! convolutions are trained too (`branch_graph`).
 
 use std::path::{Path, PathBuf};
 
@@ -16,6 +17,7 @@ use semcell_onnx::edit::{initializer_f32, prune_to, read_model};
 use semcell_onnx::proto::{GraphProto, ModelProto, NodeProto};
 use semcell_onnx::GraphBuilder;
 
+use crate::branch_graph::{find_branches, Branches};
 use crate::{Result, TrainError};
 
 /// A 1x1 convolution's parameters: weight `[out][in]` row-major, bias `[out]`.
@@ -50,6 +52,9 @@ pub struct HeadLevel {
     pub obj: Conv1x1,
     /// The pretrained `cls_preds` (the base model's classes).
     pub cls: Conv1x1,
+    /// The branch convolutions before the features, or why they were not found (only
+    /// needed when they are trained).
+    pub branches: Result<Branches, String>,
 }
 
 /// The head of a base model and the model itself.
@@ -73,25 +78,36 @@ impl HeadGraph {
         self.levels.iter().map(|l| l.grid.0 * l.grid.1).sum()
     }
 
-    /// The feature tensors in the order the features model outputs them:
-    /// `cls_0, reg_0, cls_1, reg_1, ...`.
-    pub fn feature_names(&self) -> Vec<&str> {
+    /// The feature tensors in the order the features model outputs them, per level:
+    /// `[cls, reg]` when only the predictions are trained, `[stem]` when the branches
+    /// are too (`branches`).
+    pub fn feature_names(&self, branches: bool) -> Result<Vec<Vec<&str>>> {
         self.levels
             .iter()
-            .flat_map(|l| [l.cls_feature.as_str(), l.reg_feature.as_str()])
+            .map(|l| match (&l.branches, branches) {
+                (_, false) => Ok(vec![l.cls_feature.as_str(), l.reg_feature.as_str()]),
+                (Ok(b), true) => Ok(vec![b.stem.as_str()]),
+                (Err(why), true) => Err(self.no_head(format!(
+                    "cannot train the branch convolutions of stride {}: {why}",
+                    l.stride
+                ))),
+            })
             .collect()
     }
 
-    /// The base network pruned to the branch features, which are its outputs
-    /// (`[1, channels, gh, gw]` each, in [`HeadGraph::feature_names`] order).
-    pub fn features_model(&self) -> Result<ModelProto> {
+    /// The base network pruned to the features ([`HeadGraph::feature_names`]), which
+    /// are its outputs (`[1, channels, gh, gw]` each, in that order).
+    pub fn features_model(&self, branches: bool) -> Result<ModelProto> {
+        let names = self.feature_names(branches)?;
+        let flat: Vec<&str> = names.iter().flatten().copied().collect();
         let mut graph = self.graph().clone();
-        prune_to(&mut graph, &self.feature_names()).map_err(|e| self.no_head(e.to_string()))?;
+        prune_to(&mut graph, &flat).map_err(|e| self.no_head(e.to_string()))?;
         let mut b = GraphBuilder::from_graph(graph);
-        for l in &self.levels {
+        for (l, names) in self.levels.iter().zip(&names) {
             let shape = [1, l.channels as i64, l.grid.1 as i64, l.grid.0 as i64];
-            b.output(&l.cls_feature, &shape);
-            b.output(&l.reg_feature, &shape);
+            for n in names {
+                b.output(n, &shape);
+            }
         }
         Ok(self.with_graph(b.into_graph()))
     }
@@ -249,7 +265,9 @@ impl Walk<'_> {
             if reg.inp != cls.inp {
                 return Err("the cls and reg features differ in channels".into());
             }
+            let branches = find_branches(self.graph, &cls_feature, &reg_feature);
             levels.push(HeadLevel {
+                branches,
                 stride,
                 grid: (w.div_ceil(stride) as usize, h.div_ceil(stride) as usize),
                 cls_feature,

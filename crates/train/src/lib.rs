@@ -19,10 +19,13 @@
 
 pub mod assign;
 pub mod augment;
+pub mod branch_graph;
+pub mod branch_vars;
 pub mod checkpoint;
 pub mod config;
 pub mod curves;
 pub mod data;
+pub mod dwconv;
 mod error;
 pub mod export;
 pub mod features;

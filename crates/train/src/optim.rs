@@ -30,6 +30,9 @@ pub struct AdamW {
     pub step: u64,
     /// Weight decay.
     pub weight_decay: f64,
+    /// Learning-rate factors by parameter name (1 when absent): the pretrained branch
+    /// convolutions learn slower than the new head.
+    pub lr_scale: HashMap<String, f64>,
 }
 
 impl AdamW {
@@ -44,6 +47,7 @@ impl AdamW {
             moments,
             step: 0,
             weight_decay,
+            lr_scale: HashMap::new(),
         })
     }
 
@@ -66,6 +70,7 @@ impl AdamW {
             } else {
                 0.0
             };
+            let lr = lr * self.lr_scale.get(name).copied().unwrap_or(1.0);
             let theta = var.as_tensor();
             let next = (theta.affine(1.0 - lr * decay, 0.0)? - update.affine(lr, 0.0)?)?;
             var.set(&next)?;

@@ -76,6 +76,9 @@ fn check_inputs(req: &TrainRequest) -> Result<Inputs> {
         strides,
         (spec.input.width, spec.input.height),
     )?;
+    if req.config.branches {
+        head.feature_names(true)?;
+    }
     if req.config.epochs == 0 || req.config.batch == 0 {
         return Err(TrainError::Data {
             path: req.out.clone(),
@@ -148,6 +151,7 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
     let threads = req.backend.effective_threads();
     let ex = FeatureExtractor::new(
         &inputs.head,
+        cfg.branches,
         &req.base.spec.input,
         &run.join("features.onnx"),
         &req.backend,
@@ -168,9 +172,12 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
     drop(ex);
 
     let classes = inputs.train.classes.clone();
-    let head = Head::new(&inputs.head, classes.len(), cfg.seed)?;
+    let head = Head::new(&inputs.head, classes.len(), cfg.seed, cfg.branches)?;
     let vars = head.named_vars();
     let mut opt = AdamW::new(&vars, cfg.weight_decay)?;
+    for (name, _) in vars.iter().filter(|(n, _)| Head::is_branch(n)) {
+        opt.lr_scale.insert(name.clone(), cfg.branch_lr);
+    }
     let mut state = RunState {
         epochs_done: 0,
         best_epoch: 0,

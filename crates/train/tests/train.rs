@@ -26,7 +26,8 @@ use semcell_testkit::{require, require_python, run_ok, workspace_root};
 use semcell_train::data::DataSource;
 use semcell_train::features::FeatureExtractor;
 use semcell_train::head::Head;
-use semcell_train::head_graph::find_head;
+use semcell_train::export::export;
+use semcell_train::head_graph::{find_head, HeadGraph};
 use semcell_train::validate::{decode_rows, output_rows, Decoding};
 use semcell_train::{checkpoint, train_detector, Quiet, TrainConfig, TrainOutcome, TrainRequest};
 
@@ -121,6 +122,7 @@ fn trained() -> Option<&'static Trained> {
             lr: 4e-3,
             patience: 12,
             min_instances: 1,
+            branches: true,
             ..TrainConfig::default()
         };
         let outcome = train_detector(&request(&data, &out, config), &mut Quiet).unwrap();
@@ -167,34 +169,50 @@ fn a_small_subset_trains_and_its_export_detects_the_training_objects() {
     }
 }
 
-/// The candle forward of the trained head on `img`'s f32 features: output rows.
+/// The trained head of the shared run (branches trained too).
+fn trained_head(t: &Trained) -> Head {
+    let graph = base_graph();
+    let head = Head::new(&graph, 3, 0, true).unwrap();
+    checkpoint::load(&head, None, &t.out.join("train/best.safetensors")).unwrap();
+    head
+}
+
+fn base_graph() -> HeadGraph {
+    let base = base_model();
+    find_head(&base.model_path, "output", &[8, 16, 32], (416, 416)).unwrap()
+}
+
+/// The candle forward of `head` on `img`'s f32 features: output rows.
 fn candle_rows(
-    t: &Trained,
+    head: &Head,
+    dir: &Path,
     img: &semcell_core::RgbImage,
     kind: BackendKind,
 ) -> (Vec<f32>, semcell_perception::Letterbox) {
     let base = base_model();
-    let graph = find_head(&base.model_path, "output", &[8, 16, 32], (416, 416)).unwrap();
-    let head = Head::new(&graph, 3, 0).unwrap();
-    checkpoint::load(&head, None, &t.out.join("train/best.safetensors")).unwrap();
+    let graph = base_graph();
     let options = BackendOptions { kind, threads: 2 };
+    let branches = head.trains_branches();
     let ex = FeatureExtractor::new(
         &graph,
+        branches,
         &base.spec.input,
-        &t.out.join(format!("features-{kind}.onnx")),
+        &dir.join(format!("features-{kind}-{branches}.onnx")),
         &options,
     )
     .unwrap();
     let (feats, lb) = ex.features_f32(img).unwrap();
-    let tensors: Vec<(Tensor, Tensor)> = feats
+    let tensors: Vec<Vec<Tensor>> = feats
         .iter()
         .zip(&graph.levels)
-        .map(|([c, r], l)| {
-            let rows = c.len() / l.channels;
-            (
-                Tensor::from_vec(c.clone(), (rows, l.channels), &head.device).unwrap(),
-                Tensor::from_vec(r.clone(), (rows, l.channels), &head.device).unwrap(),
-            )
+        .map(|(level, l)| {
+            level
+                .iter()
+                .map(|f| {
+                    let rows = f.len() / l.channels;
+                    Tensor::from_vec(f.clone(), (rows, l.channels), &head.device).unwrap()
+                })
+                .collect()
         })
         .collect();
     let rows = output_rows(&head.forward(&tensors, 1).unwrap()).unwrap();
@@ -218,9 +236,29 @@ fn backends() -> Vec<BackendKind> {
 #[test]
 fn the_export_equals_the_training_forward_in_tract_and_ort() {
     let Some(t) = trained() else { return };
-    let dirs = ModelDirs::new(vec![t.out.clone()]);
-    let model = dirs.find("tools3").unwrap();
-    let set = labels::read(Format::Ultralytics, &t.data, &ReadOptions::default())
+    let head = trained_head(t);
+    equal_to_the_forward(&head, &t.out, "tools3", &t.data, true);
+}
+
+#[test]
+fn a_head_only_export_equals_its_forward() {
+    // The other recipe (branches frozen): an untrained head with the base's reg/obj
+    // weights and a seeded cls, exported and run like the trained one.
+    let Some(t) = trained() else { return };
+    let head = Head::new(&base_graph(), 3, 5, false).unwrap();
+    let out = t.out.join("head-only");
+    let base = base_model();
+    let labels = ["a", "b", "c"].map(String::from);
+    export(&base_graph(), &head, &base.spec, &labels, "plain", &out).unwrap();
+    equal_to_the_forward(&head, &out, "plain", &t.data, false);
+}
+
+/// The exported model `name` in `dir` gives `head`'s candle forward on the first three
+/// images of `data`, and the same detections (some, if `detects`).
+fn equal_to_the_forward(head: &Head, dir: &Path, name: &str, data: &Path, detects: bool) {
+    let dirs = ModelDirs::new(vec![dir.to_path_buf()]);
+    let model = dirs.find(name).unwrap();
+    let set = labels::read(Format::Ultralytics, data, &ReadOptions::default())
         .unwrap()
         .0;
     for kind in backends() {
@@ -229,7 +267,7 @@ fn the_export_equals_the_training_forward_in_tract_and_ort() {
         detector.thresholds.score = 0.05;
         for image in set.images.iter().take(3) {
             let img = semcell_io::read_color(&image.file).unwrap();
-            let (want, lb) = candle_rows(t, &img, kind);
+            let (want, lb) = candle_rows(head, dir, &img, kind);
             let (input, _) = prepare(&img, detector.input());
             let got = detector.model().backend.run(input).unwrap();
             let got = got.get("output").unwrap();
@@ -261,7 +299,7 @@ fn the_export_equals_the_training_forward_in_tract_and_ort() {
             let theirs = detector.detect(&img).unwrap().detections;
             assert_eq!(ours.len(), theirs.len(), "{kind}");
             assert!(
-                !theirs.is_empty(),
+                !detects || !theirs.is_empty(),
                 "{kind}: nothing detected on a training image"
             );
             for (a, b) in ours.iter().zip(&theirs) {
@@ -438,6 +476,7 @@ fn resume_goes_on_exactly_where_the_run_stopped() {
         batch: 8,
         copies: 0,
         min_instances: 1,
+        branches: true,
         ..TrainConfig::default()
     };
     let straight = train_detector(
@@ -476,4 +515,39 @@ fn resume_goes_on_exactly_where_the_run_stopped() {
         err.starts_with(&state.display().to_string()) && err.contains("made for classes"),
         "{err}"
     );
+}
+
+#[test]
+fn the_branches_of_yolox_nano_are_found_and_other_convolutions_refused() {
+    let graph = base_graph();
+    for l in &graph.levels {
+        let b = l.branches.as_ref().unwrap();
+        assert_eq!((b.cls.len(), b.reg.len(), b.cls[0].dw.channels), (2, 2, 64));
+        assert_eq!(b.cls[0].dw.weight.len(), 64 * 9);
+    }
+    // The depthwise convolutions made dense (group 1): no branches to train, and a run
+    // asking for them is refused naming the base file, before anything is written.
+    let mut model = graph.model.clone();
+    let mut changed = 0;
+    for n in &mut model.graph.as_mut().unwrap().node {
+        for a in &mut n.attribute {
+            if a.name.as_deref() == Some("group") && a.i == Some(64) {
+                a.i = Some(1);
+                changed += 1;
+            }
+        }
+    }
+    assert!(changed >= 12, "{changed} depthwise convolutions");
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("dense.onnx");
+    std::fs::write(&path, semcell_onnx::Model(model).to_bytes()).unwrap();
+    let dense = find_head(&path, "output", &[8, 16, 32], (416, 416)).unwrap();
+    let why = dense.levels[0].branches.as_ref().unwrap_err();
+    assert!(why.contains("not a depthwise 3x3"), "{why}");
+    let err = Head::new(&dense, 3, 0, true).err().unwrap().to_string();
+    assert!(
+        err.starts_with(&path.display().to_string()) && err.contains("branch convolutions"),
+        "{err}"
+    );
+    assert!(Head::new(&dense, 3, 0, false).is_ok());
 }

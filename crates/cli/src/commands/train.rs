@@ -115,9 +115,13 @@ pub struct DetectorArgs {
     /// Go on from OUT/train/last.safetensors (same data and classes).
     #[arg(long)]
     resume: bool,
-    /// Also train the last convolution of each branch (not available yet: refused).
+    /// Also train the branch convolutions (YOLOX's cls_convs and reg_convs, from
+    /// their pretrained weights, at --branch-lr times the head's rate).
     #[arg(long)]
     train_convs: bool,
+    /// The branch convolutions' learning rate as a fraction of --lr.
+    #[arg(long, value_name = "X")]
+    branch_lr: Option<f64>,
     #[command(flatten)]
     models: ModelArgs,
 }
@@ -131,11 +135,6 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 }
 
 fn detector(a: DetectorArgs) -> anyhow::Result<ExitCode> {
-    if a.train_convs {
-        return Err(bad_input(anyhow::anyhow!(
-            "--train-convs: training the branch convolutions is not implemented yet (the head's 1x1 convs are)"
-        )));
-    }
     let defaults = TrainConfig::default();
     let config = TrainConfig {
         epochs: a.epochs.unwrap_or(defaults.epochs),
@@ -145,6 +144,8 @@ fn detector(a: DetectorArgs) -> anyhow::Result<ExitCode> {
         copies: a.copies.unwrap_or(defaults.copies),
         patience: a.patience.unwrap_or(defaults.patience),
         threads: a.models.threads,
+        branches: a.train_convs,
+        branch_lr: a.branch_lr.unwrap_or(defaults.branch_lr),
         ..defaults
     };
     let base = a.models.find(&a.base)?;
