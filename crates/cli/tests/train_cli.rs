@@ -45,4 +45,3 @@ fn a_training_folder_without_labels_exits_2_naming_it() {
     assert_bad_input(&o, &[s(&data.join("train/labels")), "no label files"]);
     assert!(!out.exists(), "--out was written");
 }
-

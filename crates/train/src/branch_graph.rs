@@ -77,8 +77,7 @@ fn silu_conv<'a>(g: &'a GraphProto, t: &str) -> Result<&'a NodeProto, String> {
     }
     for (a, b) in [(0, 1), (1, 0)] {
         let sig = producer(g, &mul.input[b])?;
-        if sig.op_type.as_deref() == Some("Sigmoid") && sig.input.first() == Some(&mul.input[a])
-        {
+        if sig.op_type.as_deref() == Some("Sigmoid") && sig.input.first() == Some(&mul.input[a]) {
             let conv = producer(g, &mul.input[a])?;
             if conv.op_type.as_deref() == Some("Conv") && conv.input.len() == 3 {
                 return Ok(conv);
@@ -90,7 +89,8 @@ fn silu_conv<'a>(g: &'a GraphProto, t: &str) -> Result<&'a NodeProto, String> {
 
 fn weights(g: &GraphProto, conv: &NodeProto) -> Result<(Vec<i64>, Vec<f32>, Vec<f32>), String> {
     let (w, b) = (&conv.input[1], &conv.input[2]);
-    let (dims, weight) = initializer_f32(g, w).ok_or_else(|| format!("{w:?} is no float weight"))?;
+    let (dims, weight) =
+        initializer_f32(g, w).ok_or_else(|| format!("{w:?} is no float weight"))?;
     let (_, bias) = initializer_f32(g, b).ok_or_else(|| format!("{b:?} is no float bias"))?;
     Ok((dims, weight, bias))
 }
@@ -119,7 +119,9 @@ fn block(g: &GraphProto, t: &str) -> Result<(Block, String), String> {
     }
     let (out, inp) = (out as usize, inp as usize);
     if weight.len() != out * inp || bias.len() != out || dweight.len() != inp * 9 {
-        return Err(format!("the block before {t:?} has weights of the wrong size"));
+        return Err(format!(
+            "the block before {t:?} has weights of the wrong size"
+        ));
     }
     Ok((
         Block {

@@ -4,6 +4,7 @@
 
 use candle_core::{Device, Tensor, Var};
 
+use crate::bias_silu::bias_silu;
 use crate::branch_graph::{Block, Depthwise3};
 use crate::dwconv::depthwise3;
 use crate::head::{conv_of, matrix};
@@ -43,14 +44,14 @@ impl BlockVars {
     /// `SiLU(pw(SiLU(dw(x))))` on `x` `[B, gh, gw, C]`.
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
         let (b, h, w, c) = x.dims4()?;
-        let y = depthwise3(x, self.dw_w.as_tensor())?
-            .broadcast_add(self.dw_b.as_tensor())?
-            .silu()?;
-        let y = y
-            .reshape((b * h * w, c))?
-            .matmul(self.pw_w.as_tensor())?
-            .broadcast_add(self.pw_b.as_tensor())?
-            .silu()?;
+        let y = bias_silu(
+            &depthwise3(x, self.dw_w.as_tensor())?,
+            self.dw_b.as_tensor(),
+        )?;
+        let y = bias_silu(
+            &y.reshape((b * h * w, c))?.matmul(self.pw_w.as_tensor())?,
+            self.pw_b.as_tensor(),
+        )?;
         Ok(y.reshape((b, h, w, c))?)
     }
 
@@ -74,4 +75,3 @@ impl BlockVars {
         })
     }
 }
-

@@ -107,8 +107,7 @@ fn weight_grad(x: &[f32], g: &[f32], (h, wd, c): (usize, usize, usize), dw: &mut
                 for xx in x0..x1 {
                     let src = (sy as usize * wd + (xx as isize + dx) as usize) * c;
                     let at = (y * wd + xx) * c;
-                    for ((a, &i), &gg) in acc.iter_mut().zip(&x[src..src + c]).zip(&g[at..at + c])
-                    {
+                    for ((a, &i), &gg) in acc.iter_mut().zip(&x[src..src + c]).zip(&g[at..at + c]) {
                         *a += i * gg;
                     }
                 }
@@ -232,7 +231,12 @@ mod tests {
         let ours = depthwise3(x.as_tensor(), w.as_tensor()).unwrap();
         let theirs = reference(x.as_tensor(), w.as_tensor());
         assert!(max_diff(&ours, &theirs) < 1e-5);
-        let g1 = (ours * &probe).unwrap().sum_all().unwrap().backward().unwrap();
+        let g1 = (ours * &probe)
+            .unwrap()
+            .sum_all()
+            .unwrap()
+            .backward()
+            .unwrap();
         let g2 = (theirs * &probe)
             .unwrap()
             .sum_all()
@@ -240,7 +244,10 @@ mod tests {
             .backward()
             .unwrap();
         for v in [&x, &w] {
-            let (a, b) = (g1.get(v.as_tensor()).unwrap(), g2.get(v.as_tensor()).unwrap());
+            let (a, b) = (
+                g1.get(v.as_tensor()).unwrap(),
+                g2.get(v.as_tensor()).unwrap(),
+            );
             assert!(max_diff(a, b) < 1e-4, "{}", max_diff(a, b));
         }
     }

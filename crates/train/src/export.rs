@@ -121,8 +121,24 @@ fn branch_nodes(b: &mut GraphBuilder, input: &str, blocks: &[Block], name: &str)
         let c = block.dw.channels as i64;
         let (o, i) = (block.pw.out as i64, block.pw.inp as i64);
         for (part, shape, weight, bias, kernel, group, pad) in [
-            ("dw", [c, 1, 3, 3], &block.dw.weight, &block.dw.bias, 3, c, 1),
-            ("pw", [o, i, 1, 1], &block.pw.weight, &block.pw.bias, 1, 1, 0),
+            (
+                "dw",
+                [c, 1, 3, 3],
+                &block.dw.weight,
+                &block.dw.bias,
+                3,
+                c,
+                1,
+            ),
+            (
+                "pw",
+                [o, i, 1, 1],
+                &block.pw.weight,
+                &block.pw.bias,
+                1,
+                1,
+                0,
+            ),
         ] {
             let n = format!("{name}{k}.{part}");
             let w = b.initializer_f32(&format!("{n}.weight"), &shape, weight);

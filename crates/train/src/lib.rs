@@ -19,6 +19,7 @@
 
 pub mod assign;
 pub mod augment;
+pub mod bias_silu;
 pub mod branch_graph;
 pub mod branch_vars;
 pub mod checkpoint;

@@ -60,6 +60,10 @@ impl AdamW {
             let Some(g) = grads.get(var.as_tensor()) else {
                 continue;
             };
+            // Detached: a gradient computed through other parameters (the branches'
+            // products) carries its op history, which the moments would otherwise keep
+            // alive step after step (20 GB after an epoch of branch training).
+            let g = g.detach();
             let (m, v) = self.moments.get_mut(name).expect("moments for every var");
             *m = (m.affine(B1, 0.0)? + g.affine(1.0 - B1, 0.0)?)?;
             *v = (v.affine(B2, 0.0)? + g.sqr()?.affine(1.0 - B2, 0.0)?)?;

@@ -26,7 +26,8 @@ Examples:
   semcell dataset split --format labelme in/ out/ --parts train=0.8,valid=0.2 --seed 1
   semcell dataset merge --format yolo --to coco --out all/ a/ b/
   semcell dataset map --format coco in/ out/ --rename Hammer=hammer --drop Hand
-  semcell dataset crops --format ultralytics ../shared/data/tools/rokey crops/ --size 257";
+  semcell dataset crops --format ultralytics ../shared/data/tools/rokey crops/ --size 257
+  semcell dataset synth synth-views/ --train-seeds 1..=18 --valid-seeds 19..=20";
 
 /// Arguments of `semcell dataset`.
 #[derive(Debug, clap::Args)]
@@ -53,6 +54,8 @@ enum Command {
     /// The segmenter's training set: each labelled mask cut out with a margin, resized
     /// to the segmenter's input, as image + VOC palette mask pairs.
     Crops(CropsArgs),
+    /// Rendered synthetic cells as a detection dataset (train and valid splits by seed).
+    Synth(super::dataset_synth::SynthArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -198,6 +201,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
+        Command::Synth(a) => super::dataset_synth::run(a),
         Command::Check(a) => {
             let (set, problems) = read(&a)?;
             for p in &problems {

@@ -13,6 +13,7 @@ use semcell_metrics::EvalError;
 use crate::exit::bad_input;
 
 mod sweep;
+mod synthetic;
 
 const DETECTIONS_HELP: &str = "\
 Evaluates a COCO results file (a JSON array of {image_id, category_id, bbox, score}, or
@@ -104,6 +105,10 @@ enum Which {
     /// Segmenter input-size sweep: PA, mPA, mIoU, fwIoU and time per size.
     #[command(after_help = SWEEP_HELP)]
     Sweep(sweep::SweepArgs),
+    /// The online stage on rendered cells against their truth: tools found in their
+    /// regions and 3D centroid errors, with a detector (e.g. one taught on other seeds)
+    /// or the oracle.
+    Synthetic(synthetic::SyntheticArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -165,6 +170,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Which::Detections(a) => detections(a),
         Which::Masks(a) => masks(a),
         Which::Sweep(a) => sweep::run(a),
+        Which::Synthetic(a) => synthetic::run(a),
     }
 }
 

@@ -4,6 +4,7 @@ pub mod bench;
 pub mod capture;
 pub mod cloud;
 pub mod dataset;
+pub mod dataset_synth;
 pub mod demo;
 pub mod detect;
 pub mod eval;

@@ -1,0 +1,118 @@
+//! `semcell dataset synth`: rendered synthetic cells as a labelled detection dataset
+//! (ultralytics, train and valid splits by seed), the training set of a detector taught
+//! the cell's own objects (`semcell train detector`), whose online stage
+//! `semcell eval synthetic` then measures on other seeds.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Context;
+use semcell_io::labels::{self, Format, LabelSet};
+use semcell_synth::{detector_classes, labelled_views, SynthCell, SynthConfig, SynthError};
+
+use crate::exit::bad_input;
+use crate::frame_args::FrameRange;
+
+/// Arguments of `semcell dataset synth`.
+#[derive(Debug, clap::Args)]
+pub struct SynthArgs {
+    /// The output folder (an ultralytics dataset, replaced whole).
+    output: PathBuf,
+    /// Seeds of the training views (`A..B`, `A..=B`).
+    #[arg(long, value_name = "A..B", default_value = "1..=18")]
+    train_seeds: FrameRange,
+    /// Seeds of the validation views.
+    #[arg(long, value_name = "A..B", default_value = "19..=20")]
+    valid_seeds: FrameRange,
+    /// Views rendered per cell.
+    #[arg(long, default_value_t = 12)]
+    frames: usize,
+    /// Objects with fewer visible pixels get no box.
+    #[arg(long, default_value_t = 30)]
+    min_pixels: usize,
+}
+
+fn seeds(r: &FrameRange, flag: &str) -> anyhow::Result<Vec<u64>> {
+    let end = r
+        .end
+        .ok_or_else(|| bad_input(anyhow::anyhow!("--{flag}: give an end (A..B or A..=B)")))?;
+    if end <= r.start {
+        return Err(bad_input(anyhow::anyhow!(
+            "--{flag}: no seeds in the range"
+        )));
+    }
+    Ok((r.start as u64..end as u64).collect())
+}
+
+/// The cell of `config`, or `None` (said on stderr) when its seed's layout has no room
+/// for the objects: such seeds are skipped, as a renderer of training views should.
+pub fn generate(config: &SynthConfig) -> anyhow::Result<Option<SynthCell>> {
+    match SynthCell::generate(config) {
+        Ok(cell) => Ok(Some(cell)),
+        Err(e @ SynthError::Layout { .. }) => {
+            eprintln!("skipped: {e}");
+            Ok(None)
+        }
+        Err(e) => Err(e.into()),
+    }
+}
+
+/// Runs `semcell dataset synth`.
+pub fn run(a: SynthArgs) -> anyhow::Result<ExitCode> {
+    let train = seeds(&a.train_seeds, "train-seeds")?;
+    let valid = seeds(&a.valid_seeds, "valid-seeds")?;
+    if let Some(s) = train.iter().find(|s| valid.contains(s)) {
+        return Err(bad_input(anyhow::anyhow!(
+            "seed {s} is in both --train-seeds and --valid-seeds"
+        )));
+    }
+    if a.frames == 0 {
+        return Err(bad_input(anyhow::anyhow!("--frames must be at least 1")));
+    }
+    // The rendered views wait beside the output until the dataset writer copies them.
+    let staging = PathBuf::from(format!(
+        "{}.views-{}",
+        a.output.display(),
+        std::process::id()
+    ));
+    let mut set = LabelSet::new(detector_classes());
+    let mut rendered = [0usize; 2];
+    for (k, (split, list)) in [("train", &train), ("valid", &valid)]
+        .into_iter()
+        .enumerate()
+    {
+        for &seed in list {
+            let config = SynthConfig {
+                frames: a.frames,
+                ..SynthConfig::with_seed(seed)
+            };
+            let Some(cell) = generate(&config)? else {
+                continue;
+            };
+            let prefix = format!("seed{seed:03}");
+            set.images.extend(labelled_views(
+                &cell,
+                &staging,
+                &prefix,
+                split,
+                a.min_pixels,
+            )?);
+            rendered[k] += 1;
+        }
+    }
+    let written = labels::write(Format::Ultralytics, &set, &a.output)
+        .with_context(|| format!("writing {}", a.output.display()));
+    std::fs::remove_dir_all(&staging).ok();
+    written?;
+    let objects: usize = set.images.iter().map(|i| i.objects.len()).sum();
+    println!(
+        "{} views ({} train cells, {} valid cells, {} views each), {objects} boxes of {} classes -> {}",
+        set.images.len(),
+        rendered[0],
+        rendered[1],
+        a.frames,
+        set.classes.len(),
+        a.output.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,172 @@
+//! `semcell eval synthetic`: the online stage on rendered cells against their exact
+//! truth, with a real detector (e.g. one taught on other seeds by `semcell dataset
+//! synth` + `semcell train detector`) and depth-based box segmentation, or the oracle.
+//!
+//! Per view: the survey (offline stage) with the perceiver, then the online request
+//! for every tool of the ontology. A tool counts when the truth places it on its
+//! related static object, that object is in view and the tool shows at least
+//! `--min-pixels` pixels. It is **found** when the answer for its class has an instance
+//! whose box overlaps the truth's visible box by IoU >= 0.5; its **centroid error** is
+//! `|c - c_truth|` between the instance's 3D centroid and the truth's visible-surface
+//! centroid, in the camera frame, for tools not cut by the image border.
+
+use std::process::ExitCode;
+
+use semcell_recon::config::{OfflineConfig, OnlineConfig};
+use semcell_recon::offline::survey;
+use semcell_recon::online::{search, OnlineRequest};
+use semcell_recon::perceiver::Perceiver;
+use semcell_recon::{ModelPerceiver, OraclePerceiver};
+use semcell_synth::{SynthCell, SynthConfig};
+
+use crate::commands::dataset_synth::generate;
+
+use crate::commands::models::ModelArgs;
+use crate::exit::bad_input;
+use crate::frame_args::FrameRange;
+
+/// Arguments of `semcell eval synthetic`.
+#[derive(Debug, clap::Args)]
+pub struct SyntheticArgs {
+    /// The detector (a spec name on the models path, or a spec file); depth-based box
+    /// segmentation makes its masks.
+    #[arg(long, value_name = "MODEL", required_unless_present = "oracle")]
+    model: Option<String>,
+    /// The oracle (exact truth) instead of a model: the reference.
+    #[arg(long, conflicts_with = "model")]
+    oracle: bool,
+    /// Seeds of the cells (`A..B`, `A..=B`).
+    #[arg(long, value_name = "A..B", default_value = "21..=30")]
+    seeds: FrameRange,
+    /// Views rendered per cell.
+    #[arg(long, default_value_t = 6)]
+    frames: usize,
+    /// Tools with fewer visible pixels are not counted.
+    #[arg(long, default_value_t = 200)]
+    min_pixels: usize,
+    /// Centroid tolerance, metres.
+    #[arg(long, default_value_t = 0.02)]
+    tolerance: f64,
+    /// Fail (exit code 1) when fewer than this fraction are found in their regions.
+    #[arg(long, value_name = "F")]
+    min_found: Option<f64>,
+    #[command(flatten)]
+    models: ModelArgs,
+}
+
+#[derive(Debug, Default)]
+struct Tally {
+    counted: usize,
+    found: usize,
+    errors: Vec<f64>,
+}
+
+fn evaluate(cell: &SynthCell, p: &dyn Perceiver, a: &SyntheticArgs) -> anyhow::Result<Tally> {
+    let mut t = Tally::default();
+    for f in &cell.frames {
+        let s = survey(&f.frame, p, &OfflineConfig::default())?;
+        let found = search(
+            &f.frame,
+            &s.survey,
+            &cell.ontology,
+            p,
+            &OnlineRequest::default(),
+            &OnlineConfig::default(),
+        )?;
+        for v in &f.visible {
+            let Some(truth) = cell.object(v.id) else {
+                continue;
+            };
+            let parent_seen = truth
+                .parent_static
+                .is_some_and(|id| f.visible(id).is_some());
+            if truth.on_related_static != Some(true) || v.pixels < a.min_pixels || !parent_seen {
+                continue;
+            }
+            t.counted += 1;
+            let hit = found
+                .answers
+                .iter()
+                .filter(|ans| ans.object == truth.class)
+                .flat_map(|ans| &ans.instances)
+                .filter(|i| i.bbox.iou(&v.bbox) >= 0.5)
+                .max_by(|x, y| x.bbox.iou(&v.bbox).total_cmp(&y.bbox.iou(&v.bbox)));
+            let Some(hit) = hit else { continue };
+            t.found += 1;
+            if let (Some(g), false) = (&hit.geometry, v.touches_border) {
+                t.errors
+                    .push((g.centroid_m - v.visible_centroid_camera).length());
+            }
+        }
+    }
+    Ok(t)
+}
+
+/// Runs `semcell eval synthetic`.
+pub fn run(a: SyntheticArgs) -> anyhow::Result<ExitCode> {
+    let end = a
+        .seeds
+        .end
+        .filter(|&e| e > a.seeds.start)
+        .ok_or_else(|| bad_input(anyhow::anyhow!("--seeds: give a range with an end")))?;
+    let model = match &a.model {
+        Some(m) => Some(ModelPerceiver::load(
+            &a.models.dirs(),
+            m,
+            None,
+            &a.models.backend_options(),
+            Default::default(),
+        )?),
+        None => None,
+    };
+    println!(
+        "{:>5} {:>8} {:>6} {:>8} {:>10} {:>10}",
+        "seed", "counted", "found", "found%", "<= tol", "median cm"
+    );
+    let mut all = Tally::default();
+    for seed in a.seeds.start as u64..end as u64 {
+        let Some(cell) = generate(&SynthConfig {
+            frames: a.frames,
+            ..SynthConfig::with_seed(seed)
+        })?
+        else {
+            continue;
+        };
+        let oracle;
+        let p: &dyn Perceiver = match &model {
+            Some(m) => m,
+            None => {
+                oracle = OraclePerceiver::from_cell(&cell);
+                &oracle
+            }
+        };
+        let t = evaluate(&cell, p, &a)?;
+        print_row(&seed.to_string(), &t, a.tolerance);
+        all.counted += t.counted;
+        all.found += t.found;
+        all.errors.extend(t.errors);
+    }
+    print_row("all", &all, a.tolerance);
+    let fraction = all.found as f64 / all.counted.max(1) as f64;
+    if a.min_found.is_some_and(|m| fraction < m) {
+        eprintln!("found {fraction:.3} of the tools, below --min-found");
+        return Ok(ExitCode::from(1));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_row(name: &str, t: &Tally, tol: f64) {
+    let within = t.errors.iter().filter(|&&e| e <= tol).count();
+    let mut e = t.errors.clone();
+    e.sort_by(f64::total_cmp);
+    let median = e.get(e.len() / 2).map_or(f64::NAN, |m| 100.0 * m);
+    println!(
+        "{name:>5} {:>8} {:>6} {:>7.1}% {:>4}/{:<5} {:>10.2}",
+        t.counted,
+        t.found,
+        100.0 * t.found as f64 / t.counted.max(1) as f64,
+        within,
+        e.len(),
+        median
+    );
+}
