@@ -70,14 +70,56 @@ impl LiveMap {
         }
     }
 
-    /// Confirms tentative instances seen in `confirm_frames` frames; a confirmed one
-    /// that matches a recent absence becomes that instance, moved.
+    /// Counts a miss for each tentative instance this frame did not observe although
+    /// its cells met the measured depth (a change test with a verdict: in view, not
+    /// mostly occluded).
+    pub(crate) fn tentative_misses(
+        &mut self,
+        frame: &RgbdFrame,
+        labels: &LabelImage,
+        excluded: &[u16],
+        seen: &[bool],
+    ) {
+        let coder = *self.tree.coder();
+        let tol = self.config.surface_tolerance_m;
+        for k in 0..self.instances.len() {
+            if seen.get(k).copied().unwrap_or(false)
+                || self.instances[k].state != InstanceState::Tentative
+            {
+                continue;
+            }
+            let class_id = self.classes.id(&self.instances[k].class).unwrap_or(0);
+            let cells: Vec<OcTreeKey> = self.instances[k]
+                .leaves
+                .iter()
+                .map(|&(m, _)| OcTreeKey::from_morton(m))
+                .collect();
+            let votes = depth_votes(frame, labels, &coder, &cells, class_id, excluded, tol);
+            if votes.verdict(MIN_TEST_CELLS).is_some() {
+                self.instances[k].misses += 1;
+            }
+        }
+    }
+
+    /// Confirms tentative instances that pass Eq. L.3: observed in `confirm_frames`
+    /// frames, and in at least `confirm_hit_ratio` of the frames that had them in view
+    /// (`h >= N` and `h >= r (h + m)`, `h` observations, `m` misses): an object is
+    /// confirmed by a detector that sees it consistently, not by a few flickers over
+    /// many views; and the map must hold one of its cells occupied with its class (the
+    /// fused evidence agrees, Eq. F.1-F.4). A confirmed one that matches a recent absence becomes that instance,
+    /// moved.
     pub(crate) fn confirm(&mut self, i: usize, report: &mut FrameReport) {
         let need = self.config.confirm_frames;
+        let ratio = self.config.confirm_hit_ratio;
         let ready: Vec<u32> = self
             .instances
             .iter()
             .filter(|t| t.state == InstanceState::Tentative && t.observations >= need)
+            .filter(|t| f64::from(t.observations) >= ratio * f64::from(t.observations + t.misses))
+            .filter(|t| {
+                let id = self.classes.id(&t.class).unwrap_or(0);
+                !t.core_keys(&self.tree, id).is_empty()
+            })
             .map(|t| t.id)
             .collect();
         for id in ready {
@@ -150,10 +192,30 @@ impl LiveMap {
             a.state = InstanceState::Moved;
             a.state_frame = i;
             a.absent_votes = 0;
+            a.misses = 0;
             a.update_geometry(&self.tree, class_id);
             report.moved.push(old);
             tracing::info!(id = old, from = ?a.moved_from_world, to = ?a.centroid_world, "instance moved");
         }
+    }
+
+    /// Takes out of the live map the live instances none of whose cells the map holds
+    /// occupied with their class any more (their evidence went to other classes, or
+    /// their cells were cleared): the map is the memory, an instance is a view of it.
+    pub(crate) fn drop_unsupported(&mut self, report: &mut FrameReport) {
+        let tree = &self.tree;
+        let classes = &self.classes;
+        self.instances.retain(|t| {
+            if !t.state.is_live() {
+                return true;
+            }
+            let id = classes.id(&t.class).unwrap_or(0);
+            let keep = !t.core_keys(tree, id).is_empty();
+            if !keep {
+                report.dropped.push(t.id);
+            }
+            keep
+        });
     }
 
     /// Merges instances of one class whose core cells overlap by `merge_overlap` of the

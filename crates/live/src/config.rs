@@ -30,6 +30,9 @@ pub struct LiveConfig {
     pub min_overlap: f64,
     /// A tentative instance is confirmed after this many frames that observe it.
     pub confirm_frames: u32,
+    /// ... and observed in at least this fraction of the frames that had it in view
+    /// (Eq. L.3).
+    pub confirm_hit_ratio: f64,
     /// A tentative instance not observed for this many frames is dropped.
     pub tentative_timeout_frames: u32,
     /// A confirmed instance is absent after this many consecutive frames whose depth
@@ -80,6 +83,7 @@ impl Default for LiveConfig {
             min_mask_px: 30,
             min_overlap: 0.3,
             confirm_frames: 3,
+            confirm_hit_ratio: 0.5,
             tentative_timeout_frames: 30,
             absent_frames: 3,
             surface_tolerance_m: 0.02,
@@ -101,6 +105,12 @@ impl LiveConfig {
         }
         if !(0.0..=1.0).contains(&self.min_overlap) || !(0.0..=1.0).contains(&self.merge_overlap) {
             return Err("min_overlap and merge_overlap must be in [0, 1]".into());
+        }
+        if !(0.0..=1.0).contains(&self.confirm_hit_ratio) {
+            return Err(format!(
+                "confirm_hit_ratio = {}: must be in [0, 1]",
+                self.confirm_hit_ratio
+            ));
         }
         if self.confirm_frames == 0 || self.absent_frames == 0 {
             return Err("confirm_frames and absent_frames must be at least 1".into());

@@ -87,6 +87,9 @@ pub struct Instance {
     pub state_frame: usize,
     /// Consecutive frames whose change test found its place empty.
     pub absent_votes: u32,
+    /// While tentative: frames that had it in view (its cells at or behind the measured
+    /// surface, not occluded) and did not observe it (Eq. L.3).
+    pub misses: u32,
     /// For a moved instance: its centroid before the move.
     pub moved_from_world: Option<DVec3>,
 }
@@ -115,6 +118,7 @@ impl Instance {
             state: InstanceState::Tentative,
             state_frame: frame,
             absent_votes: 0,
+            misses: 0,
             moved_from_world: None,
         }
     }

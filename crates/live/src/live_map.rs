@@ -39,6 +39,9 @@ pub struct FrameReport {
     pub moved: Vec<u32>,
     /// `(kept, merged into it)` duplicate pairs.
     pub merged: Vec<(u32, u32)>,
+    /// Live instances the map no longer supports (none of their cells holds their
+    /// class), taken out of the live map.
+    pub dropped: Vec<u32>,
     /// The occupancy insertion.
     pub insert: InsertStats,
 }
@@ -203,11 +206,17 @@ impl LiveMap {
             }
         }
         self.change_tests(frame, &perception.labels, &excluded, &seen, &mut report);
+        self.tentative_misses(frame, &perception.labels, &excluded, &seen);
         self.confirm(i, &mut report);
         self.merge_duplicates(&mut report);
+        self.drop_unsupported(&mut report);
         let timeout = self.config.tentative_timeout_frames as usize;
+        let need = self.config.confirm_frames;
+        // Eq. L.3: a tentative instance missed `confirm_frames` more often than seen,
+        // or not seen for the timeout, is dropped.
         self.instances.retain(|inst| {
-            inst.state != InstanceState::Tentative || i - inst.last_seen_frame <= timeout
+            inst.state != InstanceState::Tentative
+                || (i - inst.last_seen_frame <= timeout && inst.misses < inst.observations + need)
         });
         self.frames += 1;
         tracing::debug!(?report, "live frame");

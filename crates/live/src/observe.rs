@@ -10,6 +10,7 @@ use semcell_core::glam::DVec3;
 use semcell_core::{ClassTable, Image, LabelImage, Mask, RgbdFrame, SegmentedObject, LABEL_NONE};
 use semcell_map::fusion::FusedOctree;
 
+use super::gate::tolerance_m;
 use super::LiveConfig;
 
 /// One object of one frame, of a class that makes instances.
@@ -66,8 +67,61 @@ pub fn paint_labels(
     (labels, scores)
 }
 
+/// The pixels of an object's mask whose depth lies on the object (Eq. L.2): a
+/// detector's box-shaped or bleeding mask also covers what is behind and in front of
+/// the object, and those points would give the background the object's class and pull
+/// its centroid. With `z_med` the median measured depth under the mask and `s` the
+/// diagonal of the mask's pixel box at that depth (`s = z_med sqrt((w_px / fx)^2 +
+/// (h_px / fy)^2)`: an object is not deeper than its extent across the view, to within
+/// its tilt), a pixel with depth `z` is kept when
+/// `|z - z_med| <= s + tau(z_med)` (`tau`: Eq. L.1's tolerance, the sensor noise).
+/// Pixels without depth are kept (they add no point). `None` when the mask has no
+/// depth at all.
+pub fn depth_inliers(frame: &RgbdFrame, mask: &Mask, config: &LiveConfig) -> Option<Mask> {
+    let (w, h) = frame.depth.size();
+    let mut depths = Vec::new();
+    let (mut x0, mut y0, mut x1, mut y1) = (u32::MAX, u32::MAX, 0u32, 0u32);
+    for y in 0..h {
+        for x in 0..w {
+            if !mask.get(x, y) {
+                continue;
+            }
+            (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
+            if let Some(z) = frame.depth_m(x, y) {
+                depths.push(z as f64);
+            }
+        }
+    }
+    if depths.is_empty() {
+        return None;
+    }
+    let mid = depths.len() / 2;
+    let z_med = *depths.select_nth_unstable_by(mid, f64::total_cmp).1;
+    let k = &frame.intrinsics;
+    let (w_m, h_m) = (
+        f64::from(x1 - x0 + 1) * z_med / k.fx,
+        f64::from(y1 - y0 + 1) * z_med / k.fy,
+    );
+    // Eq. L.2: the depth band of the object.
+    let band = (w_m * w_m + h_m * h_m).sqrt() + tolerance_m(&config.gate, z_med);
+    let mut out = mask.clone();
+    for y in y0..=y1 {
+        for x in x0..=x1 {
+            if mask.get(x, y)
+                && frame
+                    .depth_m(x, y)
+                    .is_some_and(|z| (z as f64 - z_med).abs() > band)
+            {
+                out.set(x, y, false);
+            }
+        }
+    }
+    Some(out)
+}
+
 /// Paints the objects into label and score images ([`paint_labels`]) and
-/// back-projects the instance-class ones.
+/// back-projects the instance-class ones, their masks cut to their depth band first
+/// ([`depth_inliers`]; people and static objects keep their masks).
 pub fn prepare(
     frame: &RgbdFrame,
     objects: &[SegmentedObject],
@@ -76,6 +130,22 @@ pub fn prepare(
     config: &LiveConfig,
 ) -> FramePerception {
     let (w, h) = frame.depth.size();
+    let objects: Vec<SegmentedObject> = objects
+        .iter()
+        .map(|o| {
+            let class = &o.detection.label;
+            let instance_class =
+                !(config.person_classes.contains(class) || config.static_classes.contains(class));
+            match (instance_class && o.mask.size() == (w, h))
+                .then(|| depth_inliers(frame, &o.mask, config))
+                .flatten()
+            {
+                Some(mask) => SegmentedObject::new(o.detection.clone(), mask),
+                None => o.clone(),
+            }
+        })
+        .collect();
+    let objects = &objects[..];
     let (labels, scores) = paint_labels(frame, objects, classes);
     let pose = frame.world_from_camera.unwrap_or_default();
     let k = &frame.intrinsics;

@@ -28,7 +28,7 @@ use super::{LiveConfig, LiveError, LiveMap};
 /// `instances.json`'s `format` field.
 pub const LIVE_FORMAT: &str = "semcell-live";
 /// `instances.json`'s `version` field.
-pub const LIVE_VERSION: u32 = 1;
+pub const LIVE_VERSION: u32 = 2;
 
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

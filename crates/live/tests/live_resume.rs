@@ -111,7 +111,15 @@ fn resume_is_exact_and_bad_files_are_refused() {
 
     let inst = dir.join("instances.json");
     let text = std::fs::read_to_string(&inst).unwrap();
-    std::fs::write(&inst, text.replacen("\"version\": 1", "\"version\": 0", 1)).unwrap();
+    std::fs::write(
+        &inst,
+        text.replacen(
+            &format!("\"version\": {}", semcell_live::LIVE_VERSION),
+            "\"version\": 0",
+            1,
+        ),
+    )
+    .unwrap();
     let err = LiveMap::load(&dir).unwrap_err().to_string();
     assert!(
         err.contains("instances.json") && err.contains("version 0") && !err.contains('\n'),
