@@ -5,6 +5,8 @@
 //!   three perception configurations, with per-stage times, summaries and figures.
 //! - [`fusion`]: fusion speed of posed sequences (the live map's integrate path,
 //!   occupancy alone, the whole live step) for peers on the same input.
+//! - [`live`]: the live map's figures: stability and held-back frames on a real
+//!   sequence, the synthetic sequences' figures against their truth.
 //! - [`sweep`]: the segmenter at input sizes 64-512 on COCO boxes (the design's
 //!   Table 5.2): PA/mPA/mIoU/fwIoU and time per size.
 //!
@@ -16,5 +18,6 @@
 //! ```
 
 pub mod fusion;
+pub mod live;
 pub mod sweep;
 pub mod trials;

@@ -119,18 +119,15 @@ pub fn depth_inliers(frame: &RgbdFrame, mask: &Mask, config: &LiveConfig) -> Opt
     Some(out)
 }
 
-/// Paints the objects into label and score images ([`paint_labels`]) and
-/// back-projects the instance-class ones, their masks cut to their depth band first
-/// ([`depth_inliers`]; people and static objects keep their masks).
-pub fn prepare(
+/// The objects with the masks of the instance classes cut to their depth band
+/// ([`depth_inliers`]); people and static objects keep their masks.
+pub fn cut_to_depth(
     frame: &RgbdFrame,
     objects: &[SegmentedObject],
-    classes: &mut ClassTable,
-    tree: &FusedOctree,
     config: &LiveConfig,
-) -> FramePerception {
+) -> Vec<SegmentedObject> {
     let (w, h) = frame.depth.size();
-    let objects: Vec<SegmentedObject> = objects
+    objects
         .iter()
         .map(|o| {
             let class = &o.detection.label;
@@ -144,8 +141,32 @@ pub fn prepare(
                 None => o.clone(),
             }
         })
-        .collect();
-    let objects = &objects[..];
+        .collect()
+}
+
+/// The class and score images the live map fuses for `frame`'s perceived `objects`:
+/// [`cut_to_depth`], then [`paint_labels`].
+pub fn fused_labels(
+    frame: &RgbdFrame,
+    objects: &[SegmentedObject],
+    classes: &mut ClassTable,
+    config: &LiveConfig,
+) -> (LabelImage, Image<f32>) {
+    paint_labels(frame, &cut_to_depth(frame, objects, config), classes)
+}
+
+/// Paints the objects into label and score images ([`paint_labels`]) and
+/// back-projects the instance-class ones, their masks cut to their depth band first
+/// ([`cut_to_depth`]).
+pub fn prepare(
+    frame: &RgbdFrame,
+    objects: &[SegmentedObject],
+    classes: &mut ClassTable,
+    tree: &FusedOctree,
+    config: &LiveConfig,
+) -> FramePerception {
+    let (w, h) = frame.depth.size();
+    let objects = &cut_to_depth(frame, objects, config)[..];
     let (labels, scores) = paint_labels(frame, objects, classes);
     let pose = frame.world_from_camera.unwrap_or_default();
     let k = &frame.intrinsics;

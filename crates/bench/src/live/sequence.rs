@@ -1,14 +1,16 @@
-//! The figures of the issue's "done when" for one synthetic sequence and one
-//! perceiver, measured against the sequence's exact truth (shared by the oracle and the
-//! real-detector tests).
-
-#![allow(dead_code)] // each test file reads a part
+//! The live map's figures on one synthetic sequence and one perceiver, measured
+//! against the sequence's exact truth (`semcell_synth::Sequence`): the steady tools'
+//! instances (one each, no id switch, centroid error), the removed tool (absent after
+//! how many frames of its place in view, its leaves free 10 frames later), the moved
+//! tool (reported, its new place), the added tool (confirmed after how many frames),
+//! the occluded tool (kept) and the person (no instance, no occupied leaf).
 
 use semcell_core::glam::DVec3;
 use semcell_core::Aabb;
 use semcell_live::{FrameCost, InstanceState, LiveConfig, LiveMap};
 use semcell_recon::Perceiver;
 use semcell_synth::{EventKind, Sequence};
+use serde::Serialize;
 
 /// The map's leaf size in these runs, metres.
 pub const RES: f64 = 0.02;
@@ -25,15 +27,20 @@ fn nearest(map: &LiveMap, class: &str, p: DVec3, reach: f64) -> Option<u32> {
 }
 
 /// The figures of one run (see the issue's "done when").
-#[derive(Debug, Default)]
+#[derive(Debug, Default, Clone, Serialize)]
 pub struct Figures {
     /// Tools present in every frame.
     pub steady_total: usize,
     /// Of those, seen and made an instance near their truth.
     pub steady_tools: usize,
+    /// Of those, the ones with exactly one live instance of their class near them at
+    /// the end.
     pub steady_one_instance: usize,
+    /// Changes of the instance nearest a steady tool's truth over the run.
     pub id_switches: usize,
+    /// The largest distance between a steady tool's instance centroid and its truth.
     pub worst_centroid_error_m: f64,
+    /// Frames from the removed tool's place coming into view to its instance absent.
     pub removed_absent_after: Option<usize>,
     /// Leaves labelled as the removed tool before its removal.
     pub removed_leaves: usize,
@@ -43,20 +50,25 @@ pub struct Figures {
     pub removed_leaves_above: usize,
     /// Of those, free 10 frames after its place is in view.
     pub removed_free_fraction: Option<f64>,
+    /// The moved tool's instance ends in state `moved`.
     pub moved_reported: bool,
+    /// Its centroid's distance from the tool's new place.
     pub moved_error_m: f64,
+    /// Frames from the added tool's place coming into view to a live instance there.
     pub added_confirmed_after: Option<usize>,
+    /// The occluded tool's instance is live at the end.
     pub occluded_kept: bool,
+    /// Frames the box covers it.
     pub occluded_frames: usize,
+    /// Instances of class person, and live instances where the person walked.
     pub person_instances: usize,
     /// Occupied leaves inside the person's box, summed over the frames it walks.
     pub person_leaves: usize,
 }
 
-/// Runs the live map over `seq` with `perceiver` on every whole frame and measures the
-/// figures.
-/// The issue's figures for one run (`what` names it in messages): every check of the
-/// issue, with the centroid bound `centroid_voxels` (tolerances and why at the callers).
+/// Asserts the issue's figures for one run (`what` names it in messages): every check
+/// of the issue, with the centroid bound `centroid_voxels` (tolerances and why at the
+/// callers). For tests.
 pub fn assert_figures(fig: &Figures, what: &str, centroid_voxels: f64) {
     let f = format!("{what}: {fig:?}");
     assert!(fig.steady_tools >= 4, "most steady tools are seen: {f}");
@@ -76,6 +88,8 @@ pub fn assert_figures(fig: &Figures, what: &str, centroid_voxels: f64) {
     assert_eq!(fig.person_leaves, 0, "{f}");
 }
 
+/// Runs the live map over `seq` with `perceiver` on every whole frame and measures the
+/// figures.
 pub fn run_sequence(seq: &Sequence, perceiver: &dyn Perceiver) -> Figures {
     run_with(seq, perceiver, false).0
 }
@@ -266,6 +280,6 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
             })
         })
         .count();
-    eprintln!("seed {seed} (gated: {gated}): {fig:?}");
+    tracing::info!(seed, gated, ?fig, "live sequence figures");
     (fig, costs)
 }

@@ -1,11 +1,9 @@
 //! The live map on synthetic sequences with oracle perception (exact labels), against
 //! the sequences' exact truth: the "done when" figures, per seed.
 
-mod sequence_figures;
-
+use semcell_bench::live::sequence::{assert_figures, run_sequence, Figures};
 use semcell_recon::OraclePerceiver;
 use semcell_synth::{Sequence, SequenceConfig};
-use sequence_figures::{assert_figures, run_sequence, Figures};
 
 fn run_seed(seed: u64) -> Figures {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();

@@ -3,12 +3,10 @@
 //! as `live_sequence.rs`), and on the static stretch before the first event only a
 //! small part of each non-key frame is perceived.
 
-mod sequence_figures;
-
+use semcell_bench::live::sequence::{assert_figures, run_sequence_gated};
 use semcell_live::{LiveConfig, PerceptionPath};
 use semcell_recon::OraclePerceiver;
 use semcell_synth::{EventKind, Sequence, SequenceConfig};
-use sequence_figures::{assert_figures, run_sequence_gated};
 
 fn check(seed: u64) {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();

@@ -1,0 +1,249 @@
+//! Held-back frames: does the map predict a view's labels as well as the previous
+//! view does? Every `every`-th frame (from frame `every` on) is kept out of the fusion;
+//! at it, the map built from the frames before it is rendered into its pose
+//! ([`semcell_map::fusion::render_expected`]: each occupied leaf's winning class,
+//! nearest leaf first) and compared with the frame's own perception; the baseline is
+//! the previous frame's perception warped into it by its depth and the relative pose.
+//!
+//! Both labelings are compared on the render's sample grid (pixel `(i s, j s)` for
+//! cell `(i, j)`, stride `s`), at the cells where the held-back frame measures depth
+//! within the fusion's range. The frame's own labels and the previous frame's are the
+//! live map's fused labels ([`semcell_live::fused_labels`]: masks cut to their depth
+//! band, labels scored under the fusion's `min_score` unlabelled, people unlabelled).
+//!
+//! - Warp (Eq. H.1): a pixel `(x, y)` of the previous frame with depth `z` goes to
+//!   `p = camera_from_world_i * world_from_camera_{i-1} * K^-1 (x, y, z)`, projected
+//!   by `K` to `(u, v)` and the grid cell `(round(u / s), round(v / s))`; the nearest
+//!   `p.z` per cell wins (every pixel with depth takes part, unlabelled ones too, so
+//!   that what is in front hides what is behind).
+//! - Agreement (Eq. H.2): with `o` the frame's own label and `q` the prediction at a
+//!   cell, `A = |{o = q != none}| / |{o != none or q != none}|` (an IoU of the labelled
+//!   cells: a wrong label, a missing one and a spurious one all count against it);
+//!   `recall = |{o = q != none}| / |{o != none}|`.
+
+use semcell_core::{ClassTable, Image, LabelImage, RgbdFrame, SegmentedObject, LABEL_NONE};
+use semcell_live::{fused_labels, LiveConfig, LiveError, LiveMap};
+use semcell_map::fusion::render_expected;
+use serde::Serialize;
+
+/// One held-back frame's figures.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HeldBackFrame {
+    /// Frame index.
+    pub frame: usize,
+    /// Grid cells compared (measured depth in range).
+    pub cells: usize,
+    /// Cells the frame's own perception labels.
+    pub own_labelled: usize,
+    /// Eq. H.2 for the map rendered into the frame.
+    pub map_agreement: f64,
+    /// Eq. H.2 for the previous frame's perception warped into it.
+    pub warp_agreement: f64,
+    /// Recall of the map's labels.
+    pub map_recall: f64,
+    /// Recall of the warped labels.
+    pub warp_recall: f64,
+}
+
+/// The held-back figures of one run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HeldBack {
+    /// Every `every`-th frame was held back.
+    pub every: usize,
+    /// The render grid's stride, pixels.
+    pub stride: u32,
+    /// Per held-back frame.
+    pub frames: Vec<HeldBackFrame>,
+    /// Means over the held-back frames.
+    pub map_agreement: f64,
+    /// Mean warp agreement.
+    pub warp_agreement: f64,
+    /// Mean map recall.
+    pub map_recall: f64,
+    /// Mean warp recall.
+    pub warp_recall: f64,
+}
+
+/// Labels at or above the fusion's `min_score`, people and unscored pixels unlabelled.
+fn usable(labels: &LabelImage, scores: &Image<f32>, min_score: f32, people: &[u16]) -> Vec<u16> {
+    labels
+        .pixels()
+        .iter()
+        .zip(scores.pixels())
+        .map(|(&l, &s)| {
+            if l == LABEL_NONE || s < min_score || people.contains(&l) {
+                LABEL_NONE
+            } else {
+                l
+            }
+        })
+        .collect()
+}
+
+/// Eq. H.1: `previous`'s labels warped into `frame`'s grid.
+fn warp(previous: &RgbdFrame, labels: &[u16], frame: &RgbdFrame, stride: u32) -> Vec<u16> {
+    let (gw, gh) = (
+        frame.intrinsics.width.div_ceil(stride),
+        frame.intrinsics.height.div_ceil(stride),
+    );
+    let mut depth = vec![f64::INFINITY; (gw * gh) as usize];
+    let mut out = vec![LABEL_NONE; (gw * gh) as usize];
+    let (Some(from), Some(to)) = (previous.world_from_camera, frame.world_from_camera) else {
+        return out;
+    };
+    let camera_from_previous = to.inverse() * from;
+    let (w, h) = previous.depth.size();
+    let s = f64::from(stride);
+    for y in 0..h {
+        for x in 0..w {
+            let Some(z) = previous.depth_m(x, y) else {
+                continue;
+            };
+            let p = camera_from_previous
+                * previous
+                    .intrinsics
+                    .unproject(f64::from(x), f64::from(y), f64::from(z));
+            let Some((u, v)) = frame.intrinsics.project(p) else {
+                continue;
+            };
+            let (i, j) = ((u / s).round(), (v / s).round());
+            if p.z <= 0.0 || i < 0.0 || j < 0.0 || i >= f64::from(gw) || j >= f64::from(gh) {
+                continue;
+            }
+            let c = (j as u32 * gw + i as u32) as usize;
+            if p.z < depth[c] {
+                depth[c] = p.z;
+                out[c] = labels[(y * w + x) as usize];
+            }
+        }
+    }
+    out
+}
+
+/// Eq. H.2 over `cells`: `(agreement, recall)`.
+fn agreement(own: &[u16], predicted: &[u16], cells: &[usize]) -> (f64, f64) {
+    let (mut both, mut either, mut labelled) = (0usize, 0usize, 0usize);
+    for &c in cells {
+        let (o, q) = (own[c], predicted[c]);
+        both += usize::from(o != LABEL_NONE && o == q);
+        either += usize::from(o != LABEL_NONE || q != LABEL_NONE);
+        labelled += usize::from(o != LABEL_NONE);
+    }
+    let ratio = |a: usize, b: usize| if b == 0 { 1.0 } else { a as f64 / b as f64 };
+    (ratio(both, either), ratio(both, labelled))
+}
+
+/// Fuses `frames` (with their perceived objects) into a new live map, every `every`-th
+/// one from frame `every` on held back and measured (module docs).
+pub fn held_back(
+    frames: &[(RgbdFrame, Vec<SegmentedObject>)],
+    config: &LiveConfig,
+    every: usize,
+    stride: u32,
+) -> Result<HeldBack, LiveError> {
+    let every = every.max(2);
+    let stride = stride.max(1);
+    let mut map = LiveMap::new(config.clone())?;
+    let mut out = Vec::new();
+    let max_depth = config.fusion.cloud.max_depth_m;
+    for (i, (frame, objects)) in frames.iter().enumerate() {
+        if i < every || i % every != 0 {
+            map.process(frame, objects)?;
+            continue;
+        }
+        let Some(pose) = frame.world_from_camera else {
+            continue;
+        };
+        let mut classes: ClassTable = map.classes().clone();
+        let people: Vec<u16> = config
+            .person_classes
+            .iter()
+            .map(|c| classes.intern(c))
+            .collect();
+        let min_score = config.fusion.min_score;
+        let (l, s) = fused_labels(frame, objects, &mut classes, config);
+        let own_full = usable(&l, &s, min_score, &people);
+        let (prev, prev_objects) = &frames[i - 1];
+        let (pl, ps) = fused_labels(prev, prev_objects, &mut classes, config);
+        let warped = warp(prev, &usable(&pl, &ps, min_score, &people), frame, stride);
+        let view = render_expected(map.tree(), &frame.intrinsics, &pose, stride, max_depth);
+        let (w, _) = frame.depth.size();
+        let mut own = vec![LABEL_NONE; view.labels.len()];
+        let mut cells = Vec::new();
+        for j in 0..view.height {
+            for gi in 0..view.width {
+                let (x, y) = (gi * stride, j * stride);
+                let c = (j * view.width + gi) as usize;
+                if frame
+                    .depth_m(x, y)
+                    .is_some_and(|z| f64::from(z) < max_depth)
+                {
+                    cells.push(c);
+                    own[c] = own_full[(y * w + x) as usize];
+                }
+            }
+        }
+        let map_labels: Vec<u16> = view
+            .labels
+            .iter()
+            .map(|&l| if people.contains(&l) { LABEL_NONE } else { l })
+            .collect();
+        let (map_agreement, map_recall) = agreement(&own, &map_labels, &cells);
+        let (warp_agreement, warp_recall) = agreement(&own, &warped, &cells);
+        out.push(HeldBackFrame {
+            frame: i,
+            cells: cells.len(),
+            own_labelled: cells.iter().filter(|&&c| own[c] != LABEL_NONE).count(),
+            map_agreement,
+            warp_agreement,
+            map_recall,
+            warp_recall,
+        });
+    }
+    let n = out.len().max(1) as f64;
+    let mean = |f: fn(&HeldBackFrame) -> f64| out.iter().map(f).sum::<f64>() / n;
+    Ok(HeldBack {
+        every,
+        stride,
+        map_agreement: mean(|f| f.map_agreement),
+        warp_agreement: mean(|f| f.warp_agreement),
+        map_recall: mean(|f| f.map_recall),
+        warp_recall: mean(|f| f.warp_recall),
+        frames: out,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn agreement_worked_by_hand() {
+        let n = LABEL_NONE;
+        // Cells: both 1 (agree), own 1 / predicted 2 (wrong), own 1 / none (missing),
+        // none / predicted 3 (spurious), none / none (not counted), and one cell
+        // outside the compared set.
+        let own = [1, 1, 1, n, n, 1];
+        let predicted = [1, 2, n, 3, n, 1];
+        let (a, r) = agreement(&own, &predicted, &[0, 1, 2, 3, 4]);
+        assert_eq!(a, 1.0 / 4.0);
+        assert_eq!(r, 1.0 / 3.0);
+    }
+
+    #[test]
+    fn a_frame_warped_into_itself_is_itself() {
+        use semcell_core::{Intrinsics, Pose};
+        let k = Intrinsics::new(20.0, 20.0, 7.5, 5.5, 16, 12);
+        let mut depth = Image::filled(16, 12, 1000u16);
+        depth.set(3, 3, 0); // no depth: nothing lands in its cell
+        let frame = RgbdFrame::new(Image::filled(16, 12, [0u8; 3]), depth, 1000.0, k, "f")
+            .unwrap()
+            .with_pose(Pose::IDENTITY);
+        let labels: Vec<u16> = (0..16 * 12).map(|i| (i % 7) as u16).collect();
+        let warped = warp(&frame, &labels, &frame, 1);
+        for (c, (&w, &l)) in warped.iter().zip(&labels).enumerate() {
+            let expected = if c == 3 * 16 + 3 { LABEL_NONE } else { l };
+            assert_eq!(w, expected, "cell {c}");
+        }
+    }
+}

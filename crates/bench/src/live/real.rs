@@ -1,0 +1,132 @@
+//! The live map's stability on a real posed sequence (the "real sequences"
+//! figures): the number of live instances per frame and its range after the first
+//! 20 % of the frames, the share of labelled leaves whose label changes from one
+//! frame to the next, and the RMS jitter of the centroid of each instance observed in
+//! `min_jitter_frames` frames or more (the map's instance centroid, over its fused
+//! leaves, [`semcell_live::Instance::centroid_world`]).
+//!
+//! # Units
+//! Metres; shares in `[0, 1]`.
+
+use std::collections::{BTreeMap, HashMap};
+
+use semcell_core::glam::DVec3;
+use semcell_core::{RgbdFrame, SegmentedObject};
+use semcell_live::{LiveConfig, LiveError, LiveMap};
+use serde::Serialize;
+
+/// One instance's centroid jitter.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Jitter {
+    /// Instance id.
+    pub id: u32,
+    /// Its class at the end.
+    pub class: String,
+    /// Frames that observed it while live.
+    pub frames: usize,
+    /// RMS distance of its centroid from the mean centroid over those frames, metres.
+    pub rms_m: f64,
+}
+
+/// The stability figures of one run over a sequence.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Stability {
+    /// Frames fused.
+    pub frames: usize,
+    /// Live instances (confirmed or moved) after each frame.
+    pub live_counts: Vec<usize>,
+    /// The first frame of the stable stretch (the first 20 % of frames skipped).
+    pub stable_from: usize,
+    /// Fewest and most live instances from `stable_from` on.
+    pub count_range: (usize, usize),
+    /// Per frame pair: of the occupied labelled leaves in both, the share whose label
+    /// changed.
+    pub label_change: Vec<f64>,
+    /// Mean of `label_change`.
+    pub label_change_mean: f64,
+    /// Largest of `label_change`.
+    pub label_change_max: f64,
+    /// Instances observed in `min_jitter_frames` frames or more, by id.
+    pub jitter: Vec<Jitter>,
+    /// The largest of their RMS jitters in leaves (`None` without such instances).
+    pub worst_jitter_voxels: Option<f64>,
+}
+
+/// Fuses `frames` (each with its perceived objects, whole-frame perception) into a new
+/// live map and measures [`Stability`]; instances need `min_jitter_frames`
+/// observations for a jitter figure.
+pub fn stability(
+    frames: &[(RgbdFrame, Vec<SegmentedObject>)],
+    config: &LiveConfig,
+    min_jitter_frames: usize,
+) -> Result<Stability, LiveError> {
+    let mut map = LiveMap::new(config.clone())?;
+    let mut live_counts = Vec::new();
+    let mut label_change = Vec::new();
+    let mut previous: HashMap<(u64, u8), u16> = HashMap::new();
+    let mut centroids: BTreeMap<u32, Vec<DVec3>> = BTreeMap::new();
+    for (i, (frame, objects)) in frames.iter().enumerate() {
+        map.process(frame, objects)?;
+        live_counts.push(map.instances().iter().filter(|t| t.state.is_live()).count());
+        let params = *map.tree().params();
+        let now: HashMap<(u64, u8), u16> = map
+            .tree()
+            .leaves()
+            .filter(|l| params.is_occupied(l.payload.log_odds))
+            .filter_map(|l| Some(((l.key.morton(), l.depth), l.payload.label()?)))
+            .collect();
+        let both = now.keys().filter(|k| previous.contains_key(k)).count();
+        let changed = now
+            .iter()
+            .filter(|(k, l)| previous.get(k).is_some_and(|p| p != *l))
+            .count();
+        if both > 0 {
+            label_change.push(changed as f64 / both as f64);
+        }
+        previous = now;
+        for t in map.instances().iter().filter(|t| t.state.is_live()) {
+            if t.last_seen_frame == i {
+                centroids.entry(t.id).or_default().push(t.centroid_world);
+            }
+        }
+    }
+    let stable_from = frames.len() / 5;
+    let after = live_counts.get(stable_from..).unwrap_or(&[]);
+    let count_range = (
+        after.iter().copied().min().unwrap_or(0),
+        after.iter().copied().max().unwrap_or(0),
+    );
+    let jitter: Vec<Jitter> = centroids
+        .iter()
+        .filter(|(_, cs)| cs.len() >= min_jitter_frames.max(1))
+        .map(|(&id, cs)| {
+            let mean = cs.iter().copied().sum::<DVec3>() / cs.len() as f64;
+            let ms = cs.iter().map(|c| (*c - mean).length_squared()).sum::<f64>() / cs.len() as f64;
+            Jitter {
+                id,
+                class: map
+                    .instance(id)
+                    .map(|t| t.class.clone())
+                    .unwrap_or_default(),
+                frames: cs.len(),
+                rms_m: ms.sqrt(),
+            }
+        })
+        .collect();
+    let worst_jitter_voxels = jitter
+        .iter()
+        .map(|j| j.rms_m / config.resolution_m)
+        .reduce(f64::max);
+    let n = label_change.len().max(1) as f64;
+    Ok(Stability {
+        frames: frames.len(),
+        stable_from,
+        count_range,
+        label_change_mean: label_change.iter().sum::<f64>() / n,
+        label_change_max: label_change.iter().copied().fold(0.0, f64::max),
+        label_change,
+        live_counts,
+        jitter,
+        worst_jitter_voxels,
+    })
+}

@@ -1,0 +1,92 @@
+//! The live map with the default detector and segmentation (real networks).
+//!
+//! On a real posed sequence (apc_shelf, 50 frames) the issue's figures
+//! (`semcell_bench::live::real_figures`): the live instance count after the first
+//! 20 % of frames, the share of labelled leaves changing label per frame, the RMS
+//! centroid jitter of instances seen in 20 frames or more, and the held-back frames
+//! (the map's labels against the previous frame's warped in). On a synthetic sequence
+//! at 640x480 the figures of the oracle test (the detector knows only the COCO classes
+//! of the tools).
+
+use semcell_bench::live::{perceive_all, real_figures, sequence, RealFiguresConfig};
+use semcell_io::Dataset;
+use semcell_live::LiveError;
+use semcell_recon::{ModelPerceiver, Perceiver};
+use semcell_synth::{Sequence, SequenceConfig};
+use semcell_testkit::require;
+
+#[test]
+fn apc_shelf_with_the_default_detector() {
+    let test = "apc_shelf_with_the_default_detector";
+    let Some(data) = require("data/rgbd/apc_shelf", test) else {
+        return;
+    };
+    let dirs = semcell_perception::ModelDirs::discover(&[]);
+    let perceiver = ModelPerceiver::load_default(&dirs, &Default::default()).unwrap();
+    let ds = Dataset::open(&data).unwrap();
+    let frames = perceive_all(
+        (0..ds.len()).map(|i| {
+            ds.frame(i).map_err(|e| LiveError::Frame {
+                frame: format!("#{i}"),
+                message: e.to_string(),
+            })
+        }),
+        &perceiver,
+    )
+    .unwrap();
+    let config = RealFiguresConfig::default();
+    let fig = real_figures(&frames, &config).unwrap();
+    let s = &fig.stability;
+    let h = &fig.held_back;
+    eprintln!(
+        "apc_shelf, {} by {}: live instances from frame {}: {}..{} (per frame {:?}); labelled \
+         leaves changing label per frame: mean {:.4}, max {:.4}; centroid RMS jitter {:?}; \
+         held back every {}: map agreement {:.3} (recall {:.3}), previous frame warped {:.3} \
+         (recall {:.3}), per frame {:?}",
+        s.frames,
+        perceiver.describe(),
+        s.stable_from,
+        s.count_range.0,
+        s.count_range.1,
+        s.live_counts,
+        s.label_change_mean,
+        s.label_change_max,
+        s.jitter,
+        h.every,
+        h.map_agreement,
+        h.map_recall,
+        h.warp_agreement,
+        h.warp_recall,
+        h.frames,
+    );
+    // The map holds labelled objects, and its labels settle: on average fewer than 1 %
+    // of the labelled leaves seen in two frames in a row change label.
+    assert!(s.count_range.1 > 0, "no live instance");
+    assert!(s.label_change_mean < 0.01, "{s:?}");
+    // The issue: the centroid of an instance seen in 20+ frames moves by at most one
+    // leaf RMS (the bottle: 0.68 leaf with the masks cut to their depth band, Eq. L.2;
+    // 5.4 leaves without).
+    let worst = s
+        .worst_jitter_voxels
+        .expect("an instance seen in 20+ frames");
+    assert!(worst <= 1.0, "{:?}", s.jitter);
+    assert_eq!(h.frames.len(), (ds.len() - 1) / config.hold_every);
+}
+
+#[test]
+fn synthetic_sequence_with_the_default_detector() {
+    let dirs = semcell_perception::ModelDirs::discover(&[]);
+    let perceiver = ModelPerceiver::load_default(&dirs, &Default::default()).unwrap();
+    let mut config = SequenceConfig::with_seed(1);
+    config.cell.width = 640;
+    config.cell.height = 480;
+    let seq = Sequence::generate(&config).unwrap();
+    let fig = sequence::run_sequence(&seq, &perceiver);
+    eprintln!(
+        "synthetic seed 1, 640x480, {}: {fig:?}",
+        perceiver.describe()
+    );
+    // People are never mapped, whatever the detector finds.
+    assert_eq!(fig.person_instances, 0, "{fig:?}");
+    assert_eq!(fig.person_leaves, 0, "{fig:?}");
+}
