@@ -11,6 +11,7 @@ use semcell_synth::{EventKind, Sequence, SequenceConfig};
 fn check(seed: u64) {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
     let (fig, costs) = run_sequence_gated(&seq, &OraclePerceiver::from_cell(&seq.cell));
+    eprintln!("seed {seed}, oracle, gated: {fig:?}");
     // The checks of live_sequence.rs, tolerances and reasons there, but the centroid:
     // gated, a tool's leaves get their class only in the frames that perceive them
     // (keyframes, changes), so fewer of its cells are labelled and the column-filled

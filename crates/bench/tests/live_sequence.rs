@@ -13,6 +13,7 @@ fn run_seed(seed: u64) -> Figures {
 /// The issue's figures for one seed (tolerances and why in each message).
 fn check(seed: u64) {
     let fig = run_seed(seed);
+    eprintln!("seed {seed}, oracle: {fig:?}");
     // The issue asks 1 voxel; the leaves see a tool's top and sides only and the
     // column fill over-weighs thin parts (seed 1's screwdriver blade: 1.2 voxels), so
     // this holds at 1.25 voxels and the report gives each seed's figure.

@@ -5,6 +5,8 @@
 //! tool (reported, its new place), the added tool (confirmed after how many frames),
 //! the occluded tool (kept) and the person (no instance, no occupied leaf).
 
+use std::collections::BTreeMap;
+
 use semcell_core::glam::DVec3;
 use semcell_core::Aabb;
 use semcell_live::{FrameCost, InstanceState, LiveConfig, LiveMap};
@@ -26,6 +28,20 @@ fn nearest(map: &LiveMap, class: &str, p: DVec3, reach: f64) -> Option<u32> {
         .map(|(id, _)| id)
 }
 
+/// A steady tool's centroid error at the end of a run.
+#[derive(Debug, Default, Clone, Serialize)]
+pub struct CentroidError {
+    /// The tool's class.
+    pub class: String,
+    /// Distance of its instance's centroid from its true (volume) centroid, metres.
+    pub error_m: f64,
+    /// Instance centroid minus true centroid, world frame, metres.
+    pub offset_world: [f64; 3],
+    /// The tool's true AABB centre minus its true centroid (how far a thin part pulls
+    /// the box from the mass), world frame, metres.
+    pub aabb_centre_offset_world: [f64; 3],
+}
+
 /// The figures of one run (see the issue's "done when").
 #[derive(Debug, Default, Clone, Serialize)]
 pub struct Figures {
@@ -40,6 +56,14 @@ pub struct Figures {
     pub id_switches: usize,
     /// The largest distance between a steady tool's instance centroid and its truth.
     pub worst_centroid_error_m: f64,
+    /// Per steady tool with one instance: its centroid error.
+    pub centroid_errors: Vec<CentroidError>,
+    /// Each steady tool's class and whether a live instance of it was found near its
+    /// truth.
+    pub steady_found: Vec<(String, bool)>,
+    /// Objects perceived per class over the run (whole-frame runs only): what the
+    /// perceiver sees of the cell.
+    pub detections: BTreeMap<String, usize>,
     /// Frames from the removed tool's place coming into view to its instance absent.
     pub removed_absent_after: Option<usize>,
     /// Leaves labelled as the removed tool before its removal.
@@ -66,26 +90,62 @@ pub struct Figures {
     pub person_leaves: usize,
 }
 
-/// Asserts the issue's figures for one run (`what` names it in messages): every check
-/// of the issue, with the centroid bound `centroid_voxels` (tolerances and why at the
-/// callers). For tests.
-pub fn assert_figures(fig: &Figures, what: &str, centroid_voxels: f64) {
-    let f = format!("{what}: {fig:?}");
-    assert!(fig.steady_tools >= 4, "most steady tools are seen: {f}");
-    assert_eq!(
-        fig.steady_one_instance, fig.steady_tools,
-        "one instance each: {f}"
+/// The issue's bounds that `fig` breaks, one line each (empty: all hold), with the
+/// centroid bound `centroid_voxels` leaves of [`RES`]: most steady tools seen (4 of
+/// 5), one instance each, no id switch, the centroid bound, the removed tool absent
+/// within 5 frames and 95 % of its leaves gone (and free) within 10, the moved tool
+/// reported moved within 1.25 leaves of its new place, the added one confirmed within
+/// 8 frames, the occluded one kept over 60 frames or more, no person instance or leaf.
+pub fn failures(fig: &Figures, centroid_voxels: f64) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut check = |ok: bool, what: &str| {
+        if !ok {
+            out.push(what.to_string());
+        }
+    };
+    check(fig.steady_tools >= 4, "most steady tools are seen");
+    check(
+        fig.steady_one_instance == fig.steady_tools,
+        "one instance per steady tool",
     );
-    assert_eq!(fig.id_switches, 0, "{f}");
-    assert!(fig.worst_centroid_error_m <= centroid_voxels * RES, "{f}");
-    assert!(fig.removed_absent_after.is_some_and(|n| n <= 5), "{f}");
-    assert!(fig.removed_gone_fraction >= 0.95, "{f}");
-    assert!(fig.removed_free_fraction.is_none_or(|x| x >= 0.95), "{f}");
-    assert!(fig.moved_reported && fig.moved_error_m <= 1.25 * RES, "{f}");
-    assert!(fig.added_confirmed_after.is_some_and(|n| n <= 8), "{f}");
-    assert!(fig.occluded_frames >= 60 && fig.occluded_kept, "{f}");
-    assert_eq!(fig.person_instances, 0, "{f}");
-    assert_eq!(fig.person_leaves, 0, "{f}");
+    check(fig.id_switches == 0, "no id switch");
+    check(
+        fig.worst_centroid_error_m <= centroid_voxels * RES,
+        "centroid within the bound",
+    );
+    check(
+        fig.removed_absent_after.is_some_and(|n| n <= 5),
+        "removed tool absent within 5 frames",
+    );
+    check(
+        fig.removed_gone_fraction >= 0.95,
+        "95 % of the removed tool's leaves gone",
+    );
+    check(
+        fig.removed_free_fraction.is_none_or(|x| x >= 0.95),
+        "95 % of the removed tool's leaves free",
+    );
+    check(
+        fig.moved_reported && fig.moved_error_m <= 1.25 * RES,
+        "moved tool reported at its new place",
+    );
+    check(
+        fig.added_confirmed_after.is_some_and(|n| n <= 8),
+        "added tool confirmed within 8 frames",
+    );
+    check(
+        fig.occluded_frames >= 60 && fig.occluded_kept,
+        "occluded tool kept",
+    );
+    check(fig.person_instances == 0, "no person instance");
+    check(fig.person_leaves == 0, "no person leaf");
+    out
+}
+
+/// Asserts [`failures`] is empty (`what` names the run in the message). For tests.
+pub fn assert_figures(fig: &Figures, what: &str, centroid_voxels: f64) {
+    let f = failures(fig, centroid_voxels);
+    assert!(f.is_empty(), "{what}: {f:?}: {fig:?}");
 }
 
 /// Runs the live map over `seq` with `perceiver` on every whole frame and measures the
@@ -131,6 +191,9 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
                 .perceive(&sf.frame, &labels, None)
                 .unwrap()
                 .objects;
+            for o in &objects {
+                *fig.detections.entry(o.detection.label.clone()).or_insert(0) += 1;
+            }
             map.process(&sf.frame, &objects).unwrap();
         }
         let truth = &seq.truth[f];
@@ -241,6 +304,7 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
     }
     for (k, ids) in steady_ids.iter().enumerate() {
         let t = seq.truth[n - 1].get(steady[k]).unwrap();
+        fig.steady_found.push((t.class.clone(), !ids.is_empty()));
         if ids.is_empty() {
             continue; // never confirmed near its truth: counted below as a miss
         }
@@ -254,8 +318,15 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
             .collect();
         if live_of_class.len() == 1 {
             fig.steady_one_instance += 1;
-            let e = (live_of_class[0].centroid_world - t.centroid_world).length();
+            let offset = live_of_class[0].centroid_world - t.centroid_world;
+            let e = offset.length();
             fig.worst_centroid_error_m = fig.worst_centroid_error_m.max(e);
+            fig.centroid_errors.push(CentroidError {
+                class: t.class.clone(),
+                error_m: e,
+                offset_world: offset.to_array(),
+                aabb_centre_offset_world: (t.aabb_world.center() - t.centroid_world).to_array(),
+            });
         }
     }
     if let Some(id) = moved_id {

@@ -8,6 +8,7 @@ use clap::Subcommand;
 
 pub mod cloud;
 pub mod fusion;
+pub mod live;
 pub mod octree;
 pub mod perception;
 pub mod trials;
@@ -25,6 +26,9 @@ enum Which {
     Cloud(cloud::Args),
     /// Fusion of a posed sequence into the live map, 1-5 cm, one thread and N.
     Fusion(fusion::Args),
+    /// The live map's figures: stability and held-back frames on a real sequence,
+    /// synthetic sequences against their truth.
+    Live(live::Args),
     /// Octree insertion with and without ray casting on a real 640x480 frame.
     Octree(octree::Args),
     /// Per-stage perception latency (tract and ort), two-stage vs raw.
@@ -38,6 +42,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     match args.which {
         Which::Cloud(a) => cloud::run(a),
         Which::Fusion(a) => fusion::run(a),
+        Which::Live(a) => live::run(a),
         Which::Octree(a) => octree::run(a),
         Which::Perception(a) => perception::run(a),
         Which::Trials(a) => trials::run(a),
