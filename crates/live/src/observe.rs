@@ -227,3 +227,38 @@ pub fn prepare(
         observations,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use semcell_core::{Intrinsics, Pose};
+
+    /// Eq. L.2 by hand: a 20x20 camera (f = 100 px); a 10x10 px mask whose pixels
+    /// measure 1.0 m but for a column at 1.5 m (the background) and one pixel at
+    /// 1.1 m. z_med = 1.0; s = 1.0 * sqrt(0.1^2 + 0.1^2) = 0.1414 m; tau(1.0) =
+    /// 0.02 + 3 (0.0012 + 0.0019 * 0.36) = 0.02565 m; band 0.1671 m: 1.1 m stays,
+    /// 1.5 m goes.
+    #[test]
+    fn the_background_under_a_box_mask_is_cut() {
+        let k = Intrinsics::new(100.0, 100.0, 10.0, 10.0, 20, 20);
+        let mut depth = Image::filled(20, 20, 1000u16);
+        for y in 5..15 {
+            depth.set(14, y, 1500);
+        }
+        depth.set(6, 6, 1100);
+        let frame = RgbdFrame::new(Image::filled(20, 20, [0u8; 3]), depth, 1000.0, k, "f")
+            .unwrap()
+            .with_pose(Pose::IDENTITY);
+        let mut mask = Mask::filled(20, 20, false);
+        for y in 5..15 {
+            for x in 5..15 {
+                mask.set(x, y, true);
+            }
+        }
+        let cut = depth_inliers(&frame, &mask, &LiveConfig::default()).unwrap();
+        assert_eq!(cut.count(), 90);
+        assert!(cut.get(6, 6), "1.1 m is within the band");
+        assert!(!cut.get(14, 7), "1.5 m is not");
+        assert!(!cut.get(4, 4), "outside the mask stays out");
+    }
+}
