@@ -3,16 +3,15 @@
 //! as `live_sequence.rs`), and on the static stretch before the first event only a
 //! small part of each non-key frame is perceived.
 
-mod sequence_figures;
-
+use semcell_bench::live::sequence::{assert_figures, run_sequence_gated};
 use semcell_live::{LiveConfig, PerceptionPath};
 use semcell_recon::OraclePerceiver;
 use semcell_synth::{EventKind, Sequence, SequenceConfig};
-use sequence_figures::{assert_figures, run_sequence_gated};
 
 fn check(seed: u64) {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
     let (fig, costs) = run_sequence_gated(&seq, &OraclePerceiver::from_cell(&seq.cell));
+    eprintln!("seed {seed}, oracle, gated: {fig:?}");
     // The checks of live_sequence.rs, tolerances and reasons there, but the centroid:
     // gated, a tool's leaves get their class only in the frames that perceive them
     // (keyframes, changes), so fewer of its cells are labelled and the column-filled

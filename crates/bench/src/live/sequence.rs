@@ -1,14 +1,21 @@
-//! The figures of the issue's "done when" for one synthetic sequence and one
-//! perceiver, measured against the sequence's exact truth (shared by the oracle and the
-//! real-detector tests).
+//! The live map's figures on one synthetic sequence and one perceiver, measured
+//! against the sequence's exact truth (`semcell_synth::Sequence`): the steady tools'
+//! instances (one each, no id switch, centroid error), the removed tool (absent after
+//! how many frames of its place in view, its leaves free 10 frames later), the moved
+//! tool (reported, its new place), the added tool (confirmed after how many frames),
+//! the occluded tool (kept) and the person (no instance, no occupied leaf).
 
-#![allow(dead_code)] // each test file reads a part
+use std::collections::BTreeMap;
 
 use semcell_core::glam::DVec3;
 use semcell_core::Aabb;
 use semcell_live::{FrameCost, InstanceState, LiveConfig, LiveMap};
 use semcell_recon::Perceiver;
 use semcell_synth::{EventKind, Sequence};
+use serde::Serialize;
+
+mod bounds;
+pub use bounds::{assert_figures, failures};
 
 /// The map's leaf size in these runs, metres.
 pub const RES: f64 = 0.02;
@@ -24,16 +31,43 @@ fn nearest(map: &LiveMap, class: &str, p: DVec3, reach: f64) -> Option<u32> {
         .map(|(id, _)| id)
 }
 
+/// A steady tool's centroid error at the end of a run.
+#[derive(Debug, Default, Clone, Serialize)]
+pub struct CentroidError {
+    /// The tool's class.
+    pub class: String,
+    /// Distance of its instance's centroid from its true (volume) centroid, metres.
+    pub error_m: f64,
+    /// Instance centroid minus true centroid, world frame, metres.
+    pub offset_world: [f64; 3],
+    /// The tool's true AABB centre minus its true centroid (how far a thin part pulls
+    /// the box from the mass), world frame, metres.
+    pub aabb_centre_offset_world: [f64; 3],
+}
+
 /// The figures of one run (see the issue's "done when").
-#[derive(Debug, Default)]
+#[derive(Debug, Default, Clone, Serialize)]
 pub struct Figures {
     /// Tools present in every frame.
     pub steady_total: usize,
     /// Of those, seen and made an instance near their truth.
     pub steady_tools: usize,
+    /// Of those, the ones with exactly one live instance of their class near them at
+    /// the end.
     pub steady_one_instance: usize,
+    /// Changes of the instance nearest a steady tool's truth over the run.
     pub id_switches: usize,
+    /// The largest distance between a steady tool's instance centroid and its truth.
     pub worst_centroid_error_m: f64,
+    /// Per steady tool with one instance: its centroid error.
+    pub centroid_errors: Vec<CentroidError>,
+    /// Each steady tool's class and whether a live instance of it was found near its
+    /// truth.
+    pub steady_found: Vec<(String, bool)>,
+    /// Objects perceived per class over the run (whole-frame runs only): what the
+    /// perceiver sees of the cell.
+    pub detections: BTreeMap<String, usize>,
+    /// Frames from the removed tool's place coming into view to its instance absent.
     pub removed_absent_after: Option<usize>,
     /// Leaves labelled as the removed tool before its removal.
     pub removed_leaves: usize,
@@ -43,11 +77,17 @@ pub struct Figures {
     pub removed_leaves_above: usize,
     /// Of those, free 10 frames after its place is in view.
     pub removed_free_fraction: Option<f64>,
+    /// The moved tool's instance ends in state `moved`.
     pub moved_reported: bool,
+    /// Its centroid's distance from the tool's new place.
     pub moved_error_m: f64,
+    /// Frames from the added tool's place coming into view to a live instance there.
     pub added_confirmed_after: Option<usize>,
+    /// The occluded tool's instance is live at the end.
     pub occluded_kept: bool,
+    /// Frames the box covers it.
     pub occluded_frames: usize,
+    /// Instances of class person, and live instances where the person walked.
     pub person_instances: usize,
     /// Occupied leaves inside the person's box, summed over the frames it walks.
     pub person_leaves: usize,
@@ -55,27 +95,6 @@ pub struct Figures {
 
 /// Runs the live map over `seq` with `perceiver` on every whole frame and measures the
 /// figures.
-/// The issue's figures for one run (`what` names it in messages): every check of the
-/// issue, with the centroid bound `centroid_voxels` (tolerances and why at the callers).
-pub fn assert_figures(fig: &Figures, what: &str, centroid_voxels: f64) {
-    let f = format!("{what}: {fig:?}");
-    assert!(fig.steady_tools >= 4, "most steady tools are seen: {f}");
-    assert_eq!(
-        fig.steady_one_instance, fig.steady_tools,
-        "one instance each: {f}"
-    );
-    assert_eq!(fig.id_switches, 0, "{f}");
-    assert!(fig.worst_centroid_error_m <= centroid_voxels * RES, "{f}");
-    assert!(fig.removed_absent_after.is_some_and(|n| n <= 5), "{f}");
-    assert!(fig.removed_gone_fraction >= 0.95, "{f}");
-    assert!(fig.removed_free_fraction.is_none_or(|x| x >= 0.95), "{f}");
-    assert!(fig.moved_reported && fig.moved_error_m <= 1.25 * RES, "{f}");
-    assert!(fig.added_confirmed_after.is_some_and(|n| n <= 8), "{f}");
-    assert!(fig.occluded_frames >= 60 && fig.occluded_kept, "{f}");
-    assert_eq!(fig.person_instances, 0, "{f}");
-    assert_eq!(fig.person_leaves, 0, "{f}");
-}
-
 pub fn run_sequence(seq: &Sequence, perceiver: &dyn Perceiver) -> Figures {
     run_with(seq, perceiver, false).0
 }
@@ -117,6 +136,9 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
                 .perceive(&sf.frame, &labels, None)
                 .unwrap()
                 .objects;
+            for o in &objects {
+                *fig.detections.entry(o.detection.label.clone()).or_insert(0) += 1;
+            }
             map.process(&sf.frame, &objects).unwrap();
         }
         let truth = &seq.truth[f];
@@ -227,6 +249,7 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
     }
     for (k, ids) in steady_ids.iter().enumerate() {
         let t = seq.truth[n - 1].get(steady[k]).unwrap();
+        fig.steady_found.push((t.class.clone(), !ids.is_empty()));
         if ids.is_empty() {
             continue; // never confirmed near its truth: counted below as a miss
         }
@@ -240,8 +263,15 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
             .collect();
         if live_of_class.len() == 1 {
             fig.steady_one_instance += 1;
-            let e = (live_of_class[0].centroid_world - t.centroid_world).length();
+            let offset = live_of_class[0].centroid_world - t.centroid_world;
+            let e = offset.length();
             fig.worst_centroid_error_m = fig.worst_centroid_error_m.max(e);
+            fig.centroid_errors.push(CentroidError {
+                class: t.class.clone(),
+                error_m: e,
+                offset_world: offset.to_array(),
+                aabb_centre_offset_world: (t.aabb_world.center() - t.centroid_world).to_array(),
+            });
         }
     }
     if let Some(id) = moved_id {
@@ -266,6 +296,6 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
             })
         })
         .count();
-    eprintln!("seed {seed} (gated: {gated}): {fig:?}");
+    tracing::info!(seed, gated, ?fig, "live sequence figures");
     (fig, costs)
 }

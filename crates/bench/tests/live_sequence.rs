@@ -1,11 +1,9 @@
 //! The live map on synthetic sequences with oracle perception (exact labels), against
 //! the sequences' exact truth: the issue's "done when" figures, per seed.
 
-mod sequence_figures;
-
+use semcell_bench::live::sequence::{assert_figures, run_sequence, Figures};
 use semcell_recon::OraclePerceiver;
 use semcell_synth::{Sequence, SequenceConfig};
-use sequence_figures::{assert_figures, run_sequence, Figures};
 
 fn run_seed(seed: u64) -> Figures {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
@@ -15,6 +13,7 @@ fn run_seed(seed: u64) -> Figures {
 /// The issue's figures for one seed (tolerances and why in each message).
 fn check(seed: u64) {
     let fig = run_seed(seed);
+    eprintln!("seed {seed}, oracle: {fig:?}");
     // The issue asks 1 voxel; the leaves see a tool's top and sides only and the
     // column fill over-weighs thin parts (seed 1's screwdriver blade: 1.2 voxels), so
     // this holds at 1.25 voxels and the report gives each seed's figure.
