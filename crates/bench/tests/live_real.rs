@@ -80,6 +80,12 @@ fn synthetic_sequence_with_the_default_detector() {
     let mut config = SequenceConfig::with_seed(1);
     config.cell.width = 640;
     config.cell.height = 480;
+    // Shorter than the default (3 laps of 8 views per table, not 4 of 20): the person
+    // walks past in the last lap's first visit all the same, and the real networks on
+    // 48 views instead of 160 keep this test near a minute.
+    config.laps = 3;
+    config.visit_frames = 8;
+    config.occlusion_frames = 16;
     let seq = Sequence::generate(&config).unwrap();
     let fig = sequence::run_sequence(&seq, &perceiver);
     eprintln!(

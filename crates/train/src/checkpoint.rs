@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use candle_core::Tensor;
+use candle_core::{Tensor, Var};
 use serde::{Deserialize, Serialize};
 
 use crate::head::Head;
@@ -65,10 +65,16 @@ fn save_tensors(map: &HashMap<String, Tensor>, path: &Path) -> Result<()> {
 
 /// Writes the head (and, with `opt`, AdamW's moments) to `path`.
 pub fn save(head: &Head, opt: Option<&AdamW>, path: &Path) -> Result<()> {
+    save_vars(&head.named_vars(), opt, path)
+}
+
+/// Writes named parameters (and, with `opt`, their AdamW moments) to `path`: the
+/// detector's head and the segmenter's classifier alike.
+pub fn save_vars(vars: &[(String, &Var)], opt: Option<&AdamW>, path: &Path) -> Result<()> {
     let mut map = HashMap::new();
-    for (name, var) in head.named_vars() {
+    for (name, var) in vars {
         map.insert(format!("param.{name}"), var.as_tensor().clone());
-        if let Some((m, v)) = opt.and_then(|o| o.moments.get(&name)) {
+        if let Some((m, v)) = opt.and_then(|o| o.moments.get(name)) {
             map.insert(format!("m.{name}"), m.clone());
             map.insert(format!("v.{name}"), v.clone());
         }
@@ -98,13 +104,20 @@ pub fn load_state(path: &Path) -> Result<RunState> {
 
 /// Loads parameters (and moments into `opt`) from `path` into `head`.
 pub fn load(head: &Head, opt: Option<&mut AdamW>, path: &Path) -> Result<()> {
+    load_vars(&head.named_vars(), opt, path)
+}
+
+/// Loads named parameters (and their moments into `opt`) from `path`; every parameter
+/// must be there with its shape.
+pub fn load_vars(vars: &[(String, &Var)], opt: Option<&mut AdamW>, path: &Path) -> Result<()> {
     let bad = |reason: String| TrainError::Checkpoint {
         path: path.to_path_buf(),
         reason,
     };
-    let map = candle_core::safetensors::load(path, &head.device).map_err(|e| bad(e.to_string()))?;
+    let map = candle_core::safetensors::load(path, &candle_core::Device::Cpu)
+        .map_err(|e| bad(e.to_string()))?;
     let mut moments = HashMap::new();
-    for (name, var) in head.named_vars() {
+    for (name, var) in vars {
         let t = map
             .get(&format!("param.{name}"))
             .ok_or_else(|| bad(format!("no tensor param.{name}")))?;
@@ -117,7 +130,7 @@ pub fn load(head: &Head, opt: Option<&mut AdamW>, path: &Path) -> Result<()> {
         }
         var.set(t)?;
         if let (Some(m), Some(v)) = (map.get(&format!("m.{name}")), map.get(&format!("v.{name}"))) {
-            moments.insert(name, (m.clone(), v.clone()));
+            moments.insert(name.clone(), (m.clone(), v.clone()));
         }
     }
     if let Some(opt) = opt {

@@ -42,4 +42,4 @@ pub mod validate;
 pub use config::TrainConfig;
 pub use error::{Result, TrainError};
 pub use segmenter::{train_segmenter, SegmenterOutcome, SegmenterRequest};
-pub use trainer::{train_detector, Progress, Quiet, TrainOutcome, TrainRequest};
+pub use trainer::{train_detector, KillAt, Progress, Quiet, TrainOutcome, TrainRequest};

@@ -51,6 +51,18 @@ impl Progress for Quiet {
     fn finish(&mut self, _: &str) {}
 }
 
+/// A [`Progress`] that panics when the stage `0` starts: a run killed there, for the
+/// tests of `--resume` (the checkpoints of the epochs before it are on disk).
+pub struct KillAt(pub &'static str);
+
+impl Progress for KillAt {
+    fn start(&mut self, stage: &str, _: u64) {
+        assert_ne!(stage, self.0, "killed");
+    }
+    fn step(&mut self, _: &str) {}
+    fn finish(&mut self, _: &str) {}
+}
+
 /// What a run produced.
 #[derive(Debug, Clone)]
 pub struct TrainOutcome {

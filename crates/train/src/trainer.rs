@@ -34,7 +34,7 @@ use crate::optim::{rate, AdamW};
 use crate::validate::{coco_results, detect_samples, evaluate, Decoding};
 use crate::{Result, TrainError};
 
-pub use crate::request::{Progress, Quiet, Timing, TrainOutcome, TrainRequest};
+pub use crate::request::{KillAt, Progress, Quiet, Timing, TrainOutcome, TrainRequest};
 
 /// The checked inputs of a run.
 struct Inputs {

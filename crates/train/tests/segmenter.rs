@@ -14,7 +14,7 @@ use semcell_perception::segment::Segmenter;
 use semcell_perception::{BackendKind, BackendOptions, ModelDirs};
 use semcell_testkit::{require, require_python, run_ok, workspace_root};
 use semcell_train::segmenter::data::CropSet;
-use semcell_train::{train_segmenter, Quiet, SegmenterRequest};
+use semcell_train::{train_segmenter, KillAt, Quiet, SegmenterRequest};
 
 /// The first `n` photos of each split with labelled objects, as a crops folder.
 fn crops(rokey: &Path, dir: &Path) -> PathBuf {
@@ -55,6 +55,7 @@ fn request(crops: &Path, out: &Path) -> SegmenterRequest {
             kind: BackendKind::Tract,
             threads: 2,
         },
+        resume: false,
     }
 }
 
@@ -91,6 +92,20 @@ fn a_small_subset_trains_and_its_export_matches_python_onnxruntime() {
     );
     let (first, last) = (&outcome.history[0], outcome.history.last().unwrap());
     assert!(last.loss < first.loss, "{:?}", outcome.history);
+    // Killed when epoch 3 starts and resumed, the run equals the straight one to the
+    // bit (the classifier, AdamW's moments and step are in the checkpoint; the crop
+    // order is seeded by epoch).
+    let out2 = tmp.path().join("out2");
+    let mut req = request(&crops, &out2);
+    let killed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        train_segmenter(&req, &mut KillAt("epoch 3/3"))
+    }));
+    assert!(killed.is_err(), "the run was not killed");
+    req.resume = true;
+    let resumed = train_segmenter(&req, &mut Quiet).unwrap();
+    assert_eq!(resumed.history, outcome.history);
+    assert_eq!(resumed.best_epoch, outcome.best_epoch);
+    assert_eq!(resumed.tuned.miou, outcome.tuned.miou);
     assert!(out.join("toolseg.toml").is_file() && out.join("miou.png").is_file());
     let valid = CropSet::read(&crops, "valid").unwrap();
     let model = ModelDirs::new(vec![out.clone()]).find("toolseg").unwrap();

@@ -29,7 +29,9 @@ use semcell_train::features::FeatureExtractor;
 use semcell_train::head::Head;
 use semcell_train::head_graph::{find_head, HeadGraph};
 use semcell_train::validate::{decode_rows, output_rows, Decoding};
-use semcell_train::{checkpoint, train_detector, Quiet, TrainConfig, TrainOutcome, TrainRequest};
+use semcell_train::{
+    checkpoint, train_detector, KillAt, Quiet, TrainConfig, TrainOutcome, TrainRequest,
+};
 
 const ROKEY: &str = "data/tools/rokey";
 
@@ -447,17 +449,6 @@ fn bad_input_is_refused_naming_the_file_before_anything_is_written() {
             && err.contains("train/labels: no label files"),
         "{err}"
     );
-}
-
-/// A progress that "kills" the run (panics) when the stage `at` starts.
-struct KillAt(&'static str);
-
-impl semcell_train::Progress for KillAt {
-    fn start(&mut self, stage: &str, _: u64) {
-        assert_ne!(stage, self.0, "killed");
-    }
-    fn step(&mut self, _: &str) {}
-    fn finish(&mut self, _: &str) {}
 }
 
 #[test]

@@ -70,18 +70,6 @@ impl SegHead {
         let w: Vec<f32> = self.w.as_tensor().t()?.flatten_all()?.to_vec1()?;
         Ok((w, self.b.as_tensor().to_vec1()?))
     }
-
-    /// The parameters now (to keep the best epoch's).
-    pub fn snapshot(&self) -> Result<(Tensor, Tensor)> {
-        Ok((self.w.as_tensor().copy()?, self.b.as_tensor().copy()?))
-    }
-
-    /// Sets the parameters to a [`SegHead::snapshot`].
-    pub fn restore(&self, (w, b): &(Tensor, Tensor)) -> Result<()> {
-        self.w.set(w)?;
-        self.b.set(b)?;
-        Ok(())
-    }
 }
 
 /// The features of `batch` stacked as `[rows, channels]` `f32`, and their targets.

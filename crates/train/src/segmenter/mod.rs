@@ -12,6 +12,7 @@
 pub mod data;
 pub mod fit;
 pub mod graph;
+pub mod state;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -26,6 +27,7 @@ use semcell_perception::{backend, BackendOptions, ModelDirs, ResolvedModel};
 use self::data::{CropSet, IGNORE};
 use self::fit::SegHead;
 use self::graph::Classifier;
+use crate::checkpoint;
 use crate::optim::AdamW;
 use crate::{Progress, Result, TrainError};
 
@@ -57,10 +59,12 @@ pub struct SegmenterRequest {
     pub patience: usize,
     /// The backend running the frozen network and the final evaluation.
     pub backend: BackendOptions,
+    /// Go on from `OUT/train/last.safetensors` (same crops and classes).
+    pub resume: bool,
 }
 
 /// One epoch's record.
-#[derive(Debug, Clone, Copy, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SegEpoch {
     /// 1-based.
     pub epoch: usize,
@@ -111,8 +115,13 @@ pub fn train_segmenter(
     let train = CropSet::read(&req.crops, &req.train_split)?;
     let valid = CropSet::read(&req.crops, &req.valid_split)?;
     let classes = train.classes.len();
-    std::fs::create_dir_all(&req.out).map_err(|e| TrainError::io(&req.out, e))?;
     let run = req.out.join("train");
+    let (last, best_path, state_path) = state::paths(&run);
+    let resumed = match req.resume {
+        true => Some(state::load(&state_path, &train.classes)?),
+        false => None,
+    };
+    std::fs::create_dir_all(&req.out).map_err(|e| TrainError::io(&req.out, e))?;
     std::fs::create_dir_all(&run).map_err(|e| TrainError::io(&run, e))?;
     let features_path = run.join("features.onnx");
     let bytes = semcell_onnx::Model(classifier.features_model()?).to_bytes();
@@ -153,10 +162,24 @@ pub fn train_segmenter(
         .enumerate()
         .map(|(i, n)| (i as u16, n.clone()))
         .collect();
-    let mut history = Vec::new();
-    let mut best: Option<(f64, usize, _)> = None;
+    let mut st = state::SegState {
+        epochs_done: 0,
+        best_epoch: 0,
+        best_miou: f64::NEG_INFINITY,
+        step: 0,
+        classes: train.classes.clone(),
+        history: Vec::new(),
+    };
+    if let Some(r) = resumed {
+        checkpoint::load_vars(&head.vars(), Some(&mut opt), &last)?;
+        opt.step = r.step;
+        st = r;
+    }
     let t0 = Instant::now();
-    for e in 1..=req.epochs {
+    for e in st.epochs_done + 1..=req.epochs {
+        if st.best_epoch > 0 && e - 1 - st.best_epoch >= req.patience {
+            break;
+        }
         progress.start(&format!("epoch {e}/{}", req.epochs), steps_per_epoch);
         let schedule = (
             req.lr,
@@ -177,23 +200,30 @@ pub fn train_segmenter(
         let miou = fit::confusion(&head, &valid_samples)?.metrics(&names).miou;
         progress.finish(&format!("loss {loss:.4}, valid mIoU {miou:.4}"));
         tracing::info!(epoch = e, loss, miou, "segmenter epoch");
-        history.push(SegEpoch {
+        st.history.push(SegEpoch {
             epoch: e,
             loss,
             miou,
         });
-        if best.as_ref().is_none_or(|(m, _, _)| miou > *m) {
-            best = Some((miou, e, head.snapshot()?));
-        } else if best.as_ref().is_some_and(|(_, b, _)| e - b >= req.patience) {
-            break;
+        st.epochs_done = e;
+        st.step = opt.step;
+        if miou > st.best_miou {
+            st.best_miou = miou;
+            st.best_epoch = e;
+            checkpoint::save_vars(&head.vars(), None, &best_path)?;
         }
+        checkpoint::save_vars(&head.vars(), Some(&opt), &last)?;
+        state::save(&st, &state_path)?;
     }
     let t_epochs = t0.elapsed().as_secs_f64();
-    let (_, best_epoch, weights) = best.ok_or_else(|| TrainError::Data {
-        path: req.crops.clone(),
-        reason: "no epoch ran (--epochs 0?)".into(),
-    })?;
-    head.restore(&weights)?;
+    if st.best_epoch == 0 {
+        return Err(TrainError::Data {
+            path: req.crops.clone(),
+            reason: "no epoch ran (--epochs 0?)".into(),
+        });
+    }
+    checkpoint::load_vars(&head.vars(), None, &best_path)?;
+    let (history, best_epoch) = (st.history, st.best_epoch);
     let curves = write_curves(&history, &req.out)?;
     let spec_path = export(req, &classifier, &head, &train.classes)?;
     progress.start("evaluate valid", valid.pairs.len() as u64);

@@ -79,6 +79,9 @@ pub struct SegmenterArgs {
     /// Epochs without a better validation mIoU before stopping.
     #[arg(long, value_name = "N", default_value_t = 5)]
     patience: usize,
+    /// Go on from OUT/train/last.safetensors (same crops and classes).
+    #[arg(long)]
+    resume: bool,
     #[command(flatten)]
     models: ModelArgs,
 }
@@ -98,6 +101,7 @@ pub(super) fn run(a: SegmenterArgs) -> anyhow::Result<ExitCode> {
         seed: a.seed,
         patience: a.patience,
         backend: a.models.backend_options(),
+        resume: a.resume,
     };
     let outcome = train_segmenter(&request, &mut Bars::default()).map_err(train_error)?;
     let (tf, te, tt) = outcome.seconds;
