@@ -161,6 +161,31 @@ def tum_frame(sample):
     return color, depth, t, row[1:4], row[4:8]
 
 
+def map_services(call, answer, folder, served):
+    """SaveMap to a file, LoadMap of a corrupt file (refused, one line naming it) and of the
+    saved one, then GetOctomap: the same bytes as before the round trip."""
+    saved, bad = folder / "saved.bt", folder / "corrupt.bt"
+    def srv(name, ros_type, path, seq):
+        replies, _ = call(name, ros_type, T[ros_type + "_Request"](path=str(path)), seq)
+        return answer(replies, ros_type)[0]
+    sv = srv("/semcell/save_map", "semcell_msgs/srv/SaveMap", saved, 20)
+    data = saved.read_bytes() if saved.is_file() else b""
+    body = data[data.find(b"\ndata\n") + 6:] if b"\ndata\n" in data else b""
+    check("SaveMap writes the current map as a .bt file whose node stream is the served one",
+          sv is not None and sv.success and body == served, sv and (sv.message, len(body), len(served)))
+    bad.write_bytes(b"# Octomap OcTree binary file\nid OcTree\nsize 9\nres 0.05\ndata\n\x03")
+    lb = srv("/semcell/load_map", "semcell_msgs/srv/LoadMap", bad, 21)
+    check("LoadMap of a corrupt file: success false, one line naming the file",
+          lb is not None and not lb.success and str(bad) in lb.message and "\n" not in lb.message, lb and lb.message)
+    lg = srv("/semcell/load_map", "semcell_msgs/srv/LoadMap", saved, 22)
+    check("LoadMap of the saved file succeeds", lg is not None and lg.success, lg and lg.message)
+    replies, _ = call("/semcell/octomap_binary", "octomap_msgs/srv/GetOctomap",
+                      T["octomap_msgs/srv/GetOctomap_Request"](structure_needs_at_least_one_member=0), 23)
+    resp, _ = answer(replies, "octomap_msgs/srv/GetOctomap")
+    check("GetOctomap after SaveMap + LoadMap returns the same bytes", resp is not None and bytes(resp.map.data) == served,
+          resp and len(resp.map.data))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--port", type=int, required=True)
@@ -172,6 +197,7 @@ def main():
     ap.add_argument("--pose-via", choices=["pose", "tf"], default="pose")
     ap.add_argument("--cloud-out", type=Path)
     ap.add_argument("--latency-frames", type=int, default=0)
+    ap.add_argument("--map-dir", type=Path, help="check SaveMap/LoadMap with files in this folder")
     a = ap.parse_args()
 
     conf = zenoh.Config()
@@ -259,7 +285,8 @@ def run(s, a, deadline, received, latency):
         ins["/pose"] = "geometry_msgs/msg/PoseStamped"
         in_qos["/pose"] = "::,10:,:,:,,"
     srvs = {"/semcell/find_tool": "semcell_msgs/srv/FindTool", "/semcell/survey": "semcell_msgs/srv/Survey",
-            "/semcell/reconstruct": "semcell_msgs/srv/Reconstruct", "/semcell/octomap_binary": "octomap_msgs/srv/GetOctomap"}
+            "/semcell/reconstruct": "semcell_msgs/srv/Reconstruct", "/semcell/octomap_binary": "octomap_msgs/srv/GetOctomap",
+            "/semcell/save_map": "semcell_msgs/srv/SaveMap", "/semcell/load_map": "semcell_msgs/srv/LoadMap"}
     node_tok = [t for t in tokens if t.split("/")[5] == "NN"][0].split("/")
     check("node token layout", node_tok[0] == "@ros2_lv" and node_tok[1] == str(DOMAIN) and node_tok[3] == node_tok[4] == "0"
           and node_tok[6:] == ["%", "%", a.node], "/".join(node_tok))
@@ -442,6 +469,8 @@ def run(s, a, deadline, received, latency):
             resp, _ = answer(replies, "octomap_msgs/srv/GetOctomap")
             check("GetOctomap returns the latched map", resp is not None and bytes(resp.map.data) == bytes(msg.data),
                   resp and len(resp.map.data))
+            if a.map_dir:
+                map_services(call, answer, a.map_dir, bytes(msg.data))
     check("find_tool round trip under the timeout", t_found < 60, f"{t_found:.2f} s")
     print(f"peer: find_tool took {t_found:.3f} s", flush=True)
     if a.flood:

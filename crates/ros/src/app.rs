@@ -28,6 +28,7 @@ use crate::RosError;
 
 mod every_frame;
 mod jobs;
+mod map_store;
 mod services;
 
 pub use every_frame::FrameLatency;
@@ -68,6 +69,10 @@ pub struct Topics {
     pub reconstruct: String,
     /// Service `octomap_msgs/GetOctomap`.
     pub get_octomap: String,
+    /// Service `semcell_msgs/SaveMap`.
+    pub save_map: String,
+    /// Service `semcell_msgs/LoadMap`.
+    pub load_map: String,
 }
 
 /// The tf topics, as tf2_ros's `TransformListener` subscribes them (ros2/geometry2
@@ -113,6 +118,8 @@ impl Default for Topics {
             survey: "semcell/survey".into(),
             reconstruct: "semcell/reconstruct".into(),
             get_octomap: "semcell/octomap_binary".into(),
+            save_map: "semcell/save_map".into(),
+            load_map: "semcell/load_map".into(),
         }
     }
 }
@@ -122,8 +129,8 @@ impl Default for Topics {
 pub struct AppConfig {
     /// Node name, namespace, domain.
     pub node: NodeName,
-    /// The session's configuration ([`crate::config::ZenohOptions::build`]).
-    pub zenoh: zenoh::Config,
+    /// The middleware and its configuration.
+    pub transport: TransportConfig,
     /// Names.
     pub topics: Topics,
     /// Pairing of colour, depth and pose.
@@ -137,6 +144,31 @@ pub struct AppConfig {
     /// Run the online stage on every new frame (skipping frames while busy) and measure
     /// each one's arrival-to-cloud latency.
     pub cloud_every_frame: bool,
+}
+
+/// The middleware the node runs on.
+#[derive(Debug, Clone)]
+pub enum TransportConfig {
+    /// Zenoh with rmw_zenoh's wire format; the session's configuration
+    /// ([`crate::config::ZenohOptions::build`]).
+    Zenoh(Box<zenoh::Config>),
+    /// DDS (RustDDS), confined to the given interfaces.
+    #[cfg(feature = "dds")]
+    Dds(crate::node::dds::DdsOptions),
+}
+
+impl TransportConfig {
+    /// Opens the node on this transport.
+    pub fn open(&self, name: NodeName) -> Result<Arc<Node>, RosError> {
+        match self {
+            TransportConfig::Zenoh(c) => Node::open((**c).clone(), name),
+            #[cfg(feature = "dds")]
+            TransportConfig::Dds(o) => {
+                let t = crate::node::dds::DdsTransport::open(o)?;
+                Ok(Node::on(Box::new(t), name))
+            }
+        }
+    }
 }
 
 /// What a run did, for the exit log and the summary.
@@ -169,6 +201,7 @@ pub(crate) struct Shared {
     pub outputs: Outputs,
     pub busy: AtomicBool,
     pub last: Mutex<Option<Arc<jobs::Result>>>,
+    pub loaded: Mutex<Option<map_store::Loaded>>,
     pub map_frame: String,
 }
 
@@ -180,7 +213,7 @@ pub fn run(
     stop: &AtomicBool,
     on_ready: impl FnOnce(&Node),
 ) -> Result<RunReport, RosError> {
-    let node = Node::open(config.zenoh.clone(), config.node.clone())?;
+    let node = config.transport.open(config.node.clone())?;
     let t = &config.topics;
     let frames = Arc::new(Mutex::new(Assembler::new(
         config.pairing.clone(),
@@ -210,6 +243,7 @@ pub fn run(
         outputs,
         busy: AtomicBool::new(false),
         last: Mutex::new(None),
+        loaded: Mutex::new(None),
         map_frame: config.map_frame.clone(),
     });
     let servers = services::Servers::declare(&node, t)?;

@@ -23,6 +23,15 @@ pub enum RosError {
         /// Zenoh's message.
         message: String,
     },
+    /// RustDDS refused an operation (the participant, a topic, a reader or writer, a
+    /// write).
+    #[error("dds: {what}: {message}")]
+    Dds {
+        /// The operation.
+        what: String,
+        /// RustDDS's message.
+        message: String,
+    },
     /// The recording (`--record`) could not be started or finished.
     #[error("recording {path}: {message}")]
     Record {
@@ -41,7 +50,7 @@ impl RosError {
     pub fn is_bad_input(&self) -> bool {
         match self {
             RosError::Config { .. } => true,
-            RosError::Zenoh { .. } | RosError::Record { .. } => false,
+            RosError::Zenoh { .. } | RosError::Dds { .. } | RosError::Record { .. } => false,
             RosError::Engine(e) => e.is_bad_input(),
         }
     }

@@ -26,6 +26,7 @@ use semcell_core::glam::DVec3;
 use semcell_core::{Image, LabelImage, RgbdFrame};
 use semcell_map::cloud::{cloud_from_rgbd, CloudConfig};
 use semcell_map::octomap::{encode_bt, header::parse_header, header::BT_MAGIC};
+use semcell_map::octree::{Octree, Payload};
 use semcell_msgs::types::geometry_msgs::{Point, Pose, PoseWithCovariance, Quaternion, Vector3};
 use semcell_msgs::types::octomap_msgs::Octomap;
 use semcell_msgs::types::sensor_msgs::{PointCloud2, PointField};
@@ -300,7 +301,12 @@ pub fn label_info(out: &OnlineOutput, header: Header) -> LabelInfo {
 
 /// The online octree as an `Octomap` message (camera frame).
 pub fn octomap(out: &OnlineOutput, header: Header) -> Result<Octomap, String> {
-    let bt = encode_bt(&out.octree);
+    octomap_of(&out.octree, header)
+}
+
+/// Any octree as an `Octomap` message: its `.bt` node stream (see the module docs).
+pub fn octomap_of<P: Payload>(tree: &Octree<P>, header: Header) -> Result<Octomap, String> {
+    let bt = encode_bt(tree);
     let (h, at) = parse_header(&bt, BT_MAGIC, Path::new("octomap")).map_err(|e| e.to_string())?;
     Ok(Octomap {
         header,

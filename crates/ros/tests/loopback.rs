@@ -97,6 +97,7 @@ fn samples_latched_topics_and_services_cross_two_nodes() {
     std::thread::sleep(Duration::from_millis(500));
     let late = a
         .session()
+        .expect("a Zenoh node")
         .declare_subscriber(latched.key().to_string())
         .history(
             HistoryConfig::default()
@@ -140,6 +141,7 @@ fn samples_latched_topics_and_services_cross_two_nodes() {
     };
     let replies = b
         .session()
+        .expect("a Zenoh node")
         .get(key)
         .payload(req.to_cdr())
         .attachment(request.encode())

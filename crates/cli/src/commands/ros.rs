@@ -1,4 +1,5 @@
-//! `semcell ros`: the engine as a ROS 2 node over Zenoh (rmw_zenoh's wire format).
+//! `semcell ros`: the engine as a ROS 2 node over Zenoh (rmw_zenoh's wire format) or,
+//! with `--transport dds` (the `dds` feature), over DDS.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -8,7 +9,7 @@ use std::time::Duration;
 
 use anyhow::Context;
 use semcell_recon::Engine;
-use semcell_ros::app::{AppConfig, TfTopics, Topics};
+use semcell_ros::app::{AppConfig, TfTopics, Topics, TransportConfig};
 use semcell_ros::config::{domain_id_from_env, summary, ZenohOptions};
 use semcell_ros::frames::{PairingConfig, TfFrames};
 use semcell_ros::names::NodeName;
@@ -31,10 +32,18 @@ request while one runs is answered at once with success false, \"busy\"):
   semcell/find_tool    semcell_msgs/srv/FindTool    find a tool (the online stage for it)
   semcell/survey       semcell_msgs/srv/Survey      survey the static objects
   semcell/reconstruct  semcell_msgs/srv/Reconstruct every tool of the ontology
-  semcell/octomap_binary octomap_msgs/srv/GetOctomap the last result's octree
+  semcell/octomap_binary octomap_msgs/srv/GetOctomap the current map's octree
+  semcell/save_map     semcell_msgs/srv/SaveMap     the current map to a .bt file (path)
+  semcell/load_map     semcell_msgs/srv/LoadMap     a .bt file as the current map (path)
 and each result is published: semcell/semantic_cloud (PointCloud2: x y z rgb label
 instance), semcell/markers (MarkerArray), semcell/detections_3d and _2d, and latched
 semcell/label_info (LabelInfo) and semcell/octomap_binary (Octomap).
+
+--transport dds runs the same node on DDS (RustDDS; the topics and types rmw_fastrtps and
+rmw_cyclonedds use: rt/<topic>, rq/<service>Request, rr/<service>Reply), for robots on the
+default middleware. Its participant discovers, multicasts and advertises only on the
+addresses --dds-interface gives (default 127.0.0.1: this machine only); give the robot's
+LAN address to reach other machines.
 
 The Zenoh session: mode client, connect tcp/localhost:7447, multicast scouting off;
 ZENOH_SESSION_CONFIG_URI replaces this with a Zenoh config file, ZENOH_CONFIG_OVERRIDE
@@ -56,7 +65,9 @@ Examples:
   # From ROS 2
   ros2 service call /semcell/find_tool semcell_msgs/srv/FindTool \"{tool_name: keyboard}\"
   # A router elsewhere, or a peer listening on a port
-  semcell ros --cell desk-cell --connect tcp/127.0.0.1:7448";
+  semcell ros --cell desk-cell --connect tcp/127.0.0.1:7448
+  # On DDS (rmw_fastrtps / rmw_cyclonedds nodes), on this machine and the LAN 192.168.1.20
+  semcell ros --cell desk-cell --transport dds --dds-interface 127.0.0.1 --dds-interface 192.168.1.20";
 
 /// Arguments of `semcell ros`.
 #[derive(Debug, clap::Args)]
@@ -68,6 +79,14 @@ pub struct Args {
     /// Stage config (JSON: {"offline": {...}, "online": {...}}; every field optional).
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
+    /// The middleware: `zenoh` (rmw_zenoh's wire format) or `dds` (RTPS, as
+    /// rmw_fastrtps/rmw_cyclonedds; needs the `dds` feature).
+    #[arg(long, value_name = "zenoh|dds", default_value = "zenoh")]
+    pub transport: TransportKind,
+    /// With `--transport dds`: an interface address DDS may use (repeatable)
+    /// [default: 127.0.0.1].
+    #[arg(long, value_name = "IP")]
+    pub dds_interface: Vec<std::net::IpAddr>,
     /// Zenoh endpoints to connect to, instead of the config's (repeatable).
     #[arg(long, value_name = "ENDPOINT")]
     pub connect: Vec<String>,
@@ -125,6 +144,15 @@ pub struct Args {
     pub perception: PerceptionArgs,
 }
 
+/// The middleware of `semcell ros`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TransportKind {
+    /// Zenoh, rmw_zenoh's wire format.
+    Zenoh,
+    /// DDS (RustDDS).
+    Dds,
+}
+
 /// The source of the camera pose.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum PoseFrom {
@@ -153,11 +181,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .bad_input();
         }
     }
-    let zenoh = ZenohOptions::from_env(args.connect.clone())
-        .build()
-        .map_err(ros_error)?;
     let domain_id = domain_id_from_env().map_err(ros_error)?;
-    eprintln!("semcell: zenoh: {}", summary(&zenoh));
+    let transport = transport(&args, domain_id)?;
     let stages = match &args.config {
         Some(p) => semcell_recon::config::StageConfig::from_file(p).bad_input()?,
         None => Default::default(),
@@ -174,7 +199,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             name: args.node_name.clone(),
             enclave: "/".into(),
         },
-        zenoh,
+        transport,
         topics,
         pairing: PairingConfig {
             max_dt_s: args.max_dt_s,
@@ -224,6 +249,51 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The middleware of `--transport`, its settings printed.
+fn transport(args: &Args, domain_id: u32) -> anyhow::Result<TransportConfig> {
+    if args.transport == TransportKind::Zenoh {
+        if !args.dds_interface.is_empty() {
+            return Err(bad_input(anyhow::anyhow!(
+                "--dds-interface needs --transport dds"
+            )));
+        }
+        let zenoh = ZenohOptions::from_env(args.connect.clone())
+            .build()
+            .map_err(ros_error)?;
+        eprintln!("semcell: zenoh: {}", summary(&zenoh));
+        return Ok(TransportConfig::Zenoh(Box::new(zenoh)));
+    }
+    if !args.connect.is_empty() {
+        return Err(bad_input(anyhow::anyhow!(
+            "--connect is a Zenoh endpoint: not with --transport dds"
+        )));
+    }
+    dds_transport(args, domain_id)
+}
+
+#[cfg(feature = "dds")]
+fn dds_transport(args: &Args, domain_id: u32) -> anyhow::Result<TransportConfig> {
+    let mut options = semcell_ros::node::dds::DdsOptions {
+        domain_id,
+        ..Default::default()
+    };
+    if !args.dds_interface.is_empty() {
+        options.interfaces = args.dds_interface.clone();
+    }
+    eprintln!(
+        "semcell: dds: domain={} interfaces={:?} multicast=only on these interfaces",
+        options.domain_id, options.interfaces
+    );
+    Ok(TransportConfig::Dds(options))
+}
+
+#[cfg(not(feature = "dds"))]
+fn dds_transport(_: &Args, _: u32) -> anyhow::Result<TransportConfig> {
+    Err(bad_input(anyhow::anyhow!(
+        "--transport dds: this semcell was built without the `dds` feature"
+    )))
+}
+
 /// The topics with `--remap`, `--color-compressed`, `--pose-from` and `--no-pose` applied.
 fn remapped(mut t: Topics, args: &Args) -> anyhow::Result<Topics> {
     t.color_compressed = args.color_compressed.clone();
@@ -259,6 +329,8 @@ fn remapped(mut t: Topics, args: &Args) -> anyhow::Result<Topics> {
             &mut t.survey,
             &mut t.reconstruct,
             &mut t.get_octomap,
+            &mut t.save_map,
+            &mut t.load_map,
         ];
         names.extend(t.pose.as_mut());
         if let Some(tf) = t.tf.as_mut() {

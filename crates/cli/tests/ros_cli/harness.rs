@@ -161,6 +161,8 @@ pub fn interop_run(dir: &Path, pose_via: &str, flood: u32, latency: u32, extra: 
         .arg(&result)
         .arg("--cloud-out")
         .arg(&cloud)
+        .arg("--map-dir")
+        .arg(d)
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit());
     let mut peer = Guard(peer.spawn().expect("python3"));

@@ -140,6 +140,8 @@ pub(crate) fn reconstruct(
         "reconstruction published"
     );
     *shared.last.lock().unwrap_or_else(|e| e.into_inner()) = Some(result.clone());
+    // A new result is the current map again (LoadMap's is replaced).
+    *shared.loaded.lock().unwrap_or_else(|e| e.into_inner()) = None;
     Ok((result, timing))
 }
 

@@ -1,6 +1,6 @@
 //! The node's services: find a tool, survey, reconstruct (jobs, one at a time, each on
-//! its own thread so a second request is refused at once), and get the octomap (from
-//! the last result, answered in place).
+//! its own thread so a second request is refused at once), and get, save and load the
+//! map ([`super::map_store`], answered in place).
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -8,15 +8,15 @@ use std::time::Duration;
 
 use semcell_msgs::types::octomap_msgs::{GetOctomap, GetOctomapResponse};
 use semcell_msgs::types::semcell::{
-    FindTool, FindToolRequest, FindToolResponse, Reconstruct, ReconstructResponse, Survey,
-    SurveyResponse,
+    FindTool, FindToolRequest, FindToolResponse, LoadMap, LoadMapResponse, Reconstruct,
+    ReconstructResponse, SaveMap, SaveMapResponse, Survey, SurveyResponse,
 };
 use semcell_msgs::types::vision_msgs::BoundingBox3D;
 use semcell_msgs::Service;
 
 use super::every_frame::EveryFrame;
 use super::jobs::{self, header, JobSlot, BUSY};
-use super::{Shared, Topics};
+use super::{map_store, Shared, Topics};
 use crate::node::{Node, Request, ServiceServer};
 use crate::{outputs, RosError};
 
@@ -26,16 +26,20 @@ pub(crate) struct Servers {
     survey: ServiceServer<Survey>,
     reconstruct: ServiceServer<Reconstruct>,
     get_octomap: ServiceServer<GetOctomap>,
+    save_map: ServiceServer<SaveMap>,
+    load_map: ServiceServer<LoadMap>,
 }
 
 impl Servers {
-    /// Declares the four services.
+    /// Declares the six services.
     pub fn declare(node: &Node, t: &Topics) -> Result<Self, RosError> {
         Ok(Self {
             find_tool: node.service(&t.find_tool)?,
             survey: node.service(&t.survey)?,
             reconstruct: node.service(&t.reconstruct)?,
             get_octomap: node.service(&t.get_octomap)?,
+            save_map: node.service(&t.save_map)?,
+            load_map: node.service(&t.load_map)?,
         })
     }
 }
@@ -75,6 +79,26 @@ pub(crate) fn serve(
         }
         if let Some(r) = s.get_octomap.next(POLL) {
             let response = get_octomap(shared);
+            send(r, &response);
+        }
+        if let Some(r) = s.save_map.next(POLL) {
+            let response = match &r.request {
+                Ok(q) => map_store::save(shared, q),
+                Err(e) => SaveMapResponse {
+                    message: format!("bad request: {e}"),
+                    ..Default::default()
+                },
+            };
+            send(r, &response);
+        }
+        if let Some(r) = s.load_map.next(POLL) {
+            let response = match &r.request {
+                Ok(q) => map_store::load(shared, q),
+                Err(e) => LoadMapResponse {
+                    message: format!("bad request: {e}"),
+                    ..Default::default()
+                },
+            };
             send(r, &response);
         }
     }
@@ -257,18 +281,10 @@ fn static_box(shared: &Shared, id: u32, posed: bool) -> Option<BoundingBox3D> {
 }
 
 fn get_octomap(shared: &Shared) -> GetOctomapResponse {
-    let last = shared
-        .last
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .clone();
-    let Some(r) = last else {
-        return GetOctomapResponse::default();
-    };
-    let h = header(shared, &r.frame, false);
-    match outputs::octomap(&r.output, h) {
-        Ok(map) => GetOctomapResponse { map },
-        Err(e) => {
+    match map_store::current_octomap(shared) {
+        None => GetOctomapResponse::default(),
+        Some(Ok(map)) => GetOctomapResponse { map },
+        Some(Err(e)) => {
             tracing::warn!("octomap: {e}");
             GetOctomapResponse::default()
         }

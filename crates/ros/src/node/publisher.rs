@@ -1,29 +1,20 @@
 //! A typed publisher: CDR payload, attachment (sequence number from 1, source timestamp,
-//! GID), a plain Zenoh publisher or, for transient-local topics, zenoh-ext's advanced one
-//! (see the module docs of [`super`]); and, when recording, the message into the bag.
+//! GID), handed to the transport's [`Put`]; and, when recording, the message into the bag.
 
 use std::sync::atomic::{AtomicI64, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
 use semcell_msgs::Message;
-use zenoh::Wait;
 
+use super::transport::Put;
 use crate::attachment::{now_ns, Attachment, GID_LEN};
 use crate::record::Recorder;
 use crate::RosError;
 
-/// The Zenoh publisher behind a [`Publisher`].
-pub(crate) enum Inner {
-    /// Volatile.
-    Plain(zenoh::pubsub::Publisher<'static>),
-    /// Transient local: with a cache for late joiners.
-    Cached(zenoh_ext::AdvancedPublisher<'static>),
-}
-
 /// A typed publisher with its sequence counter and GID.
 pub struct Publisher<M> {
-    pub(crate) inner: Inner,
+    pub(crate) put: Box<dyn Put>,
     pub(crate) key: String,
     pub(crate) topic: String,
     pub(crate) latched: bool,
@@ -34,7 +25,7 @@ pub struct Publisher<M> {
 }
 
 impl<M: Message> Publisher<M> {
-    /// The data key expression.
+    /// The data key expression (Zenoh) or DDS topic name.
     pub fn key(&self) -> &str {
         &self.key
     }
@@ -62,7 +53,7 @@ impl<M: Message> Publisher<M> {
         self.publish_timed(msg).map(|(seq, _)| seq)
     }
 
-    /// [`Publisher::publish`], also returning when Zenoh's put returned (before the
+    /// [`Publisher::publish`], also returning when the transport's put returned (before the
     /// message is recorded).
     pub fn publish_timed(&self, msg: &M) -> Result<(i64, Instant), RosError> {
         let seq = self.sequence.fetch_add(1, Ordering::Relaxed);
@@ -71,15 +62,8 @@ impl<M: Message> Publisher<M> {
             sequence_number: seq,
             source_timestamp_ns: stamp_ns,
             gid: self.gid,
-        }
-        .encode();
-        let payload = msg.to_cdr();
-        let what = || format!("publishing on {}", self.key);
-        match &self.inner {
-            Inner::Plain(p) => p.put(payload).attachment(attachment).wait(),
-            Inner::Cached(p) => p.put(payload).attachment(attachment).wait(),
-        }
-        .map_err(|e| RosError::zenoh(what(), e))?;
+        };
+        self.put.put(msg.to_cdr(), &attachment)?;
         let put_at = Instant::now();
         if let Some(r) = &self.recorder {
             r.write(&self.topic, stamp_ns, msg);

@@ -1,66 +1,55 @@
-//! Service servers: a complete queryable per service; requests are queries whose payload
-//! is the CDR request and whose attachment carries the client's sequence number and GID;
-//! the response is the reply on the service's key with those two echoed
-//! (ros2/rmw_zenoh `docs/design.md`, "Service Servers").
+//! Service servers over a transport's [`Requests`]: each request decoded, and the
+//! response sent with the request's sequence number and client GID and a new timestamp
+//! (ros2/rmw_zenoh `docs/design.md`, "Service Servers"; on DDS the transport pairs the
+//! reply with the request's sample identity instead).
 
 use std::time::Duration;
 
 use semcell_msgs::{Message, Service};
-use zenoh::Wait;
 
+use super::transport::{Reply, Requests};
 use crate::attachment::{now_ns, Attachment, GID_LEN};
 use crate::RosError;
 
-/// A service server's queryable.
+/// A service server.
 pub struct ServiceServer<S> {
-    queryable: zenoh::query::Queryable<zenoh::handlers::FifoChannelHandler<zenoh::query::Query>>,
+    requests: Box<dyn Requests>,
     key: String,
     _type: std::marker::PhantomData<fn(S)>,
 }
 
 /// One request to a service.
 pub struct Request<S: Service> {
-    query: zenoh::query::Query,
     /// The decoded request, or why it could not be decoded.
     pub request: Result<S::Request, String>,
     attachment: Option<Attachment>,
-    key: String,
+    reply: Reply,
 }
 
 impl<S: Service> ServiceServer<S> {
-    pub(super) fn new(
-        queryable: zenoh::query::Queryable<
-            zenoh::handlers::FifoChannelHandler<zenoh::query::Query>,
-        >,
-        key: String,
-    ) -> Self {
+    pub(super) fn new(requests: Box<dyn Requests>, key: String) -> Self {
         Self {
-            queryable,
+            requests,
             key,
             _type: std::marker::PhantomData,
         }
     }
 
-    /// The data key expression.
+    /// The data key expression (Zenoh) or DDS request topic.
     pub fn key(&self) -> &str {
         &self.key
     }
 
     /// The next request, waiting at most `timeout`.
     pub fn next(&self, timeout: Duration) -> Option<Request<S>> {
-        let query = self.queryable.recv_timeout(timeout).ok().flatten()?;
-        let attachment = query
-            .attachment()
-            .and_then(|a| Attachment::decode(&a.to_bytes()).ok());
-        let request = match query.payload() {
-            None => Err("the query has no payload".to_string()),
-            Some(p) => S::Request::from_cdr(&p.to_bytes()).map_err(|e| e.to_string()),
-        };
+        let raw = self.requests.next(timeout)?;
+        let request = raw
+            .payload
+            .and_then(|p| S::Request::from_cdr(&p).map_err(|e| e.to_string()));
         Some(Request {
-            query,
             request,
-            attachment,
-            key: self.key.clone(),
+            attachment: raw.attachment,
+            reply: raw.reply,
         })
     }
 }
@@ -79,10 +68,6 @@ impl<S: Service> Request<S> {
             source_timestamp_ns: now_ns(),
             gid: self.attachment.map_or([0; GID_LEN], |a| a.gid),
         };
-        self.query
-            .reply(self.key.clone(), response.to_cdr())
-            .attachment(attachment.encode())
-            .wait()
-            .map_err(|e| RosError::zenoh(format!("replying on {}", self.key), e))
+        (self.reply)(response.to_cdr(), &attachment)
     }
 }
