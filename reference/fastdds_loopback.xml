@@ -18,6 +18,10 @@
       <transport_descriptor>
         <transport_id>udp_loopback</transport_id>
         <type>UDPv4</type>
+        <!-- semcell's PointCloud2 of the sample frame is 6 MB of 64 KB fragments: the
+             default socket buffer drops most of a burst; 4 MiB is this machine's rmem_max. -->
+        <receiveBufferSize>4194304</receiveBufferSize>
+        <sendBufferSize>4194304</sendBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

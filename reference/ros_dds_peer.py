@@ -182,10 +182,10 @@ def main():
               types)
     a.out.write_text(json.dumps({"checks": CHECKS, "latency": {"frames_sent": a.frames, "clouds": len(ms), "ms": ms},
                                  "graph": {k: list(v) for k, v in graph.items()}}, indent=1))
-    ex.shutdown()
-    node.destroy_node()
-    rclpy.shutdown()
-    sys.exit(0 if all(c["ok"] for c in CHECKS) else 1)
+    # os._exit: tearing rclpy down with the executor thread still spinning aborts in C++
+    # ("terminate called without an active exception"), which would be the exit code.
+    sys.stdout.flush()
+    os._exit(0 if all(c["ok"] for c in CHECKS) else 1)
 
 
 if __name__ == "__main__":

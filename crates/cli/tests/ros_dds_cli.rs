@@ -4,9 +4,11 @@
 //! publishes Image/CameraInfo/PoseStamped of a posed sequence (the TUM sample frame) and
 //! checks the PointCloud2 and MarkerArray semcell publishes for each frame.
 //!
-//! Confinement, shown by the test itself: both processes run under
-//! `strace -f -e trace=network`, and every destination they sent to or connected to must
-//! be in 127.0.0.0/8 and not multicast ([`confinement`]). Fast DDS is held to loopback by
+//! Confinement, shown by the test itself: both processes run in a network namespace of
+//! their own with only `lo` up (the test re-runs itself under `unshare -n`; it skips
+//! where that is not allowed), under `strace -f -e trace=network`, and every destination
+//! they sent to or connected to must be in 127.0.0.0/8 and not multicast
+//! ([`confinement`]). Fast DDS is held to loopback by
 //! `reference/fastdds_loopback.xml` (UDPv4 on 127.0.0.1 only, unicast discovery to the
 //! initial peer 127.0.0.1, no multicast locators, shared memory off) together with
 //! `ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST` (the profile alone still let rmw_fastrtps
@@ -94,12 +96,55 @@ fn confinement_check_flags_multicast_and_off_machine_destinations() {
     assert_eq!(confinement::destinations(good).len(), 2);
 }
 
+/// Set in the test's own re-run inside the network namespace.
+const IN_NETNS: &str = "SEMCELL_DDS_TEST_IN_NETNS";
+
 #[test]
 fn rclpy_on_fast_dds_streams_to_semcell_over_dds() {
     let modules = "rclpy, sensor_msgs.msg, geometry_msgs.msg, std_msgs.msg, visualization_msgs.msg, PIL, numpy";
     if semcell_testkit::require_python(modules, TEST).is_none()
         || semcell_testkit::require_tool("strace", &["-V"], "strace", TEST).is_none()
     {
+        return;
+    }
+    if std::env::var_os(IN_NETNS).is_none() {
+        // Both processes run in a network namespace of their own with only `lo` up: on a
+        // host with a LAN interface, rmw_fastrtps with ROS_AUTOMATIC_DISCOVERY_RANGE=
+        // LOCALHOST advertises that interface's address, which RustDDS then sends to
+        // (the check below caught it: the host's own eth0 address), and with the XML
+        // profile alone Fast DDS announces to 239.255.0.1. Never run unconfined: skip.
+        if semcell_testkit::require_tool(
+            "unshare",
+            &["-n", "true"],
+            "unshare -n (a network namespace)",
+            TEST,
+        )
+        .is_none()
+        {
+            return;
+        }
+        let me = std::env::current_exe().unwrap();
+        let o = Command::new("unshare")
+            .args(["-n", "sh", "-c", "ip link set lo up && exec \"$0\" \"$@\""])
+            .arg(&me)
+            .args([
+                "--exact",
+                "rclpy_on_fast_dds_streams_to_semcell_over_dds",
+                "--nocapture",
+            ])
+            .env(IN_NETNS, "1")
+            .output()
+            .unwrap();
+        eprintln!(
+            "{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(
+            o.status.success(),
+            "the test inside `unshare -n` failed ({})",
+            o.status
+        );
         return;
     }
     let root = semcell_testkit::workspace_root();
@@ -138,6 +183,10 @@ fn rclpy_on_fast_dds_streams_to_semcell_over_dds() {
         .args(["-v", "ros", "--transport", "dds", "--cell", "cell"])
         .args(["--depth-scale", "5000", "--exit-after-secs", "150"])
         .args(["--cloud-every-frame", "--summary", "summary.json"])
+        // tract: ONNX Runtime 1.32 (the `auto` backend when PyPI onnxruntime is installed)
+        // resolves a host name during inference (getaddrinfo -> a DNS query to the
+        // resolver, off this machine), which this test's check catches.
+        .args(["--backend", "tract"])
         .args(["-r", "/camera/camera/color/image_raw:=/rgb"])
         .args([
             "-r",
