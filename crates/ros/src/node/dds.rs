@@ -33,8 +33,12 @@
 //! `try_send_to_locator`), and SPDP also goes to the well-known unicast ports of
 //! `127.0.0.1` (`localhost_spdp_peer_locators`). With the default `[127.0.0.1]` and a
 //! loopback interface without the MULTICAST flag (Linux's default), nothing is sent to a
-//! multicast group and nothing leaves 127.0.0.0/8 unless a peer advertises such a
-//! locator (a peer confined the same way does not).
+//! multicast group and nothing goes outside 127.0.0.0/8 unless a peer advertises such a
+//! locator: RustDDS sends to every unicast locator a peer announces (`with_only_networks`
+//! is not a send filter, its docs say). rmw_fastrtps_cpp 9.3 with
+//! `ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST` does announce the host's LAN address, so
+//! semcell then sends to that (local) address too; `crates/cli/tests/ros_dds_cli.rs`
+//! caught it.
 
 use std::net::IpAddr;
 use std::sync::{Arc, Mutex};
