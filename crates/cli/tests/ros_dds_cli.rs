@@ -17,7 +17,10 @@
 //! a domain of their own (`ROS_DOMAIN_ID` from the test's process id) so that other DDS
 //! tests on the machine do not join.
 
+#![cfg(feature = "dds")] // `--transport dds` needs the feature (on by default)
+
 mod common;
+
 #[path = "ros_dds_cli/confinement.rs"]
 mod confinement;
 
