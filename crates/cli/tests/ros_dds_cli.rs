@@ -116,19 +116,30 @@ fn rclpy_on_fast_dds_streams_to_semcell_over_dds() {
         // LOCALHOST advertises that interface's address, which RustDDS then sends to
         // (the check below caught it: the host's own eth0 address), and with the XML
         // profile alone Fast DDS announces to 239.255.0.1. Never run unconfined: skip.
-        if semcell_testkit::require_tool(
-            "unshare",
-            &["-n", "true"],
-            "unshare -n (a network namespace)",
-            TEST,
-        )
-        .is_none()
-        {
-            return;
-        }
+        // As root `unshare -n`; otherwise a user namespace too (`-r`, unprivileged
+        // where the kernel allows it, as Debian's does).
+        let flag = match ["-n", "-rn"].into_iter().find(|f| {
+            Command::new("unshare")
+                .args([f, "true"])
+                .status()
+                .is_ok_and(|s| s.success())
+        }) {
+            Some(f) => f,
+            None => {
+                // Reported (and fatal under SEMCELL_REQUIRE_REFERENCES=1) as a missing tool.
+                semcell_testkit::require_tool(
+                    "unshare",
+                    &["-n", "true"],
+                    "unshare -n (a network namespace)",
+                    TEST,
+                );
+                return;
+            }
+        };
         let me = std::env::current_exe().unwrap();
         let o = Command::new("unshare")
-            .args(["-n", "sh", "-c", "ip link set lo up && exec \"$0\" \"$@\""])
+            .arg(flag)
+            .args(["sh", "-c", "ip link set lo up && exec \"$0\" \"$@\""])
             .arg(&me)
             .args([
                 "--exact",

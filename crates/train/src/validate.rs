@@ -176,11 +176,20 @@ pub fn evaluate(
     })
 }
 
+/// The classes with at least `min_instances` validation objects; when none has that
+/// many (a small validation set), every class with one, so early stopping still has a
+/// metric to follow.
 fn kept(report: &DetectionReport, min_instances: usize) -> Vec<String> {
-    report
-        .per_class
-        .iter()
-        .filter(|c| c.n_gt >= min_instances)
-        .map(|c| c.name.clone())
-        .collect()
+    let with = |n: usize| -> Vec<String> {
+        report
+            .per_class
+            .iter()
+            .filter(|c| c.n_gt >= n.max(1))
+            .map(|c| c.name.clone())
+            .collect()
+    };
+    match with(min_instances) {
+        none if none.is_empty() => with(1),
+        some => some,
+    }
 }

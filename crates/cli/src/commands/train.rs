@@ -183,7 +183,7 @@ fn detector(a: DetectorArgs) -> anyhow::Result<ExitCode> {
     );
     let ev = &outcome.evaluation;
     println!(
-        "valid mAP@0.5 {:.4} over {} classes with >= {} objects; mAP@[0.5:0.95] {:.4}",
+        "valid mAP@0.5 {:.4} over {} classes (with >= {} objects, or all when none has); mAP@[0.5:0.95] {:.4}",
         ev.map50,
         ev.classes.len(),
         request.config.min_instances,
