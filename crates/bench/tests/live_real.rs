@@ -1,4 +1,6 @@
-//! The live map with the default detector and segmentation (real networks).
+//! The live map with real networks: the committed YOLOX-nano and DeepLabV3 (named, not
+//! the default detector, which is yolov12n once `semcell models fetch` ran, so the
+//! figures do not depend on what was fetched).
 //!
 //! On a real posed sequence (apc_shelf, 50 frames) the figures
 //! (`semcell_bench::live::real_figures`): the live instance count after the first
@@ -22,7 +24,14 @@ fn apc_shelf_with_the_default_detector() {
         return;
     };
     let dirs = semcell_perception::ModelDirs::discover(&[]);
-    let perceiver = ModelPerceiver::load_default(&dirs, &Default::default()).unwrap();
+    let perceiver = ModelPerceiver::load(
+        &dirs,
+        "yolox-nano",
+        Some("deeplabv3"),
+        &Default::default(),
+        Default::default(),
+    )
+    .unwrap();
     let ds = Dataset::open(&data).unwrap();
     let frames = perceive_all(
         (0..ds.len()).map(|i| {
@@ -76,7 +85,14 @@ fn apc_shelf_with_the_default_detector() {
 #[test]
 fn synthetic_sequence_with_the_default_detector() {
     let dirs = semcell_perception::ModelDirs::discover(&[]);
-    let perceiver = ModelPerceiver::load_default(&dirs, &Default::default()).unwrap();
+    let perceiver = ModelPerceiver::load(
+        &dirs,
+        "yolox-nano",
+        Some("deeplabv3"),
+        &Default::default(),
+        Default::default(),
+    )
+    .unwrap();
     let mut config = SequenceConfig::with_seed(1);
     config.cell.width = 640;
     config.cell.height = 480;

@@ -87,7 +87,10 @@ fn silu_conv<'a>(g: &'a GraphProto, t: &str) -> Result<&'a NodeProto, String> {
     Err(not_silu())
 }
 
-fn weights(g: &GraphProto, conv: &NodeProto) -> Result<(Vec<i64>, Vec<f32>, Vec<f32>), String> {
+/// A convolution's weight shape, weights and bias.
+type ConvWeights = (Vec<i64>, Vec<f32>, Vec<f32>);
+
+fn weights(g: &GraphProto, conv: &NodeProto) -> Result<ConvWeights, String> {
     let (w, b) = (&conv.input[1], &conv.input[2]);
     let (dims, weight) =
         initializer_f32(g, w).ok_or_else(|| format!("{w:?} is no float weight"))?;

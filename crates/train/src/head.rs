@@ -37,7 +37,7 @@ pub struct LevelVars {
     /// `[C]`.
     pub cls_b: Var,
     /// The trained branches, `(cls, reg)` blocks, and the grid `(gw, gh)`.
-    pub branches: Option<(Vec<BlockVars>, Vec<BlockVars>, (usize, usize))>,
+    pub branches: Option<LevelBranches>,
 }
 
 /// A product's `[in, out]` matrix and bias back as a 1x1 convolution.
@@ -51,6 +51,9 @@ pub(crate) fn conv_of(w: &Var, b: &Var) -> Result<Conv1x1> {
         bias: b.as_tensor().to_vec1()?,
     })
 }
+
+/// A level's trained branches: the `cls` blocks, the `reg` blocks, the grid `(gw, gh)`.
+pub type LevelBranches = (Vec<BlockVars>, Vec<BlockVars>, (usize, usize));
 
 /// The head: its levels, classes, device.
 pub struct Head {
