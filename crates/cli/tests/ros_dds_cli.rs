@@ -126,12 +126,11 @@ fn rclpy_on_fast_dds_streams_to_semcell_over_dds() {
         }) {
             Some(f) => f,
             None => {
-                // Reported (and fatal under SEMCELL_REQUIRE_REFERENCES=1) as a missing tool.
-                semcell_testkit::require_tool(
-                    "unshare",
-                    &["-n", "true"],
-                    "unshare -n (a network namespace)",
-                    TEST,
+                // The issue: a DDS test that cannot be confined is left out, and said so
+                // (even under SEMCELL_REQUIRE_REFERENCES: it must never run unconfined).
+                eprintln!(
+                    "{TEST}: left out: neither `unshare -n` nor `unshare -rn` can make a \
+                     network namespace here, and Fast DDS cannot be kept on loopback without one"
                 );
                 return;
             }
