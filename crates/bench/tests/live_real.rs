@@ -17,21 +17,26 @@ use semcell_recon::{ModelPerceiver, Perceiver};
 use semcell_synth::{Sequence, SequenceConfig};
 use semcell_testkit::require;
 
-#[test]
-fn apc_shelf_with_the_default_detector() {
-    let test = "apc_shelf_with_the_default_detector";
-    let Some(data) = require("data/rgbd/apc_shelf", test) else {
-        return;
-    };
+/// The committed YOLOX-nano with DeepLabV3.
+fn perceiver() -> ModelPerceiver {
     let dirs = semcell_perception::ModelDirs::discover(&[]);
-    let perceiver = ModelPerceiver::load(
+    ModelPerceiver::load(
         &dirs,
         "yolox-nano",
         Some("deeplabv3"),
         &Default::default(),
         Default::default(),
     )
-    .unwrap();
+    .unwrap()
+}
+
+#[test]
+fn apc_shelf_with_the_default_detector() {
+    let test = "apc_shelf_with_the_default_detector";
+    let Some(data) = require("data/rgbd/apc_shelf", test) else {
+        return;
+    };
+    let perceiver = perceiver();
     let ds = Dataset::open(&data).unwrap();
     let frames = perceive_all(
         (0..ds.len()).map(|i| {
@@ -84,15 +89,7 @@ fn apc_shelf_with_the_default_detector() {
 
 #[test]
 fn synthetic_sequence_with_the_default_detector() {
-    let dirs = semcell_perception::ModelDirs::discover(&[]);
-    let perceiver = ModelPerceiver::load(
-        &dirs,
-        "yolox-nano",
-        Some("deeplabv3"),
-        &Default::default(),
-        Default::default(),
-    )
-    .unwrap();
+    let perceiver = perceiver();
     let mut config = SequenceConfig::with_seed(1);
     config.cell.width = 640;
     config.cell.height = 480;

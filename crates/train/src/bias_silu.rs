@@ -9,20 +9,14 @@
 
 use candle_core::{CpuStorage, CustomOp2, Layout, Shape, Tensor};
 
+use crate::cpu_op::contiguous;
+
 /// The op: `x` `[..., C]` and `b` `[C]`, both `f32`.
 pub struct BiasSilu;
 
 /// Eq. D.3's forward.
 pub fn bias_silu(x: &Tensor, b: &Tensor) -> candle_core::Result<Tensor> {
     x.apply_op2(b, BiasSilu)
-}
-
-fn slice<'a>(s: &'a CpuStorage, l: &Layout) -> candle_core::Result<&'a [f32]> {
-    let data = s.as_slice::<f32>()?;
-    match l.contiguous_offsets() {
-        Some((a, b)) => Ok(&data[a..b]),
-        None => candle_core::bail!("bias_silu needs contiguous tensors"),
-    }
 }
 
 fn sigmoid(z: f32) -> f32 {
@@ -45,7 +39,10 @@ impl CustomOp2 for BiasSilu {
         if l2.shape().dims() != [c] {
             candle_core::bail!("bias_silu: bias {:?}, want [{c}]", l2.shape());
         }
-        let (x, b) = (slice(s1, l1)?, slice(s2, l2)?);
+        let (x, b) = (
+            contiguous(s1, l1, "bias_silu")?,
+            contiguous(s2, l2, "bias_silu")?,
+        );
         let out = x
             .chunks_exact(c.max(1))
             .flat_map(|row| {
@@ -94,44 +91,16 @@ impl CustomOp2 for BiasSilu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use candle_core::{Device, Var};
-    use semcell_core::rng::SplitMix64;
+    use crate::cpu_op::check::{random, same_op};
+    use candle_core::Var;
 
     #[test]
     fn forward_and_gradients_equal_candles_own_ops() {
-        let mut rng = SplitMix64::stream(3, 1);
-        let mut t = |shape: &[usize]| {
-            let n = shape.iter().product();
-            let v: Vec<f32> = (0..n).map(|_| rng.uniform(-3.0, 3.0) as f32).collect();
-            Tensor::from_vec(v, shape, &Device::Cpu).unwrap()
-        };
-        let (x, b, probe) = (t(&[2, 5, 7]), t(&[7]), t(&[2, 5, 7]));
-        let (x, b) = (Var::from_tensor(&x).unwrap(), Var::from_tensor(&b).unwrap());
+        let x = Var::from_tensor(&random(&[2, 5, 7], 1, 3.0)).unwrap();
+        let b = Var::from_tensor(&random(&[7], 2, 3.0)).unwrap();
+        let probe = random(&[2, 5, 7], 3, 3.0);
         let ours = bias_silu(x.as_tensor(), b.as_tensor()).unwrap();
         let theirs = x.broadcast_add(b.as_tensor()).unwrap().silu().unwrap();
-        let diff = |a: &Tensor, c: &Tensor| -> f32 {
-            let d = (a - c).unwrap().abs().unwrap().flatten_all().unwrap();
-            d.max(0).unwrap().to_scalar().unwrap()
-        };
-        assert!(diff(&ours, &theirs) < 1e-5);
-        let g1 = (ours * &probe)
-            .unwrap()
-            .sum_all()
-            .unwrap()
-            .backward()
-            .unwrap();
-        let g2 = (theirs * &probe)
-            .unwrap()
-            .sum_all()
-            .unwrap()
-            .backward()
-            .unwrap();
-        for v in [&x, &b] {
-            let (a, c) = (
-                g1.get(v.as_tensor()).unwrap(),
-                g2.get(v.as_tensor()).unwrap(),
-            );
-            assert!(diff(a, c) < 1e-4, "{}", diff(a, c));
-        }
+        same_op(ours, theirs, &[&x, &b], &probe, (1e-5, 1e-4));
     }
 }

@@ -26,15 +26,13 @@ impl BlockVars {
     /// The block's pretrained weights as parameters.
     pub fn new(b: &Block, device: &Device) -> Result<Self> {
         let c = b.dw.channels;
-        let mut taps = vec![0.0f32; 9 * c];
-        for ch in 0..c {
-            for k in 0..9 {
-                taps[k * c + ch] = b.dw.weight[ch * 9 + k];
-            }
-        }
+        // ONNX's [C][9] to the op's tap-major [9, C].
+        let taps = Tensor::from_vec(b.dw.weight.clone(), (c, 9), device)?
+            .t()?
+            .contiguous()?;
         let (pw_w, pw_b) = matrix(&b.pw, device)?;
         Ok(Self {
-            dw_w: Var::from_tensor(&Tensor::from_vec(taps, (9, c), device)?)?,
+            dw_w: Var::from_tensor(&taps)?,
             dw_b: Var::from_tensor(&Tensor::from_vec(b.dw.bias.clone(), c, device)?)?,
             pw_w,
             pw_b,
@@ -57,14 +55,14 @@ impl BlockVars {
 
     /// The block as the export writes it (ONNX weight layouts).
     pub fn block(&self) -> Result<Block> {
-        let taps: Vec<f32> = self.dw_w.as_tensor().flatten_all()?.to_vec1()?;
         let c = self.dw_b.as_tensor().dim(0)?;
-        let mut weight = vec![0.0f32; 9 * c];
-        for ch in 0..c {
-            for k in 0..9 {
-                weight[ch * 9 + k] = taps[k * c + ch];
-            }
-        }
+        let weight: Vec<f32> = self
+            .dw_w
+            .as_tensor()
+            .t()?
+            .contiguous()?
+            .flatten_all()?
+            .to_vec1()?;
         Ok(Block {
             dw: Depthwise3 {
                 channels: c,

@@ -15,6 +15,8 @@
 
 use candle_core::{CpuStorage, CustomOp2, Layout, Shape, Tensor};
 
+use crate::cpu_op::contiguous;
+
 /// The op; the input is `[B, H, W, C]`, the weight `[9, C]`, both `f32`.
 pub struct DepthwiseConv3;
 
@@ -25,14 +27,6 @@ pub fn depthwise3(x: &Tensor, w: &Tensor) -> candle_core::Result<Tensor> {
 
 fn dims(l: &Layout) -> candle_core::Result<(usize, usize, usize, usize)> {
     l.shape().dims4()
-}
-
-fn contiguous<'a>(s: &'a CpuStorage, l: &Layout) -> candle_core::Result<&'a [f32]> {
-    let data = s.as_slice::<f32>()?;
-    match l.contiguous_offsets() {
-        Some((a, b)) => Ok(&data[a..b]),
-        None => candle_core::bail!("depthwise3 needs contiguous tensors"),
-    }
 }
 
 /// Threads for `batch` images: the machine's, at most one per image.
@@ -59,59 +53,63 @@ fn per_image(out: &mut [f32], batch: usize, f: impl Fn(usize, &mut [f32]) + Sync
     });
 }
 
+/// Calls `f(dst, src)` for every pixel of an `h x wd` grid whose neighbour at
+/// `(dy, dx)` is inside the grid (zero padding: the others add nothing), both as the
+/// offsets of their `c` channels.
+fn shifted(
+    (h, wd, c): (usize, usize, usize),
+    (dy, dx): (isize, isize),
+    mut f: impl FnMut(usize, usize),
+) {
+    let x0 = (-dx).max(0) as usize;
+    let x1 = (wd as isize - dx.max(0)) as usize;
+    for y in 0..h {
+        let sy = y as isize + dy;
+        if sy < 0 || sy >= h as isize {
+            continue;
+        }
+        for xx in x0..x1 {
+            f(
+                (y * wd + xx) * c,
+                (sy as usize * wd + (xx as isize + dx) as usize) * c,
+            );
+        }
+    }
+}
+
 /// Eq. D.1 (`flip = false`) or the input gradient of Eq. D.2 (`flip = true`, the
 /// same sum with the taps mirrored) of one image.
-fn correlate(x: &[f32], w: &[f32], (h, wd, c): (usize, usize, usize), flip: bool, out: &mut [f32]) {
+fn correlate(x: &[f32], w: &[f32], grid: (usize, usize, usize), flip: bool, out: &mut [f32]) {
+    let c = grid.2;
     out.fill(0.0);
     for ky in 0..3 {
         for kx in 0..3 {
-            let (dy, dx) = if flip {
+            let shift = if flip {
                 (1 - ky as isize, 1 - kx as isize)
             } else {
                 (ky as isize - 1, kx as isize - 1)
             };
             let tap = &w[(3 * ky + kx) * c..(3 * ky + kx + 1) * c];
-            for y in 0..h {
-                let sy = y as isize + dy;
-                if sy < 0 || sy >= h as isize {
-                    continue;
+            shifted(grid, shift, |dst, src| {
+                for ((o, &i), &t) in out[dst..dst + c].iter_mut().zip(&x[src..src + c]).zip(tap) {
+                    *o += i * t;
                 }
-                let x0 = (-dx).max(0) as usize;
-                let x1 = (wd as isize - dx.max(0)) as usize;
-                for xx in x0..x1 {
-                    let src = (sy as usize * wd + (xx as isize + dx) as usize) * c;
-                    let dst = (y * wd + xx) * c;
-                    let (o, i) = (&mut out[dst..dst + c], &x[src..src + c]);
-                    for ((o, &i), &t) in o.iter_mut().zip(i).zip(tap) {
-                        *o += i * t;
-                    }
-                }
-            }
+            });
         }
     }
 }
 
 /// The weight gradient of Eq. D.2 of one image, added into `dw` (`[9, C]`).
-fn weight_grad(x: &[f32], g: &[f32], (h, wd, c): (usize, usize, usize), dw: &mut [f32]) {
+fn weight_grad(x: &[f32], g: &[f32], grid: (usize, usize, usize), dw: &mut [f32]) {
+    let c = grid.2;
     for ky in 0..3 {
         for kx in 0..3 {
-            let (dy, dx) = (ky as isize - 1, kx as isize - 1);
             let acc = &mut dw[(3 * ky + kx) * c..(3 * ky + kx + 1) * c];
-            for y in 0..h {
-                let sy = y as isize + dy;
-                if sy < 0 || sy >= h as isize {
-                    continue;
+            shifted(grid, (ky as isize - 1, kx as isize - 1), |at, src| {
+                for ((a, &i), &gg) in acc.iter_mut().zip(&x[src..src + c]).zip(&g[at..at + c]) {
+                    *a += i * gg;
                 }
-                let x0 = (-dx).max(0) as usize;
-                let x1 = (wd as isize - dx.max(0)) as usize;
-                for xx in x0..x1 {
-                    let src = (sy as usize * wd + (xx as isize + dx) as usize) * c;
-                    let at = (y * wd + xx) * c;
-                    for ((a, &i), &gg) in acc.iter_mut().zip(&x[src..src + c]).zip(&g[at..at + c]) {
-                        *a += i * gg;
-                    }
-                }
-            }
+            });
         }
     }
 }
@@ -132,7 +130,10 @@ impl CustomOp2 for DepthwiseConv3 {
         if l2.shape().dims() != [9, c] {
             candle_core::bail!("depthwise3: weight {:?}, want [9, {c}]", l2.shape());
         }
-        let (x, wt) = (contiguous(s1, l1)?, contiguous(s2, l2)?);
+        let (x, wt) = (
+            contiguous(s1, l1, "depthwise3")?,
+            contiguous(s2, l2, "depthwise3")?,
+        );
         let mut out = vec![0.0f32; b * h * w * c];
         let len = h * w * c;
         per_image(&mut out, b, |i, o| {
@@ -188,15 +189,8 @@ impl CustomOp2 for DepthwiseConv3 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use candle_core::{Device, Var};
-    use semcell_core::rng::SplitMix64;
-
-    fn random(shape: &[usize], seed: u64) -> Tensor {
-        let mut rng = SplitMix64::stream(seed, 7);
-        let n = shape.iter().product();
-        let v: Vec<f32> = (0..n).map(|_| rng.uniform(-1.0, 1.0) as f32).collect();
-        Tensor::from_vec(v, shape, &Device::Cpu).unwrap()
-    }
+    use crate::cpu_op::check::{random, same_op};
+    use candle_core::Var;
 
     /// candle's own grouped conv2d (NCHW, `[C, 1, 3, 3]`, groups = C) on the same data.
     fn reference(x: &Tensor, w: &Tensor) -> Tensor {
@@ -209,46 +203,14 @@ mod tests {
             .unwrap()
     }
 
-    fn max_diff(a: &Tensor, b: &Tensor) -> f32 {
-        (a - b)
-            .unwrap()
-            .abs()
-            .unwrap()
-            .flatten_all()
-            .unwrap()
-            .max(0)
-            .unwrap()
-            .to_scalar()
-            .unwrap()
-    }
-
     #[test]
     fn forward_and_gradients_equal_candles_grouped_conv2d() {
         // Odd sizes and 3 images on (probably) 2 threads: the edges and the split.
-        let x = Var::from_tensor(&random(&[3, 5, 7, 6], 1)).unwrap();
-        let w = Var::from_tensor(&random(&[9, 6], 2)).unwrap();
-        let probe = random(&[3, 5, 7, 6], 3);
+        let x = Var::from_tensor(&random(&[3, 5, 7, 6], 1, 1.0)).unwrap();
+        let w = Var::from_tensor(&random(&[9, 6], 2, 1.0)).unwrap();
+        let probe = random(&[3, 5, 7, 6], 3, 1.0);
         let ours = depthwise3(x.as_tensor(), w.as_tensor()).unwrap();
         let theirs = reference(x.as_tensor(), w.as_tensor());
-        assert!(max_diff(&ours, &theirs) < 1e-5);
-        let g1 = (ours * &probe)
-            .unwrap()
-            .sum_all()
-            .unwrap()
-            .backward()
-            .unwrap();
-        let g2 = (theirs * &probe)
-            .unwrap()
-            .sum_all()
-            .unwrap()
-            .backward()
-            .unwrap();
-        for v in [&x, &w] {
-            let (a, b) = (
-                g1.get(v.as_tensor()).unwrap(),
-                g2.get(v.as_tensor()).unwrap(),
-            );
-            assert!(max_diff(a, b) < 1e-4, "{}", max_diff(a, b));
-        }
+        same_op(ours, theirs, &[&x, &w], &probe, (1e-5, 1e-4));
     }
 }

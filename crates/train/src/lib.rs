@@ -24,6 +24,7 @@ pub mod branch_graph;
 pub mod branch_vars;
 pub mod checkpoint;
 pub mod config;
+mod cpu_op;
 pub mod curves;
 pub mod data;
 pub mod dwconv;

@@ -57,6 +57,38 @@ pub fn generate(config: &SynthConfig) -> anyhow::Result<Option<SynthCell>> {
     }
 }
 
+/// Renders the cells of the train and valid seeds into `staging` as labelled views,
+/// with how many cells of each were rendered.
+fn render(
+    a: &SynthArgs,
+    splits: [&[u64]; 2],
+    staging: &std::path::Path,
+) -> anyhow::Result<(LabelSet, [usize; 2])> {
+    let mut set = LabelSet::new(detector_classes());
+    let mut rendered = [0usize; 2];
+    for (k, (split, list)) in ["train", "valid"].into_iter().zip(splits).enumerate() {
+        for &seed in list {
+            let config = SynthConfig {
+                frames: a.frames,
+                ..SynthConfig::with_seed(seed)
+            };
+            let Some(cell) = generate(&config)? else {
+                continue;
+            };
+            let prefix = format!("seed{seed:03}");
+            set.images.extend(labelled_views(
+                &cell,
+                staging,
+                &prefix,
+                split,
+                a.min_pixels,
+            )?);
+            rendered[k] += 1;
+        }
+    }
+    Ok((set, rendered))
+}
+
 /// Runs `semcell dataset synth`.
 pub fn run(a: SynthArgs) -> anyhow::Result<ExitCode> {
     let train = seeds(&a.train_seeds, "train-seeds")?;
@@ -75,35 +107,14 @@ pub fn run(a: SynthArgs) -> anyhow::Result<ExitCode> {
         a.output.display(),
         std::process::id()
     ));
-    let mut set = LabelSet::new(detector_classes());
-    let mut rendered = [0usize; 2];
-    for (k, (split, list)) in [("train", &train), ("valid", &valid)]
-        .into_iter()
-        .enumerate()
-    {
-        for &seed in list {
-            let config = SynthConfig {
-                frames: a.frames,
-                ..SynthConfig::with_seed(seed)
-            };
-            let Some(cell) = generate(&config)? else {
-                continue;
-            };
-            let prefix = format!("seed{seed:03}");
-            set.images.extend(labelled_views(
-                &cell,
-                &staging,
-                &prefix,
-                split,
-                a.min_pixels,
-            )?);
-            rendered[k] += 1;
-        }
-    }
-    let written = labels::write(Format::Ultralytics, &set, &a.output)
-        .with_context(|| format!("writing {}", a.output.display()));
+    // Removed whether rendering or writing failed: nothing is left half written.
+    let result = render(&a, [&train, &valid], &staging).and_then(|(set, rendered)| {
+        labels::write(Format::Ultralytics, &set, &a.output)
+            .with_context(|| format!("writing {}", a.output.display()))?;
+        Ok((set, rendered))
+    });
     std::fs::remove_dir_all(&staging).ok();
-    written?;
+    let (set, rendered) = result?;
     let objects: usize = set.images.iter().map(|i| i.objects.len()).sum();
     println!(
         "{} views ({} train cells, {} valid cells, {} views each), {objects} boxes of {} classes -> {}",
