@@ -26,7 +26,7 @@ ALLOWED = {
     "semcell-bench": {"semcell-core", "semcell-io", "semcell-live", "semcell-map", "semcell-metrics", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
     "semcell-train": {"semcell-core", "semcell-io", "semcell-metrics", "semcell-onnx", "semcell-perception"},
     "semcell-server": {"semcell-core", "semcell-io", "semcell-live", "semcell-map", "semcell-ontology", "semcell-perception", "semcell-recon", "semcell-synth"},
-    "semcell-ros": {"semcell-core", "semcell-io", "semcell-map", "semcell-msgs", "semcell-recon"},  # the ROS 2 node over zenoh and (feature dds) RustDDS
+    "semcell-ros": {"semcell-core", "semcell-io", "semcell-live", "semcell-map", "semcell-msgs", "semcell-recon"},  # the ROS 2 node over zenoh and (feature dds) RustDDS
     "semcell": None,  # the binary may depend on everything
 }
 INFERENCE_HTTP = {"tract-onnx", "tract-core", "tract-hir", "ort", "ort-sys", "axum", "hyper", "tokio", "reqwest"}

@@ -19,7 +19,10 @@ semcell-io bag tests.
         serialised again: topic, type, log time, sha256 of the payload, whether it
         re-serialised to the same bytes, the message as JSON without its large arrays,
         and the durability of the topic's first offered QoS profile as rosbags parsed it
-        from the channel metadata (`transient_local` for latched topics).
+        from the channel metadata (`transient_local` for latched topics). A PointCloud2
+        also gets `uint32_fields`: per UINT32 field, how many points hold each value
+        (read with numpy from the field's offset, the message's point_step and
+        endianness).
 """
 import hashlib
 import json
@@ -156,6 +159,21 @@ def to_dict(store, value, small=False):
     return value
 
 
+def uint32_fields(cloud):
+    """Per UINT32 (datatype 6) field of a PointCloud2: {value: points holding it}."""
+    data = np.frombuffer(bytes(cloud.data), dtype=np.uint8)
+    n = cloud.width * cloud.height
+    rows = data[: n * cloud.point_step].reshape(n, cloud.point_step)
+    order = ">u4" if cloud.is_bigendian else "<u4"
+    out = {}
+    for f in cloud.fields:
+        if f.datatype == 6:
+            values = rows[:, f.offset:f.offset + 4].copy().view(order).ravel()
+            ids, counts = np.unique(values, return_counts=True)
+            out[f.name] = {str(int(i)): int(c) for i, c in zip(ids, counts)}
+    return out
+
+
 def dump(bag, out):
     from rosbags.rosbag2 import Reader
     store = get_typestore(Stores.EMPTY)
@@ -172,11 +190,14 @@ def dump(bag, out):
         for conn, log_time, raw in reader.messages():
             msg = store.deserialize_cdr(raw, conn.msgtype)
             again = bytes(store.serialize_cdr(msg, conn.msgtype))
-            result.append({
+            entry = {
                 "topic": conn.topic, "type": conn.msgtype, "log_time": log_time,
                 "sha256": hashlib.sha256(bytes(raw)).hexdigest(), "reserialized_equal": again == bytes(raw),
                 "value": to_dict(store, msg, small=True), "durability": durability(conn),
-            })
+            }
+            if conn.msgtype == "sensor_msgs/msg/PointCloud2":
+                entry["uint32_fields"] = uint32_fields(msg)
+            result.append(entry)
     Path(out).write_text(json.dumps(result))
 
 

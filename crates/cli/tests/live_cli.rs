@@ -1,11 +1,14 @@
 //! `semcell synth --sequence` then `semcell live` end to end: the run writes the map,
 //! the instances and the summary to `<cell>/live`; a run stopped halfway and resumed
 //! gives the same map file, byte for byte, as one run; a damaged map is refused on
-//! resume with exit code 2 and one line naming the file.
+//! resume with exit code 2 and one line naming the file; `--record` writes what the map
+//! publishes as a rosbag2 MCAP file that PyPI `rosbags` reads back as the saved map.
 
 mod common;
+#[path = "live_cli/record.rs"]
+mod record;
 
-use common::{assert_bad_input, read_json, s, semcell};
+use common::{assert_bad_args, assert_bad_input, read_json, s, semcell};
 
 #[test]
 fn live_over_a_synthetic_sequence_resumes_exactly() {
@@ -47,6 +50,8 @@ fn live_over_a_synthetic_sequence_resumes_exactly() {
             "--oracle",
             "--every",
             "10",
+            "--record",
+            "one.mcap",
         ],
         dir,
     );
@@ -55,6 +60,7 @@ fn live_over_a_synthetic_sequence_resumes_exactly() {
         "{}",
         String::from_utf8_lossy(&one.stderr)
     );
+    record::bag_is_the_saved_map(&dir.join("one.mcap"), &dir.join("one/live"), 36, 10);
     let summary = read_json(&dir.join("one/live/summary.json"));
     assert_eq!(summary["frames"], 36);
     assert!(
@@ -151,4 +157,20 @@ fn live_over_a_synthetic_sequence_resumes_exactly() {
         dir,
     );
     assert_bad_input(&bad, &["map.semcell", "corrupt"]);
+    let bag = "no/such/dir/out.mcap";
+    let args = [
+        "live",
+        "--cell",
+        "three",
+        "--dataset",
+        s(&seq),
+        "--oracle",
+        "--record",
+        bag,
+    ];
+    assert_bad_args(&args, dir, &[bag]);
+    assert!(
+        !dir.join("three/live").exists(),
+        "a run with a bad --record wrote a map"
+    );
 }

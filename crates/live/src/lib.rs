@@ -46,7 +46,7 @@ pub use live_map::{FrameReport, LiveMap};
 pub use observe::{cut_to_depth, depth_inliers, fused_labels, paint_labels};
 pub use persist::{LIVE_FORMAT, LIVE_VERSION};
 pub use project::DepthVotes;
-pub use run::{run, PathCost, RunOptions, RunSummary};
+pub use run::{run, FrameDone, PathCost, RunOptions, RunSummary};
 pub use step::{FrameCost, GatePlan, PerceptionPath};
 pub use view::{LiveClass, LiveInstance, LiveLeaf, LiveView};
 

@@ -10,7 +10,7 @@ use semcell_recon::Perceiver;
 use serde::Serialize;
 
 use super::step::{FrameCost, PerceptionPath};
-use super::{LiveError, LiveMap};
+use super::{FrameReport, LiveError, LiveMap};
 
 /// How [`run`] runs.
 #[derive(Debug, Clone, Default)]
@@ -80,14 +80,29 @@ pub struct RunSummary {
     pub costs: Vec<FrameCost>,
 }
 
+/// One frame done, as [`run`] hands it to its `on_frame` callback: the map just after
+/// the frame was fused (a progress bar, a recorder of what the map publishes).
+pub struct FrameDone<'a> {
+    /// Frames processed in this run so far, this one included.
+    pub done: usize,
+    /// The frame.
+    pub frame: &'a RgbdFrame,
+    /// What fusing it did.
+    pub report: &'a FrameReport,
+    /// Its path and cost.
+    pub cost: &'a FrameCost,
+    /// The map with it fused.
+    pub map: &'a LiveMap,
+}
+
 /// Processes `frames` into `map`, perceiving each with `perceiver` where the gate says
-/// ([`LiveMap::step`]); `progress(done)` after each frame.
+/// ([`LiveMap::step`]); `on_frame` after each frame is fused (before a save).
 pub fn run(
     map: &mut LiveMap,
     frames: impl IntoIterator<Item = Result<RgbdFrame, LiveError>>,
     perceiver: &dyn Perceiver,
     options: &RunOptions,
-    mut progress: impl FnMut(usize),
+    mut on_frame: impl FnMut(&FrameDone<'_>),
 ) -> Result<RunSummary, LiveError> {
     let classes = if options.classes.is_empty() {
         perceiver.labels()
@@ -98,10 +113,16 @@ pub fn run(
     let mut summary = RunSummary::default();
     for frame in frames {
         let frame = frame?;
-        let (_, cost) = map.step(&frame, perceiver, &classes, &options.requested)?;
-        summary.costs.push(cost);
+        let (report, cost) = map.step(&frame, perceiver, &classes, &options.requested)?;
         summary.frames += 1;
-        progress(summary.frames);
+        on_frame(&FrameDone {
+            done: summary.frames,
+            frame: &frame,
+            report: &report,
+            cost: &cost,
+            map,
+        });
+        summary.costs.push(cost);
         if let Some(dir) = &options.out_dir {
             if options.save_every > 0 && summary.frames % options.save_every == 0 {
                 map.save(dir)?;

@@ -5,8 +5,11 @@
 //! # Coordinate system
 //! World frame of the posed frames (z up for the oriented boxes).
 
+use std::collections::HashMap;
+
 use semcell_core::glam::DVec3;
 use semcell_core::ClassTable;
+use semcell_map::octree::TREE_DEPTH;
 use serde::Serialize;
 
 use crate::instance::{InstanceState, OrientedBox};
@@ -79,6 +82,8 @@ pub struct LiveLeaf {
     pub size_m: f32,
     /// Class id of its winning label (0 = unlabelled).
     pub label: u16,
+    /// Id of the live instance whose core cells hold it (0 = none).
+    pub instance: u32,
 }
 
 impl LiveMap {
@@ -125,8 +130,12 @@ impl LiveMap {
         }
     }
 
-    /// The occupied leaves with their labels, depth first.
+    /// The occupied leaves with their labels and live instances, depth first.
     pub fn occupied_leaves(&self) -> Vec<LiveLeaf> {
+        let mut owner: HashMap<u64, u32> = HashMap::new();
+        for i in self.instances().iter().filter(|i| i.state.is_live()) {
+            owner.extend(i.core_leaves.iter().map(|&m| (m, i.id)));
+        }
         let params = *self.tree().params();
         self.tree()
             .leaves()
@@ -135,6 +144,11 @@ impl LiveMap {
                 center_m: l.center.as_vec3().to_array(),
                 size_m: l.size_m as f32,
                 label: l.payload.label().unwrap_or(semcell_core::LABEL_NONE),
+                // Core cells are finest-level cells: a pruned leaf holds none.
+                instance: (l.depth == TREE_DEPTH)
+                    .then(|| owner.get(&l.key.morton()).copied())
+                    .flatten()
+                    .unwrap_or(0),
             })
             .collect()
     }

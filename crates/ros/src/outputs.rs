@@ -27,25 +27,24 @@ use semcell_core::{Image, LabelImage, RgbdFrame};
 use semcell_map::cloud::{cloud_from_rgbd, CloudConfig};
 use semcell_map::octomap::{encode_bt, header::parse_header, header::BT_MAGIC};
 use semcell_map::octree::{Octree, Payload};
-use semcell_msgs::types::geometry_msgs::{Point, Pose, PoseWithCovariance, Quaternion, Vector3};
+use semcell_msgs::types::geometry_msgs::PoseWithCovariance;
 use semcell_msgs::types::octomap_msgs::Octomap;
-use semcell_msgs::types::sensor_msgs::{PointCloud2, PointField};
-use semcell_msgs::types::std_msgs::{ColorRGBA, Header};
+use semcell_msgs::types::sensor_msgs::PointCloud2;
+use semcell_msgs::types::std_msgs::Header;
 use semcell_msgs::types::vision_msgs::{
-    BoundingBox2D, BoundingBox3D, Detection2D, Detection2DArray, Detection3D, Detection3DArray,
-    LabelInfo, ObjectHypothesis, ObjectHypothesisWithPose, Point2D, Pose2D, VisionClass,
+    BoundingBox2D, Detection2D, Detection2DArray, Detection3DArray, LabelInfo, ObjectHypothesis,
+    ObjectHypothesisWithPose, Point2D, Pose2D, VisionClass,
 };
-use semcell_msgs::types::visualization_msgs::{Marker, MarkerArray};
+use semcell_msgs::types::visualization_msgs::MarkerArray;
 use semcell_recon::answer::FoundObject;
 use semcell_recon::config::OnlineConfig;
 use semcell_recon::scene::OnlineOutput;
 
-/// `PointField` datatype UINT32.
-pub const UINT32: u8 = 6;
-/// `PointField` datatype FLOAT32.
-pub const FLOAT32: u8 = 7;
-/// Bytes per cloud point.
-pub const POINT_STEP: u32 = 24;
+pub mod build;
+pub mod live;
+
+use build::{cloud_message, detections_3d_of, markers_of, BoxObject};
+pub use build::{CloudPoint, FLOAT32, POINT_STEP, UINT32};
 
 /// The found objects of a result, best answer's instances first, in answer order.
 pub fn found(out: &OnlineOutput) -> Vec<&FoundObject> {
@@ -97,43 +96,18 @@ pub fn point_cloud(
         cloud_from_rgbd(frame, Some(&out.labels), &cloud_config).map_err(|e| e.to_string())?;
     let instances = cloud_from_rgbd(frame, Some(&instance_image(out)), &cloud_config)
         .map_err(|e| e.to_string())?;
-    let n = labelled.len();
-    let mut data = Vec::with_capacity(n * POINT_STEP as usize);
-    for i in 0..n {
-        let p = labelled.positions[i];
-        for v in [p.x, p.y, p.z] {
-            data.extend_from_slice(&(v as f32).to_le_bytes());
-        }
-        let [r, g, b] = labelled.colors[i];
-        let rgb = (r as u32) << 16 | (g as u32) << 8 | b as u32;
-        data.extend_from_slice(&rgb.to_le_bytes());
-        data.extend_from_slice(&(labelled.labels[i] as u32).to_le_bytes());
-        data.extend_from_slice(&(instances.labels[i] as u32).to_le_bytes());
-    }
-    let field = |name: &str, offset, datatype| PointField {
-        name: name.into(),
-        offset,
-        datatype,
-        count: 1,
-    };
-    Ok(PointCloud2 {
-        header,
-        height: 1,
-        width: n as u32,
-        fields: vec![
-            field("x", 0, FLOAT32),
-            field("y", 4, FLOAT32),
-            field("z", 8, FLOAT32),
-            field("rgb", 12, FLOAT32),
-            field("label", 16, UINT32),
-            field("instance", 20, UINT32),
-        ],
-        is_bigendian: false,
-        point_step: POINT_STEP,
-        row_step: POINT_STEP * n as u32,
-        data,
-        is_dense: true,
-    })
+    let points: Vec<CloudPoint> = (0..labelled.len())
+        .map(|i| {
+            let p = labelled.positions[i];
+            CloudPoint {
+                position: [p.x as f32, p.y as f32, p.z as f32],
+                rgb: labelled.colors[i],
+                label: labelled.labels[i] as u32,
+                instance: instances.labels[i] as u32,
+            }
+        })
+        .collect();
+    Ok(cloud_message(&points, header))
 }
 
 /// Centre and size of an object's box, and its centroid, in the frame the header names
@@ -148,54 +122,33 @@ fn geometry(o: &FoundObject, posed: bool) -> Option<(DVec3, DVec3, DVec3)> {
     Some(((aabb.min + aabb.max) / 2.0, aabb.max - aabb.min, centroid))
 }
 
-fn pose_at(p: DVec3) -> Pose {
-    Pose {
-        position: Point {
-            x: p.x,
-            y: p.y,
-            z: p.z,
-        },
-        orientation: Quaternion {
-            x: 0.0,
-            y: 0.0,
-            z: 0.0,
-            w: 1.0,
-        },
-    }
-}
-
-/// The 3D detections (objects without depth are left out).
-pub fn detections_3d(out: &OnlineOutput, posed: bool, header: Header) -> Detection3DArray {
-    let detections = found(out)
+/// The found objects with depth as boxes: the detection id and marker slot are the
+/// object's index in [`found`].
+fn boxes(out: &OnlineOutput, posed: bool) -> Vec<BoxObject> {
+    found(out)
         .iter()
         .enumerate()
         .filter_map(|(i, o)| {
             let (centre, size, centroid) = geometry(o, posed)?;
-            Some(Detection3D {
-                header: header.clone(),
-                results: vec![ObjectHypothesisWithPose {
-                    hypothesis: ObjectHypothesis {
-                        class_id: o.label.clone(),
-                        score: o.score as f64,
-                    },
-                    pose: PoseWithCovariance {
-                        pose: pose_at(centroid),
-                        covariance: [0.0; 36],
-                    },
-                }],
-                bbox: BoundingBox3D {
-                    center: pose_at(centre),
-                    size: Vector3 {
-                        x: size.x,
-                        y: size.y,
-                        z: size.z,
-                    },
-                },
+            Some(BoxObject {
                 id: (i + 1).to_string(),
+                slot: i,
+                class: o.label.clone(),
+                score: o.score as f64,
+                centroid,
+                centre,
+                size,
+                yaw: 0.0,
+                text: format!("{} {:.2}", o.label, o.score),
+                color: [0.1, 0.8, 0.2],
             })
         })
-        .collect();
-    Detection3DArray { header, detections }
+        .collect()
+}
+
+/// The 3D detections (objects without depth are left out).
+pub fn detections_3d(out: &OnlineOutput, posed: bool, header: Header) -> Detection3DArray {
+    detections_3d_of(&boxes(out, posed), header)
 }
 
 /// The 2D detections, in the colour image.
@@ -231,55 +184,7 @@ pub fn detections_2d(out: &OnlineOutput, header: Header) -> Detection2DArray {
 
 /// RViz markers for the found objects.
 pub fn markers(out: &OnlineOutput, posed: bool, header: Header) -> MarkerArray {
-    let mut markers = vec![Marker {
-        header: header.clone(),
-        ns: "semcell".into(),
-        action: Marker::DELETEALL,
-        ..Default::default()
-    }];
-    for (i, o) in found(out).iter().enumerate() {
-        let Some((centre, size, _)) = geometry(o, posed) else {
-            continue;
-        };
-        let color = ColorRGBA {
-            r: 0.1,
-            g: 0.8,
-            b: 0.2,
-            a: 0.5,
-        };
-        markers.push(Marker {
-            header: header.clone(),
-            ns: "semcell".into(),
-            id: 2 * i as i32 + 1,
-            type_: Marker::CUBE,
-            action: Marker::ADD,
-            pose: pose_at(centre),
-            scale: Vector3 {
-                x: size.x.max(0.01),
-                y: size.y.max(0.01),
-                z: size.z.max(0.01),
-            },
-            color: color.clone(),
-            ..Default::default()
-        });
-        markers.push(Marker {
-            header: header.clone(),
-            ns: "semcell".into(),
-            id: 2 * i as i32 + 2,
-            type_: Marker::TEXT_VIEW_FACING,
-            action: Marker::ADD,
-            pose: pose_at(centre + DVec3::new(0.0, 0.0, size.z / 2.0 + 0.05)),
-            scale: Vector3 {
-                x: 0.0,
-                y: 0.0,
-                z: 0.05,
-            },
-            color: ColorRGBA { a: 1.0, ..color },
-            text: format!("{} {:.2}", o.label, o.score),
-            ..Default::default()
-        });
-    }
-    MarkerArray { markers }
+    markers_of(&boxes(out, posed), header)
 }
 
 /// The label names of a result's cloud, for the latched `LabelInfo`.

@@ -17,6 +17,8 @@ use semcell_msgs::Message;
 
 use crate::RosError;
 
+pub mod live;
+
 /// The bag being recorded, shared by the publishers.
 pub struct Recorder {
     path: PathBuf,

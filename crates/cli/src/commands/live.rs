@@ -9,6 +9,7 @@ use std::process::ExitCode;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use semcell_live::{run as run_live, LiveConfig, LiveError, LiveMap, RunOptions};
 use semcell_recon::store::CellStore;
+use semcell_ros::record::live::{LiveRecorder, LiveTopics};
 
 use super::offline::{recon_error, CellArgs, PerceptionArgs};
 use crate::exit::{bad_input, ResultExt};
@@ -40,6 +41,8 @@ Examples:
   semcell live --cell shelf-cell --dataset ../shared/data/rgbd/apc_shelf --every 10
   # Look for the screwdriver in every frame; perceive whole frames every 20
   semcell live --cell seq-cell --dataset seq --oracle --find screwdriver --keyframe-every 20
+  # Record what the map publishes, for `ros2 bag play` and RViz
+  semcell live --cell seq-cell --dataset seq --oracle --record live.mcap
   # Where is the bottle? From the saved map alone
   semcell live --cell shelf-cell --where bottle
   # Another resolution or any LiveConfig field
@@ -77,6 +80,12 @@ pub struct Args {
     /// objects the cell's ontology puts them on are perceived in every frame.
     #[arg(long, value_name = "NAME,NAME", value_delimiter = ',')]
     find: Vec<String>,
+    /// Record what the live map publishes as a rosbag2 MCAP file: per frame the
+    /// camera's /tf, the live instances (Detection3DArray) and their markers; the map
+    /// cloud and octomap every --every frames and at the end; the label names. The file
+    /// appears when the run ends.
+    #[arg(long, value_name = "OUT.mcap")]
+    record: Option<PathBuf>,
     /// Answer "where is NAME" from the saved live map (no frames, no perception):
     /// its live instances, most recently seen first, and the query's time.
     #[arg(long = "where", value_name = "NAME")]
@@ -143,6 +152,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         )));
     }
     let todo = source.len() - skip;
+    let mut recorder = match &args.record {
+        None => None,
+        Some(path) => Some(
+            LiveRecorder::create(path, LiveTopics::default(), args.every)
+                .map_err(|e| bad_input(anyhow::Error::new(e)))?,
+        ),
+    };
     let bar = progress_bar(todo);
     let frames = (skip..source.len()).map(|i| {
         source.frame(i).map_err(|e| LiveError::Frame {
@@ -157,7 +173,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         out_dir: Some(out.clone()),
     };
     let summary = run_live(&mut map, frames, perceiver.as_ref(), &options, |done| {
-        bar.set_position(done as u64)
+        bar.set_position(done.done as u64);
+        if let Some(r) = recorder.as_mut() {
+            r.frame(done);
+        }
     });
     bar.finish_and_clear();
     let summary = summary.map_err(|e| match e {
@@ -219,6 +238,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             "  an unchanged frame costs {:.1} % of a whole-frame one",
             100.0 * r
         );
+    }
+    if let (Some(r), Some(path)) = (recorder, &args.record) {
+        let written = r.finish(&map, summary.frames)?;
+        println!("  {written} message(s) recorded -> {}", path.display());
     }
     let run_file = store.dir().join("live-run.json");
     let text = serde_json::to_string_pretty(&summary)?;
