@@ -120,7 +120,7 @@ pub fn bag_is_the_saved_map(bag: &Path, live: &Path, frames: usize, every: usize
             .as_array()
             .unwrap()
             .iter()
-            .find(|i| i["id"].to_string() == id)
+            .find(|i| i["id"] == inst["id"])
             .map(|i| i["core_leaves"].as_array().map_or(0, Vec::len))
             .unwrap();
         let points = per_instance[&id].as_u64().unwrap_or(0) as usize;

@@ -143,7 +143,7 @@ impl LiveRecorder {
         );
         self.bag
             .write(&self.topics.markers, t, &out::markers(map, h));
-        if self.every > 0 && done.done % self.every == 0 {
+        if self.every > 0 && done.done.is_multiple_of(self.every) {
             self.write_map(map, done.done);
         }
     }
