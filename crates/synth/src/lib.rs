@@ -61,7 +61,7 @@ use semcell_ontology::Ontology;
 pub use camera::look_at;
 pub use config::SynthConfig;
 pub use error::SynthError;
-pub use labelled::{detector_classes, labelled_views};
+pub use labelled::{detector_classes, labelled_crop, labelled_views};
 pub use layout::{class_names, class_table, sequence_class_table, BOX, PERSON};
 pub use material::{Material, Texture};
 pub use raycast::{cast, SceneHit};

@@ -164,11 +164,24 @@ fn branch_nodes(b: &mut GraphBuilder, input: &str, blocks: &[Block], name: &str)
     x
 }
 
-/// The exported model's spec: the base's input and decoder, new file names.
-pub fn spec_for(base: &ModelSpec, name: &str, classes: usize, thresholds: Thresholds) -> ModelSpec {
+/// The exported model's spec: the base's input and decoder, new file names; its
+/// description says what was trained (the head, or the head and the branch
+/// convolutions).
+pub fn spec_for(
+    base: &ModelSpec,
+    name: &str,
+    classes: usize,
+    branches: bool,
+    thresholds: Thresholds,
+) -> ModelSpec {
+    let trained = if branches {
+        "its head and branch convolutions (cls_convs, reg_convs)"
+    } else {
+        "its head"
+    };
     ModelSpec {
         description: format!(
-            "{name}: {} with a head trained by `semcell train detector` ({classes} classes)",
+            "{name}: {} with {trained} trained by `semcell train detector` ({classes} classes)",
             base.description
         ),
         license: format!("as the base model ({})", base.license),
@@ -204,7 +217,8 @@ pub fn export(
         output
     };
     let model = head_model(graph, head, &output)?;
-    let spec = spec_for(base, name, head.classes, base.thresholds);
+    let branches = head.levels.iter().any(|l| l.branches.is_some());
+    let spec = spec_for(base, name, head.classes, branches, base.thresholds);
     let text = toml::to_string(&spec).map_err(|e| TrainError::Data {
         path: dir.join(format!("{name}.toml")),
         reason: format!("cannot write the spec: {e}"),

@@ -2,13 +2,30 @@
 //! (ultralytics, train and valid splits by seed), the training set of a detector taught
 //! the cell's own objects (`semcell train detector`), whose online stage
 //! `semcell eval synthetic` then measures on other seeds.
+//!
+//! With `--region-crops` each view also gives the crops the online stage hands its
+//! detector: the search windows ([`perceive_windows`]) of the regions ([`region`]) of
+//! the statics the ontology relates tools to, as the oracle's survey places them. The
+//! online stage letterboxes such a crop to the network input, so its tools are 1.5-3
+//! times larger than in a full view: without these crops the detector is taught them
+//! only at the full view's scale (`eval synthetic --misses` showed most misses as
+//! detections under the score threshold).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Context;
-use semcell_io::labels::{self, Format, LabelSet};
-use semcell_synth::{detector_classes, labelled_views, SynthCell, SynthConfig, SynthError};
+use semcell_core::BBox;
+use semcell_io::labels::{self, Format, LabelSet, LabelledImage};
+use semcell_recon::config::{OfflineConfig, OnlineConfig};
+use semcell_recon::offline::survey;
+use semcell_recon::roi::{region, view_of};
+use semcell_recon::windows::perceive_windows;
+use semcell_recon::OraclePerceiver;
+use semcell_synth::{
+    detector_classes, frame_name, labelled_crop, labelled_views, SynthCell, SynthConfig,
+    SynthError,
+};
 
 use crate::exit::bad_input;
 use crate::frame_args::FrameRange;
@@ -30,6 +47,64 @@ pub struct SynthArgs {
     /// Objects with fewer visible pixels get no box.
     #[arg(long, default_value_t = 30)]
     min_pixels: usize,
+    /// Also the crops the online stage searches (the regions of the statics tools
+    /// belong on, as its detector sees them), labelled from the truth.
+    #[arg(long)]
+    region_crops: bool,
+}
+
+/// The labelled search-window crops of every view of `cell` (module docs), written into
+/// `staging` as `{prefix}-frame-NNNNNN-{static}-K.png`.
+fn region_crops(
+    cell: &SynthCell,
+    staging: &std::path::Path,
+    prefix: &str,
+    split: &str,
+    min_pixels: usize,
+) -> anyhow::Result<Vec<LabelledImage>> {
+    let oracle = OraclePerceiver::from_cell(cell);
+    let online = OnlineConfig::default();
+    let mut statics: Vec<&str> = cell
+        .ontology
+        .dynamics()
+        .into_iter()
+        .filter_map(|d| cell.ontology.static_for(d))
+        .collect();
+    statics.sort_unstable();
+    statics.dedup();
+    let mut out = Vec::new();
+    for (i, f) in cell.frames.iter().enumerate() {
+        let s = survey(&f.frame, &oracle, &OfflineConfig::default())?.survey;
+        let view = view_of(&f.frame, &s, &online.world_up);
+        for class in &statics {
+            // One search per static class, as the online stage groups its targets.
+            let boxes: Vec<BBox> = s
+                .with_label(class)
+                .filter_map(|o| region(o, &f.frame, &view, &online.roi))
+                .collect();
+            if boxes.is_empty() {
+                continue;
+            }
+            let mut crops = Vec::new();
+            perceive_windows(&f.frame, Some(&boxes), |crop, w| {
+                crops.push((*w, crop.color.clone()));
+                Ok(Vec::new())
+            })?;
+            for (k, (w, color)) in crops.iter().enumerate() {
+                let name = format!("{prefix}-{}-{}-{k}.png", frame_name(i), class.replace(' ', "_"));
+                out.push(labelled_crop(
+                    cell,
+                    i,
+                    w,
+                    color,
+                    &staging.join(name),
+                    split,
+                    min_pixels,
+                )?);
+            }
+        }
+    }
+    Ok(out)
 }
 
 fn seeds(r: &FrameRange, flag: &str) -> anyhow::Result<Vec<u64>> {
@@ -83,6 +158,10 @@ fn render(
                 split,
                 a.min_pixels,
             )?);
+            if a.region_crops {
+                set.images
+                    .extend(region_crops(&cell, staging, &prefix, split, a.min_pixels)?);
+            }
             rendered[k] += 1;
         }
     }

@@ -12,6 +12,7 @@ use semcell_metrics::EvalError;
 
 use crate::exit::bad_input;
 
+mod misses;
 mod sweep;
 mod synthetic;
 

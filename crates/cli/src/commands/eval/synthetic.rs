@@ -9,6 +9,9 @@
 //! whose box overlaps the truth's visible box by IoU >= 0.5; its **centroid error** is
 //! `|c - c_truth|` between the instance's 3D centroid and the truth's visible-surface
 //! centroid, in the camera frame, for tools not cut by the image border.
+//!
+//! With `--misses`, every counted tool that was not found is listed with the reason
+//! ([`super::misses`]).
 
 use std::process::ExitCode;
 
@@ -17,8 +20,10 @@ use semcell_recon::offline::survey;
 use semcell_recon::online::{search, OnlineRequest};
 use semcell_recon::perceiver::Perceiver;
 use semcell_recon::{ModelPerceiver, OraclePerceiver};
+use semcell_perception::Detector;
 use semcell_synth::{SynthCell, SynthConfig};
 
+use super::misses::{self, Miss, Probe, PROBE_SCORE};
 use crate::commands::dataset_synth::generate;
 
 use crate::commands::models::ModelArgs;
@@ -50,6 +55,11 @@ pub struct SyntheticArgs {
     /// Fail (exit code 1) when fewer than this fraction are found in their regions.
     #[arg(long, value_name = "F")]
     min_found: Option<f64>,
+    /// List each counted tool that was not found, with why (its class detected under
+    /// the score threshold, as another class, with a poor box, outside the searched
+    /// regions, or not at all), and a count of each reason.
+    #[arg(long)]
+    misses: bool,
     #[command(flatten)]
     models: ModelArgs,
 }
@@ -59,11 +69,21 @@ struct Tally {
     counted: usize,
     found: usize,
     errors: Vec<f64>,
+    misses: Vec<Miss>,
 }
 
-fn evaluate(cell: &SynthCell, p: &dyn Perceiver, a: &SyntheticArgs) -> anyhow::Result<Tally> {
+/// The cell's tally; with `probe` (the detector at [`PROBE_SCORE`]) each miss is
+/// diagnosed.
+fn evaluate(
+    cell: &SynthCell,
+    seed: u64,
+    p: &dyn Perceiver,
+    probe: Option<&dyn Perceiver>,
+    a: &SyntheticArgs,
+) -> anyhow::Result<Tally> {
     let mut t = Tally::default();
-    for f in &cell.frames {
+    for (k, f) in cell.frames.iter().enumerate() {
+        let mut probed: Option<Probe> = None;
         let s = survey(&f.frame, p, &OfflineConfig::default())?;
         let found = search(
             &f.frame,
@@ -91,7 +111,29 @@ fn evaluate(cell: &SynthCell, p: &dyn Perceiver, a: &SyntheticArgs) -> anyhow::R
                 .flat_map(|ans| &ans.instances)
                 .filter(|i| i.bbox.iou(&v.bbox) >= 0.5)
                 .max_by(|x, y| x.bbox.iou(&v.bbox).total_cmp(&y.bbox.iou(&v.bbox)));
-            let Some(hit) = hit else { continue };
+            let Some(hit) = hit else {
+                if let Some(pp) = probe {
+                    if probed.is_none() {
+                        probed = Some(Probe::run(&f.frame, &s.survey, &cell.ontology, pp)?);
+                    }
+                    let (reason, detail) = probed
+                        .as_ref()
+                        .expect("probed above")
+                        .diagnose(&truth.class, v)?;
+                    t.misses.push(Miss {
+                        seed,
+                        frame: k,
+                        class: truth.class.clone(),
+                        pixels: v.pixels,
+                        bbox: v.bbox,
+                        distance_m: v.visible_centroid_camera.length(),
+                        border: v.touches_border,
+                        reason,
+                        detail,
+                    });
+                }
+                continue;
+            };
             t.found += 1;
             if let (Some(g), false) = (&hit.geometry, v.touches_border) {
                 t.errors
@@ -109,15 +151,17 @@ pub fn run(a: SyntheticArgs) -> anyhow::Result<ExitCode> {
         .end
         .filter(|&e| e > a.seeds.start)
         .ok_or_else(|| bad_input(anyhow::anyhow!("--seeds: give a range with an end")))?;
-    let model = match &a.model {
-        Some(m) => Some(ModelPerceiver::load(
-            &a.models.dirs(),
-            m,
-            None,
-            &a.models.backend_options(),
-            Default::default(),
-        )?),
-        None => None,
+    let load = |m: &str, score: Option<f32>| -> anyhow::Result<ModelPerceiver> {
+        let mut d = Detector::load(&a.models.dirs().find(m)?, &a.models.backend_options())?;
+        if let Some(s) = score {
+            d.thresholds.score = s;
+        }
+        Ok(ModelPerceiver::new(d, None, Default::default()))
+    };
+    let model = a.model.as_deref().map(|m| load(m, None)).transpose()?;
+    let probe = match (&a.model, a.misses) {
+        (Some(m), true) => Some(load(m, Some(PROBE_SCORE))?),
+        _ => None,
     };
     println!(
         "{:>5} {:>8} {:>6} {:>8} {:>10} {:>10}",
@@ -140,13 +184,18 @@ pub fn run(a: SyntheticArgs) -> anyhow::Result<ExitCode> {
                 &oracle
             }
         };
-        let t = evaluate(&cell, p, &a)?;
+        let probe = probe.as_ref().map(|q| q as &dyn Perceiver);
+        let t = evaluate(&cell, seed, p, probe, &a)?;
         print_row(&seed.to_string(), &t, a.tolerance);
         all.counted += t.counted;
         all.found += t.found;
         all.errors.extend(t.errors);
+        all.misses.extend(t.misses);
     }
     print_row("all", &all, a.tolerance);
+    if probe.is_some() {
+        misses::print(&all.misses);
+    }
     let fraction = all.found as f64 / all.counted.max(1) as f64;
     if a.min_found.is_some_and(|m| fraction < m) {
         eprintln!("found {fraction:.3} of the tools, below --min-found");
