@@ -84,8 +84,7 @@ pub fn labelled_crop(
     let mut image = LabelledImage::new(path.to_path_buf(), window.width, window.height);
     image.split = Some(split.to_string());
     // id -> (pixels, x0, y0, x1, y1) in crop pixels.
-    let mut seen: std::collections::BTreeMap<u16, (usize, u32, u32, u32, u32)> =
-        Default::default();
+    let mut seen: std::collections::BTreeMap<u16, (usize, u32, u32, u32, u32)> = Default::default();
     for y in 0..window.height {
         for x in 0..window.width {
             let id = f.instance_labels.get(x + window.x0, y + window.y0);
@@ -93,7 +92,13 @@ pub fn labelled_crop(
                 continue;
             }
             let e = seen.entry(id).or_insert((0, x, y, x + 1, y + 1));
-            *e = (e.0 + 1, e.1.min(x), e.2.min(y), e.3.max(x + 1), e.4.max(y + 1));
+            *e = (
+                e.0 + 1,
+                e.1.min(x),
+                e.2.min(y),
+                e.3.max(x + 1),
+                e.4.max(y + 1),
+            );
         }
     }
     for v in &f.visible {

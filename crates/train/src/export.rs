@@ -230,17 +230,32 @@ pub fn export(
     let bytes = semcell_onnx::Model(model).to_bytes();
     write(&onnx, &bytes)?;
     write(&labels_path, (labels.join("\n") + "\n").as_bytes())?;
-    let header = format!(
-        "# Trained by `semcell train detector` on the base model {}.\n",
-        graph.path.display()
-    );
-    write(&spec_path, (header + &text).as_bytes())?;
+    write(&spec_path, (spec_header(&graph.path) + &text).as_bytes())?;
     Ok(Exported {
         onnx,
         spec: spec_path,
         labels: labels_path,
         model_spec: spec,
     })
+}
+
+fn spec_header(base: &Path) -> String {
+    format!(
+        "# Trained by `semcell train detector` on the base model {}.\n",
+        base.display()
+    )
+}
+
+/// Rewrites the exported spec with its score threshold set to `score` (chosen on the
+/// validation set, [`crate::validate::best_f1_score`]); `base` is the base model's
+/// file, as in the spec's header.
+pub fn set_score(exported: &mut Exported, score: f32, base: &Path) -> Result<()> {
+    exported.model_spec.thresholds.score = score;
+    let text = toml::to_string(&exported.model_spec).map_err(|e| TrainError::Data {
+        path: exported.spec.clone(),
+        reason: format!("cannot write the spec: {e}"),
+    })?;
+    write(&exported.spec, (spec_header(base) + &text).as_bytes())
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<()> {

@@ -301,7 +301,7 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
     }
     let epochs_s = t_epochs.elapsed().as_secs_f64();
     checkpoint::load(&head, None, &best)?;
-    let exported = export(
+    let mut exported = export(
         &inputs.head,
         &head,
         &req.base.spec,
@@ -327,6 +327,11 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
     let results = coco_results(&dets);
     let evaluation = evaluate(&gt, &results, cfg.min_instances)?;
     progress.finish(&format!("mAP@0.5 {:.4}", evaluation.map50));
+    // The spec's score threshold: the base's is for its own classes and data; the
+    // taught model's is chosen on the validation set, at the best F1.
+    if let Some(score) = crate::validate::best_f1_score(&evaluation.report) {
+        crate::export::set_score(&mut exported, score, &inputs.head.path)?;
+    }
     semcell_io::coco::write_dataset(run.join("valid_gt.json"), &gt)?;
     if !results.is_empty() {
         semcell_io::coco::write_results(run.join("valid_detections.json"), &results)?;

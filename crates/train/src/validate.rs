@@ -176,6 +176,22 @@ pub fn evaluate(
     })
 }
 
+/// The score threshold of the exported model: the row of the report's confidence table
+/// (precision and recall of all classes pooled, at IoU 0.5, thresholds 0.05-0.95 by
+/// 0.05) with the highest F1 = 2PR / (P + R), the lowest threshold on a tie; `None`
+/// when no row has an F1 (nothing detected).
+pub fn best_f1_score(report: &DetectionReport) -> Option<f32> {
+    report
+        .confidence
+        .iter()
+        .filter_map(|r| Some((r.f1?, r.score_threshold)))
+        .fold(None, |best: Option<(f64, f64)>, (f, t)| match best {
+            Some((bf, _)) if bf >= f => best,
+            _ => Some((f, t)),
+        })
+        .map(|(_, t)| t as f32)
+}
+
 /// The classes with at least `min_instances` validation objects; when none has that
 /// many (a small validation set), every class with one, so early stopping still has a
 /// metric to follow.

@@ -23,8 +23,7 @@ use semcell_recon::roi::{region, view_of};
 use semcell_recon::windows::perceive_windows;
 use semcell_recon::OraclePerceiver;
 use semcell_synth::{
-    detector_classes, frame_name, labelled_crop, labelled_views, SynthCell, SynthConfig,
-    SynthError,
+    detector_classes, frame_name, labelled_crop, labelled_views, SynthCell, SynthConfig, SynthError,
 };
 
 use crate::exit::bad_input;
@@ -91,7 +90,11 @@ fn region_crops(
                 Ok(Vec::new())
             })?;
             for (k, (w, color)) in crops.iter().enumerate() {
-                let name = format!("{prefix}-{}-{}-{k}.png", frame_name(i), class.replace(' ', "_"));
+                let name = format!(
+                    "{prefix}-{}-{}-{k}.png",
+                    frame_name(i),
+                    class.replace(' ', "_")
+                );
                 out.push(labelled_crop(
                     cell,
                     i,
@@ -195,9 +198,10 @@ pub fn run(a: SynthArgs) -> anyhow::Result<ExitCode> {
     std::fs::remove_dir_all(&staging).ok();
     let (set, rendered) = result?;
     let objects: usize = set.images.iter().map(|i| i.objects.len()).sum();
+    let views = (rendered[0] + rendered[1]) * a.frames;
     println!(
-        "{} views ({} train cells, {} valid cells, {} views each), {objects} boxes of {} classes -> {}",
-        set.images.len(),
+        "{views} views and {} region crops ({} train cells, {} valid cells, {} views each), {objects} boxes of {} classes -> {}",
+        set.images.len() - views,
         rendered[0],
         rendered[1],
         a.frames,

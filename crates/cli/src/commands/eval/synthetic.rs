@@ -15,12 +15,12 @@
 
 use std::process::ExitCode;
 
+use semcell_perception::Detector;
 use semcell_recon::config::{OfflineConfig, OnlineConfig};
 use semcell_recon::offline::survey;
 use semcell_recon::online::{search, OnlineRequest};
 use semcell_recon::perceiver::Perceiver;
 use semcell_recon::{ModelPerceiver, OraclePerceiver};
-use semcell_perception::Detector;
 use semcell_synth::{SynthCell, SynthConfig};
 
 use super::misses::{self, Miss, Probe, PROBE_SCORE};
