@@ -6,8 +6,9 @@
 # detector on the same cells for reference. The training set holds each view and the
 # crops the online stage hands its detector (--region-crops: the regions of the
 # statics tools belong on, letterboxed to 416x416, so tools are larger than in a full
-# view); the taught spec's score threshold is the validation seeds' best F1. The
-# detector's misses are listed with their reasons (--misses). The small version is
+# view); the taught spec's score threshold is the validation seeds' best F1, and the
+# operating score of the measurement is chosen on seeds 19-20 (below). The detector's
+# misses are listed with their reasons (--misses). The small version is
 # crates/cli/tests/taught_cli.rs.
 #
 #   OUT=taught-synth FRAMES=12 EVAL_FRAMES=6 EPOCHS=16 COPIES=2 bench/taught_synth.sh
@@ -21,7 +22,20 @@ mkdir -p "$out"
 /usr/bin/time -f "training: %e s wall, %M KiB peak RSS" \
     nice -n 10 "$semcell" train detector --data "$out/views" --out "$out/model" --train-convs \
     --epochs "${EPOCHS:-16}" --copies "${COPIES:-2}"
-for who in "--model detector --models $out/model --misses" "--oracle" "--model yolox-nano"; do
+# The operating score for `eval synthetic`, chosen on the validation seeds 19-20 only
+# (never on 21-30): the most tools found, then the fewest false instances.
+best=""
+for score in 0.05 0.1 0.15 0.2 0.25 0.3 0.35; do
+    row=$("$semcell" eval synthetic --model detector --models "$out/model" --seeds 19..=20 \
+        --frames "${FRAMES:-12}" --score "$score" | awk '$1 == "all" {print $3, $NF}')
+    echo "valid seeds 19-20, score $score: found, false = $row"
+    best=$(printf '%s\n%s %s\n' "$best" "$row" "$score" | awk 'NF == 3' \
+        | sort -k1,1nr -k2,2n | head -1)
+done
+score=$(echo "$best" | awk '{print $3}')
+echo "chosen score $score"
+for who in "--model detector --models $out/model --score $score --misses" \
+    "--model detector --models $out/model --misses" "--oracle" "--model yolox-nano"; do
     echo "== eval synthetic $who (seeds 21-30)"
     # shellcheck disable=SC2086
     "$semcell" eval synthetic $who --seeds 21..=30 --frames "${EVAL_FRAMES:-6}"

@@ -10,6 +10,10 @@
 //! `|c - c_truth|` between the instance's 3D centroid and the truth's visible-surface
 //! centroid, in the camera frame, for tools not cut by the image border.
 //!
+//! Found counts only recall; **false** counts the answers' instances that match no
+//! visible object of their class (box IoU < 0.5 with each), so that a lower score
+//! threshold (`--score`, to be chosen on validation seeds) shows its cost.
+//!
 //! With `--misses`, every counted tool that was not found is listed with the reason
 //! ([`super::misses`]).
 
@@ -60,6 +64,10 @@ pub struct SyntheticArgs {
     /// regions, or not at all), and a count of each reason.
     #[arg(long)]
     misses: bool,
+    /// The detector's score threshold, instead of its spec's (choose it on other seeds
+    /// than the ones measured).
+    #[arg(long, value_name = "S")]
+    score: Option<f32>,
     #[command(flatten)]
     models: ModelArgs,
 }
@@ -70,6 +78,8 @@ struct Tally {
     found: usize,
     errors: Vec<f64>,
     misses: Vec<Miss>,
+    /// Instances matching no visible object of their class.
+    false_found: usize,
 }
 
 /// The cell's tally; with `probe` (the detector at [`PROBE_SCORE`]) each miss is
@@ -93,6 +103,16 @@ fn evaluate(
             &OnlineRequest::default(),
             &OnlineConfig::default(),
         )?;
+        for (class, i) in found
+            .answers
+            .iter()
+            .flat_map(|ans| ans.instances.iter().map(move |i| (&ans.object, i)))
+        {
+            let real = f.visible.iter().any(|v| {
+                cell.object(v.id).is_some_and(|o| &o.class == class) && i.bbox.iou(&v.bbox) >= 0.5
+            });
+            t.false_found += usize::from(!real);
+        }
         for v in &f.visible {
             let Some(truth) = cell.object(v.id) else {
                 continue;
@@ -158,14 +178,14 @@ pub fn run(a: SyntheticArgs) -> anyhow::Result<ExitCode> {
         }
         Ok(ModelPerceiver::new(d, None, Default::default()))
     };
-    let model = a.model.as_deref().map(|m| load(m, None)).transpose()?;
+    let model = a.model.as_deref().map(|m| load(m, a.score)).transpose()?;
     let probe = match (&a.model, a.misses) {
         (Some(m), true) => Some(load(m, Some(PROBE_SCORE))?),
         _ => None,
     };
     println!(
-        "{:>5} {:>8} {:>6} {:>8} {:>10} {:>10}",
-        "seed", "counted", "found", "found%", "<= tol", "median cm"
+        "{:>5} {:>8} {:>6} {:>8} {:>10} {:>10} {:>6}",
+        "seed", "counted", "found", "found%", "<= tol", "median cm", "false"
     );
     let mut all = Tally::default();
     for seed in a.seeds.start as u64..end as u64 {
@@ -191,6 +211,7 @@ pub fn run(a: SyntheticArgs) -> anyhow::Result<ExitCode> {
         all.found += t.found;
         all.errors.extend(t.errors);
         all.misses.extend(t.misses);
+        all.false_found += t.false_found;
     }
     print_row("all", &all, a.tolerance);
     if probe.is_some() {
@@ -210,12 +231,13 @@ fn print_row(name: &str, t: &Tally, tol: f64) {
     e.sort_by(f64::total_cmp);
     let median = e.get(e.len() / 2).map_or(f64::NAN, |m| 100.0 * m);
     println!(
-        "{name:>5} {:>8} {:>6} {:>7.1}% {:>4}/{:<5} {:>10.2}",
+        "{name:>5} {:>8} {:>6} {:>7.1}% {:>4}/{:<5} {:>10.2} {:>6}",
         t.counted,
         t.found,
         100.0 * t.found as f64 / t.counted.max(1) as f64,
         within,
         e.len(),
-        median
+        median,
+        t.false_found
     );
 }
