@@ -6,18 +6,20 @@
 //! relative to the best one (the maximum is 0) and clamped at `-CLAMP`.
 //!
 //! One frame observes the leaf through the labelled points that fall into it, giving
-//! a distribution `q` over classes and "other" (Eq. F.1). Its log-likelihood under a
-//! floored sensor model, `lambda = ln(FLOOR + (1 - FLOOR) q)` (Eq. F.2), lies in
-//! `[ln FLOOR, 0]` whatever the number of points: one frame moves the gap between two
-//! classes by at most `ln(1 / FLOOR)` = 1.61, so no frame dominates. After adding it
-//! (Eq. F.3) the vector is shifted so its maximum is 0 and clamped at `-CLAMP` = -4
-//! (Eq. F.4): a label that lost can be won back by `ceil(CLAMP / ln(1 / FLOOR))` = 3
-//! frames that see the other class.
+//! a score mass `q_c` per class (Eq. F.1). Each observed class gains evidence over
+//! "other" in proportion to it, `lambda_c = q_c ln(1 / STEP)` and `lambda_o = 0`
+//! (Eq. F.2): positive for every labelled point whatever its score (a detection
+//! scored 0.35 is weak evidence *for* its class, not evidence against it), and at most
+//! `ln(1 / STEP)` = 1.61 in all (`sum q_c <= 1`) whatever the number of points, so no
+//! frame dominates. After adding it (Eq. F.3) the vector is shifted so its maximum is
+//! 0 and clamped at `-CLAMP` = -4 (Eq. F.4): a label that lost can be won back by
+//! `ceil(CLAMP / ln(1 / STEP))` = 3 frames that see the other class with score 1.
 
 /// Classes a leaf tracks; the rest share the "other" mass.
 pub const TOP_K: usize = 4;
-/// The floor `epsilon` of the per-frame likelihood (Eq. F.2).
-pub const FLOOR: f32 = 0.2;
+/// `epsilon` of Eq. F.2: a frame that labels all of a leaf's points with score 1
+/// moves its class by `ln(1 / STEP)` over the others.
+pub const STEP: f32 = 0.2;
 /// The clamp `C` on the log-evidence gap to the best class (Eq. F.4).
 pub const CLAMP: f32 = 4.0;
 
@@ -99,11 +101,11 @@ impl ClassEvidence {
     }
 
     /// Fuses one frame's observation `q`: `(class, q_c)` pairs with `q_c` in `[0, 1]`
-    /// and `sum q_c <= 1`; `q_o = 1 - sum q_c` goes to "other" (Eq. F.1-F.4).
+    /// and `sum q_c <= 1`; each class gains `q_c ln(1 / STEP)` over "other"
+    /// (Eq. F.1-F.4).
     pub fn update(&mut self, q: &[(u16, f32)]) {
-        let q_other = (1.0 - q.iter().map(|&(_, v)| v).sum::<f32>()).max(0.0);
-        // Eq. F.2: floored log-likelihood.
-        let lambda = |v: f32| (FLOOR + (1.0 - FLOOR) * v.clamp(0.0, 1.0)).ln();
+        // Eq. F.2: evidence relative to "other", positive for every labelled point.
+        let lambda = |v: f32| v.clamp(0.0, 1.0) * (1.0 / STEP).ln();
         // Start tracking observed classes at the "other" level, evicting the weakest
         // tracked class into "other" when full (the largest q first).
         let mut observed: Vec<(u16, f32)> = q.iter().copied().filter(|&(_, v)| v > 0.0).collect();
@@ -128,7 +130,7 @@ impl ClassEvidence {
                 self.log_evidence[i] = start;
             }
         }
-        // Eq. F.3: add the frame's log-likelihood.
+        // Eq. F.3: add the frame's evidence ("other" and unobserved classes: 0).
         for i in 0..self.len as usize {
             let v = q
                 .iter()
@@ -136,7 +138,6 @@ impl ClassEvidence {
                 .map_or(0.0, |&(_, v)| v);
             self.log_evidence[i] += lambda(v);
         }
-        self.other += lambda(q_other);
         // Eq. F.4: best at 0, gaps clamped at -CLAMP.
         let m = self.log_evidence[..self.len as usize]
             .iter()
@@ -156,16 +157,55 @@ mod tests {
     #[test]
     fn one_frame_worked_by_hand() {
         let mut e = ClassEvidence::default();
-        // q = 0.75 of class 7, 0.25 other: lambda_7 = ln(0.2 + 0.8 * 0.75) = ln 0.8,
-        // lambda_o = ln(0.2 + 0.8 * 0.25) = ln 0.4; shifted by the max ln 0.8:
-        // l_7 = 0, l_o = ln 0.5.
+        // q = 0.75 of class 7: lambda_7 = 0.75 ln 5 = 1.2071, lambda_o = 0; shifted by
+        // the max: l_7 = 0, l_o = -0.75 ln 5.
         e.update(&[(7, 0.75)]);
         // Tolerance: f32 logarithms, a few ulps.
         assert!((e.log_evidence(7) - 0.0).abs() < 1e-6);
-        assert!((e.other() - 0.5f32.ln()).abs() < 1e-6, "{e:?}");
+        assert!((e.other() + 0.75 * 5f32.ln()).abs() < 1e-6, "{e:?}");
         assert_eq!(e.label(), Some(7));
-        // p_7 = 1 / (1 + 0.5).
-        assert!((e.probability(7) - 1.0 / 1.5).abs() < 1e-6);
+        // p_7 = 1 / (1 + 5^-0.75) = 1 / 1.29907.
+        assert!((e.probability(7) - 1.0 / (1.0 + 5f64.powf(-0.75))).abs() < 1e-6);
+    }
+
+    /// Regression: under the floored likelihood `ln(eps + (1 - eps) q)` a detection
+    /// scored below 0.5 gave "other" more evidence than its class, so apc_shelf's many
+    /// 0.3-0.5 detections never labelled a leaf.
+    #[test]
+    fn a_weak_detection_is_evidence_for_its_class() {
+        let mut e = ClassEvidence::default();
+        e.update(&[(7, 0.35)]);
+        assert_eq!(e.label(), Some(7), "{e:?}");
+        // Gap 0.35 ln 5 = 0.5633 (f32 tolerance).
+        assert!((e.other() + 0.35 * 5f32.ln()).abs() < 1e-6, "{e:?}");
+        // Two weak frames of another class beat one of it.
+        e.update(&[(9, 0.35)]);
+        e.update(&[(9, 0.35)]);
+        assert_eq!(e.label(), Some(9), "{e:?}");
+    }
+
+    #[test]
+    fn one_frame_moves_a_gap_by_at_most_ln_one_over_step() {
+        let bound = (1.0 / STEP).ln() + 1e-5; // f32 rounding
+        let observations: [&[(u16, f32)]; 5] = [
+            &[(1, 1.0)],
+            &[(2, 1.0)],
+            &[(1, 0.5), (2, 0.5)],
+            &[(3, 0.9), (4, 0.1)],
+            &[(2, 0.3)],
+        ];
+        let mut e = ClassEvidence::default();
+        for (k, q) in observations.iter().cycle().take(40).enumerate() {
+            let before = e;
+            e.update(q);
+            for a in 1..=5u16 {
+                for b in 1..=5u16 {
+                    let gap = |x: &ClassEvidence| x.log_evidence(a) - x.log_evidence(b);
+                    let moved = (gap(&e) - gap(&before)).abs();
+                    assert!(moved <= bound, "frame {k}, classes {a} {b}: {moved}");
+                }
+            }
+        }
     }
 
     #[test]

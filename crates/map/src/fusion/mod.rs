@@ -34,7 +34,7 @@ mod integrate;
 mod render;
 mod store;
 
-pub use evidence::{ClassEvidence, CLAMP, FLOOR, TOP_K};
+pub use evidence::{ClassEvidence, CLAMP, STEP, TOP_K};
 pub use integrate::{
     exclusion_mask, integrate_labelled_frame, labelled_cloud, FusionConfig, LabelledCloud,
 };
