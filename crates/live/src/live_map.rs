@@ -16,7 +16,7 @@ use semcell_map::integrate::InsertStats;
 use serde::Serialize;
 
 use super::instance::{Instance, InstanceState};
-use super::observe::{prepare, Observation};
+use super::observe::{prepare, with_background, Observation};
 use super::project::{overlap, projected_mask};
 use super::{LiveConfig, LiveError};
 
@@ -138,11 +138,25 @@ impl LiveMap {
         names.iter().map(|c| self.classes.intern(c)).collect()
     }
 
-    /// Fuses one posed frame and its perceived objects (masks in full-image pixels).
+    /// Fuses one posed frame and its objects (masks in full-image pixels), perceived on
+    /// the whole frame: where no object is, the frame is evidence for "other".
     pub fn process(
         &mut self,
         frame: &RgbdFrame,
         objects: &[SegmentedObject],
+    ) -> Result<FrameReport, LiveError> {
+        let (w, h) = frame.depth.size();
+        self.process_perceived(frame, objects, Some(&vec![true; (w * h) as usize]))
+    }
+
+    /// [`LiveMap::process`] for a frame perceived on the pixels `perceived` only
+    /// (row-major; `None`: nowhere, geometry only): the unlabelled pixels outside add
+    /// occupancy and no class evidence.
+    pub fn process_perceived(
+        &mut self,
+        frame: &RgbdFrame,
+        objects: &[SegmentedObject],
+        perceived: Option<&[bool]>,
     ) -> Result<FrameReport, LiveError> {
         if frame.world_from_camera.is_none() {
             return Err(LiveError::MissingPose {
@@ -163,13 +177,8 @@ impl LiveMap {
             excluded_classes: excluded.clone(),
             ..self.config.fusion.clone()
         };
-        report.insert = integrate_labelled_frame(
-            &mut self.tree,
-            frame,
-            &perception.labels,
-            Some(&perception.scores),
-            &fusion,
-        )
+        let (labels, scores) = with_background(&perception.labels, &perception.scores, perceived);
+        report.insert = integrate_labelled_frame(&mut self.tree, frame, &labels, Some(&scores), &fusion)
         .map_err(|e| LiveError::Frame {
             frame: frame.name.clone(),
             message: e.to_string(),

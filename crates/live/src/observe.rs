@@ -8,7 +8,7 @@
 
 use semcell_core::glam::DVec3;
 use semcell_core::{ClassTable, Image, LabelImage, Mask, RgbdFrame, SegmentedObject, LABEL_NONE};
-use semcell_map::fusion::FusedOctree;
+use semcell_map::fusion::{FusedOctree, LABEL_BACKGROUND};
 
 use super::gate::tolerance_m;
 use super::LiveConfig;
@@ -65,6 +65,28 @@ pub fn paint_labels(
         }
     }
     (labels, scores)
+}
+
+/// The label and score images the map fuses: `labels` and `scores` with every
+/// unlabelled pixel that was perceived (`perceived`, row-major; `None`: none was)
+/// marked [`LABEL_BACKGROUND`] with score 1, the evidence for "no object here" of
+/// Eq. F.1. Pixels outside it stay unlabelled: occupancy only.
+pub fn with_background(
+    labels: &LabelImage,
+    scores: &Image<f32>,
+    perceived: Option<&[bool]>,
+) -> (LabelImage, Image<f32>) {
+    let (mut l, mut s) = (labels.clone(), scores.clone());
+    let Some(perceived) = perceived.filter(|p| p.len() == l.pixels().len()) else {
+        return (l, s);
+    };
+    for ((l, s), &p) in l.pixels_mut().iter_mut().zip(s.pixels_mut()).zip(perceived) {
+        if p && *l == LABEL_NONE {
+            *l = LABEL_BACKGROUND;
+            *s = 1.0;
+        }
+    }
+    (l, s)
 }
 
 /// The pixels of an object's mask whose depth lies on the object (Eq. L.2): a

@@ -9,7 +9,7 @@ use semcell_map::octree::OcTreeKey;
 use semcell_recon::Perceiver;
 use serde::Serialize;
 
-use super::gate::{changes, covered_px, grid_box, merge_boxes, regions};
+use super::gate::{changes, covered_mask, covered_px, grid_box, merge_boxes, regions};
 use super::instance::InstanceState;
 use super::live_map::{FrameReport, LiveMap};
 use super::project::cells_box;
@@ -177,7 +177,12 @@ impl LiveMap {
         };
         let perception_ms = t1.elapsed().as_secs_f64() * 1e3;
         let t2 = Instant::now();
-        let report = self.process(frame, &objects)?;
+        let perceived = match plan.path {
+            PerceptionPath::Whole => Some(vec![true; (w * h) as usize]),
+            PerceptionPath::Regions => Some(covered_mask(&plan.regions, w, h)),
+            PerceptionPath::GeometryOnly => None,
+        };
+        let report = self.process_perceived(frame, &objects, perceived.as_deref())?;
         let fusion_ms = t2.elapsed().as_secs_f64() * 1e3;
         let cost = FrameCost {
             frame: index,

@@ -28,6 +28,50 @@ pub struct Jitter {
     pub rms_m: f64,
 }
 
+/// One instance's life in a run: when it was first observed, the frames it was live.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Lifetime {
+    /// Instance id.
+    pub id: u32,
+    /// Its class at the end (or when it left the map).
+    pub class: String,
+    /// Frame of its first observation.
+    pub first_seen: usize,
+    /// First and last frame it was live (confirmed or moved).
+    pub live: (usize, usize),
+    /// Its observations by the end (or when it left the map).
+    pub observations: u32,
+    /// The first frame whose view holds its last centroid on the measured surface
+    /// (inside the image, measured depth within [`IN_VIEW_TOLERANCE_M`] of the
+    /// centroid's depth, not hidden behind something nearer): when it could first
+    /// have been seen.
+    pub in_view_from: Option<usize>,
+    /// Its centroid when last live, world frame, metres.
+    pub centroid_world: [f64; 3],
+}
+
+/// How far the measured depth may lie from a centroid's depth for the centroid to be
+/// in view ([`Lifetime::in_view_from`]), metres: half an object's depth.
+pub const IN_VIEW_TOLERANCE_M: f64 = 0.1;
+
+/// True when `p` (world frame) projects into `frame` onto the measured surface.
+fn in_view(frame: &RgbdFrame, p: DVec3) -> bool {
+    let Some(pose) = frame.world_from_camera else {
+        return false;
+    };
+    let c = pose.inverse() * p;
+    let Some((u, v)) = frame.intrinsics.project(c) else {
+        return false;
+    };
+    let (w, h) = frame.depth.size();
+    if u < 0.0 || v < 0.0 || u >= f64::from(w) || v >= f64::from(h) {
+        return false;
+    }
+    frame
+        .depth_m(u as u32, v as u32)
+        .is_some_and(|d| (f64::from(d) - c.z).abs() <= IN_VIEW_TOLERANCE_M)
+}
+
 /// The stability figures of one run over a sequence.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Stability {
@@ -50,6 +94,8 @@ pub struct Stability {
     pub jitter: Vec<Jitter>,
     /// The largest of their RMS jitters in leaves (`None` without such instances).
     pub worst_jitter_voxels: Option<f64>,
+    /// Every instance that was ever live, by id: what made the live count change.
+    pub lifetimes: Vec<Lifetime>,
 }
 
 /// Fuses `frames` (each with its perceived objects, whole-frame perception) into a new
@@ -65,8 +111,24 @@ pub fn stability(
     let mut label_change = Vec::new();
     let mut previous: HashMap<(u64, u8), u16> = HashMap::new();
     let mut centroids: BTreeMap<u32, Vec<DVec3>> = BTreeMap::new();
+    let mut lifetimes: BTreeMap<u32, Lifetime> = BTreeMap::new();
     for (i, (frame, objects)) in frames.iter().enumerate() {
         map.process(frame, objects)?;
+        for t in map.instances().iter().filter(|t| t.state.is_live()) {
+            let l = lifetimes.entry(t.id).or_insert_with(|| Lifetime {
+                id: t.id,
+                class: String::new(),
+                first_seen: t.first_seen_frame,
+                live: (i, i),
+                observations: 0,
+                in_view_from: None,
+                centroid_world: [0.0; 3],
+            });
+            l.centroid_world = t.centroid_world.to_array();
+            l.class.clone_from(&t.class);
+            l.observations = t.observations;
+            l.live.1 = i;
+        }
         live_counts.push(map.instances().iter().filter(|t| t.state.is_live()).count());
         let params = *map.tree().params();
         let now: HashMap<(u64, u8), u16> = map
@@ -128,5 +190,13 @@ pub fn stability(
         live_counts,
         jitter,
         worst_jitter_voxels,
+        lifetimes: lifetimes
+            .into_values()
+            .map(|mut l| {
+                let c = DVec3::from_array(l.centroid_world);
+                l.in_view_from = frames.iter().position(|(f, _)| in_view(f, c));
+                l
+            })
+            .collect(),
     })
 }

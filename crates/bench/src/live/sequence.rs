@@ -45,6 +45,26 @@ pub struct CentroidError {
     pub aabb_centre_offset_world: [f64; 3],
 }
 
+/// What the perceiver saw of one steady tool over a whole-frame run: how often it was
+/// in view and how often a perceived object's box covered it (IoU >= 0.5), with its
+/// class or another.
+#[derive(Debug, Default, Clone, Serialize)]
+pub struct ToolSeen {
+    /// The tool's class.
+    pub class: String,
+    /// Frames showing at least [`MIN_VISIBLE_PX`] of its pixels.
+    pub visible: usize,
+    /// Of those, frames with an object of its class over it.
+    pub detected: usize,
+    /// Of those, frames with only objects of other classes over it.
+    pub other_class: usize,
+    /// The mean score of the objects of its class over it.
+    pub mean_score: f64,
+}
+
+/// Pixels a tool must show for [`ToolSeen::visible`].
+pub const MIN_VISIBLE_PX: usize = 100;
+
 /// The figures of one run (see the "done when").
 #[derive(Debug, Default, Clone, Serialize)]
 pub struct Figures {
@@ -67,6 +87,8 @@ pub struct Figures {
     /// Objects perceived per class over the run (whole-frame runs only): what the
     /// perceiver sees of the cell.
     pub detections: BTreeMap<String, usize>,
+    /// Per steady tool, what the perceiver saw of it (whole-frame runs only).
+    pub steady_seen: Vec<ToolSeen>,
     /// Frames from the removed tool's place coming into view to its instance absent.
     pub removed_absent_after: Option<usize>,
     /// Leaves labelled as the removed tool before its removal.
@@ -128,6 +150,13 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
     let added_view = (added.frame..n).find(|&f| seq.place_in_view(&added.to_world.unwrap(), f));
     let mut moved_id = None;
     let mut hidden_id = None;
+    let mut seen: Vec<ToolSeen> = steady
+        .iter()
+        .map(|&id| ToolSeen {
+            class: seq.truth[0].get(id).map(|t| t.class.clone()).unwrap_or_default(),
+            ..ToolSeen::default()
+        })
+        .collect();
     for (f, sf) in seq.cell.frames.iter().enumerate() {
         if gated {
             costs.push(map.step(&sf.frame, perceiver, &labels, &[]).unwrap().1);
@@ -138,6 +167,30 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
                 .objects;
             for o in &objects {
                 *fig.detections.entry(o.detection.label.clone()).or_insert(0) += 1;
+            }
+            for (k, &id) in steady.iter().enumerate() {
+                let Some(v) = sf.visible(id).filter(|v| v.pixels >= MIN_VISIBLE_PX) else {
+                    continue;
+                };
+                let over: Vec<_> = objects
+                    .iter()
+                    .filter(|o| o.detection.bbox.iou(&v.bbox) >= 0.5)
+                    .collect();
+                let t = &mut seen[k];
+                t.visible += 1;
+                let best = over
+                    .iter()
+                    .filter(|o| o.detection.label == t.class)
+                    .map(|o| f64::from(o.detection.score))
+                    .reduce(f64::max);
+                match best {
+                    Some(score) => {
+                        t.detected += 1;
+                        t.mean_score += score;
+                    }
+                    None if !over.is_empty() => t.other_class += 1,
+                    None => {}
+                }
             }
             map.process(&sf.frame, &objects).unwrap();
         }
@@ -283,6 +336,12 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
         hidden_id.is_some_and(|id| map.instance(id).is_some_and(|i| i.state.is_live()));
     fig.occluded_frames = hidden.until.unwrap() - hidden.frame;
     fig.steady_total = steady.len();
+    for t in &mut seen {
+        t.mean_score /= t.detected.max(1) as f64;
+    }
+    if !gated {
+        fig.steady_seen = seen;
+    }
     // No live instance where the person walked.
     fig.person_instances += map
         .instances()

@@ -138,6 +138,11 @@ pub fn merge_boxes(mut boxes: Vec<BBox>) -> Vec<BBox> {
 
 /// Pixels covered by the union of `boxes` in a `w x h` image.
 pub fn covered_px(boxes: &[BBox], w: u32, h: u32) -> usize {
+    covered_mask(boxes, w, h).iter().filter(|&&b| b).count()
+}
+
+/// The union of `boxes` in a `w x h` image, row-major (true = covered).
+pub fn covered_mask(boxes: &[BBox], w: u32, h: u32) -> Vec<bool> {
     let mut m = vec![false; (w * h) as usize];
     for b in boxes {
         let (x0, y0) = (b.x0.max(0.0) as u32, b.y0.max(0.0) as u32);
@@ -151,7 +156,7 @@ pub fn covered_px(boxes: &[BBox], w: u32, h: u32) -> usize {
             }
         }
     }
-    m.iter().filter(|&&b| b).count()
+    m
 }
 
 #[cfg(test)]

@@ -6,12 +6,12 @@
 //! relative to the best one (the maximum is 0) and clamped at `-CLAMP`.
 //!
 //! One frame observes the leaf through the labelled points that fall into it, giving
-//! a score mass `q_c` per class (Eq. F.1). Each observed class gains evidence over
-//! "other" in proportion to it, `lambda_c = q_c ln(1 / STEP)` and `lambda_o = 0`
-//! (Eq. F.2): positive for every labelled point whatever its score (a detection
-//! scored 0.35 is weak evidence *for* its class, not evidence against it), and at most
-//! `ln(1 / STEP)` = 1.61 in all (`sum q_c <= 1`) whatever the number of points, so no
-//! frame dominates. After adding it (Eq. F.3) the vector is shifted so its maximum is
+//! a score mass `q_c` per class and the share `q_o` of background points (perceived,
+//! no object; Eq. F.1). Each gains evidence in proportion to it, `lambda_c = q_c
+//! ln(1 / STEP)`, `lambda_o = q_o ln(1 / STEP)` (Eq. F.2): positive for every labelled
+//! point whatever its score (a detection scored 0.35 is weak evidence *for* its
+//! class, not evidence against it), and at most `ln(1 / STEP)` = 1.61 in all (`sum q_c
+//! + q_o <= 1`) whatever the number of points, so no frame dominates. After adding it (Eq. F.3) the vector is shifted so its maximum is
 //! 0 and clamped at `-CLAMP` = -4 (Eq. F.4): a label that lost can be won back by
 //! `ceil(CLAMP / ln(1 / STEP))` = 3 frames that see the other class with score 1.
 
@@ -102,8 +102,14 @@ impl ClassEvidence {
 
     /// Fuses one frame's observation `q`: `(class, q_c)` pairs with `q_c` in `[0, 1]`
     /// and `sum q_c <= 1`; each class gains `q_c ln(1 / STEP)` over "other"
-    /// (Eq. F.1-F.4).
+    /// (Eq. F.1-F.4). No background: [`ClassEvidence::update_with_other`] with 0.
     pub fn update(&mut self, q: &[(u16, f32)]) {
+        self.update_with_other(q, 0.0);
+    }
+
+    /// [`ClassEvidence::update`] with the background share `q_other` (`sum q_c +
+    /// q_other <= 1`), which gains "other" `q_other ln(1 / STEP)`.
+    pub fn update_with_other(&mut self, q: &[(u16, f32)], q_other: f32) {
         // Eq. F.2: evidence relative to "other", positive for every labelled point.
         let lambda = |v: f32| v.clamp(0.0, 1.0) * (1.0 / STEP).ln();
         // Start tracking observed classes at the "other" level, evicting the weakest
@@ -130,7 +136,7 @@ impl ClassEvidence {
                 self.log_evidence[i] = start;
             }
         }
-        // Eq. F.3: add the frame's evidence ("other" and unobserved classes: 0).
+        // Eq. F.3: add the frame's evidence (unobserved classes: 0).
         for i in 0..self.len as usize {
             let v = q
                 .iter()
@@ -138,6 +144,7 @@ impl ClassEvidence {
                 .map_or(0.0, |&(_, v)| v);
             self.log_evidence[i] += lambda(v);
         }
+        self.other += lambda(q_other);
         // Eq. F.4: best at 0, gaps clamped at -CLAMP.
         let m = self.log_evidence[..self.len as usize]
             .iter()
@@ -185,21 +192,39 @@ mod tests {
     }
 
     #[test]
+    fn background_wins_a_leaf_back_from_a_class() {
+        let mut e = ClassEvidence::default();
+        for _ in 0..10 {
+            e.update(&[(4, 1.0)]);
+        }
+        // Seen three times more as perceived background (q_o = 1): the gap of 4 is
+        // closed after 3 * 1.609 = 4.83.
+        for k in 0..3 {
+            assert_eq!(e.label(), Some(4), "after {k} background frames");
+            e.update_with_other(&[], 1.0);
+        }
+        assert_eq!(e.label(), None, "{e:?}");
+    }
+
+    #[test]
     fn one_frame_moves_a_gap_by_at_most_ln_one_over_step() {
         let bound = (1.0 / STEP).ln() + 1e-5; // f32 rounding
-        let observations: [&[(u16, f32)]; 5] = [
-            &[(1, 1.0)],
-            &[(2, 1.0)],
-            &[(1, 0.5), (2, 0.5)],
-            &[(3, 0.9), (4, 0.1)],
-            &[(2, 0.3)],
+        let observations: [(&[(u16, f32)], f32); 7] = [
+            (&[(1, 1.0)], 0.0),
+            (&[(2, 1.0)], 0.0),
+            (&[(1, 0.5), (2, 0.5)], 0.0),
+            (&[(3, 0.9), (4, 0.1)], 0.0),
+            (&[(2, 0.3)], 0.7),
+            (&[], 1.0),
+            (&[(5, 0.2)], 0.0),
         ];
         let mut e = ClassEvidence::default();
-        for (k, q) in observations.iter().cycle().take(40).enumerate() {
+        for (k, (q, q_o)) in observations.iter().cycle().take(50).enumerate() {
             let before = e;
-            e.update(q);
-            for a in 1..=5u16 {
-                for b in 1..=5u16 {
+            e.update_with_other(q, *q_o);
+            // Class 99 is never observed: its log-evidence is "other"'s.
+            for a in [1, 2, 3, 4, 5, 99u16] {
+                for b in [1, 2, 3, 4, 5, 99u16] {
                     let gap = |x: &ClassEvidence| x.log_evidence(a) - x.log_evidence(b);
                     let moved = (gap(&e) - gap(&before)).abs();
                     assert!(moved <= bound, "frame {k}, classes {a} {b}: {moved}");

@@ -46,22 +46,29 @@ use semcell_core::LABEL_NONE;
 use crate::octree::payload::max_child_log_odds;
 use crate::octree::{Hit, OcTreeKey, OccupancyParams, Octree, Payload};
 
-/// One scan's contribution to a hit cell: how many labelled points fell into it and
-/// the score sum per class.
+/// The label of a pixel that was perceived and found to hold no object: evidence for
+/// "other" (Eq. F.1's `q_o`), never a class of its own. A pixel that was not perceived
+/// is [`LABEL_NONE`] and adds no class evidence.
+pub const LABEL_BACKGROUND: u16 = u16::MAX - 1;
+
+/// One scan's contribution to a hit cell: how many labelled (or background) points
+/// fell into it, the score sum per class and the background points' weight.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct FusedHit {
     labelled: u32,
     scores: Vec<(u16, f32)>,
+    background: f32,
 }
 
 impl FusedHit {
     /// Eq. F.1: the observation `q_c = (sum of the scores of the points of class c) /
-    /// (labelled points)`, by class id.
-    pub fn observation(&self) -> Vec<(u16, f32)> {
+    /// n`, by class id, and `q_o = (background points) / n`, `n` the labelled and
+    /// background points.
+    pub fn observation(&self) -> (Vec<(u16, f32)>, f32) {
         let n = self.labelled.max(1) as f32;
         let mut q: Vec<(u16, f32)> = self.scores.iter().map(|&(c, s)| (c, s / n)).collect();
         q.sort_unstable_by_key(|&(c, _)| c);
-        q
+        (q, self.background / n)
     }
 }
 
@@ -76,6 +83,10 @@ impl Hit for FusedHit {
         };
         self.labelled += 1;
         let w = weight.clamp(0.0, 1.0);
+        if l == LABEL_BACKGROUND {
+            self.background += w;
+            return;
+        }
         match self.scores.iter_mut().find(|(c, _)| *c == l) {
             Some(e) => e.1 += w,
             None => self.scores.push((l, w)),
@@ -84,6 +95,7 @@ impl Hit for FusedHit {
 
     fn merge(&mut self, other: &Self) {
         self.labelled += other.labelled;
+        self.background += other.background;
         for &(l, w) in &other.scores {
             match self.scores.iter_mut().find(|(c, _)| *c == l) {
                 Some(e) => e.1 += w,
@@ -131,7 +143,8 @@ impl Payload for FusedPayload {
 
     fn integrate_hit(&mut self, hit: &FusedHit) {
         if hit.labelled > 0 && self.log_odds > 0.0 {
-            self.evidence.update(&hit.observation());
+            let (q, q_other) = hit.observation();
+            self.evidence.update_with_other(&q, q_other);
         }
     }
 

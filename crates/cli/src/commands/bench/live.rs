@@ -3,12 +3,15 @@
 //! synthetic sequences (one per seed, rendered in memory) the figures against their
 //! exact truth; `--check` turns the bounds into the exit code.
 
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 
+use anyhow::Context;
 use semcell_bench::live::{perceive_all, real_figures, sequence, RealFigures, RealFiguresConfig};
 use semcell_live::LiveError;
-use semcell_recon::{OraclePerceiver, Perceiver};
+use semcell_perception::{ModelDirs, Task};
+use semcell_recon::{ModelPerceiver, OraclePerceiver, Perceiver};
 use semcell_synth::{Sequence, SequenceConfig};
 use serde::Serialize;
 
@@ -22,6 +25,9 @@ Examples:
   semcell bench live
   # the synthetic sequences at 640x480 with the real detector, five seeds, as JSON
   semcell bench live --real none --seeds 1,2,3,4,5 --width 640 --height 480 --json
+  # the synthetic sequences with a detector taught on rendered views (any model dir
+  # with one detector spec; depth-based masks), seeds it was not taught on
+  semcell bench live --real none --seeds 21,22,23 --synthetic-models taught/model
   # the synthetic sequences with oracle perception (their truth labels)
   semcell bench live --real none --seeds 1,2,3 --oracle
   # apc_shelf alone, every 10th frame held back
@@ -46,6 +52,11 @@ pub struct Args {
     /// Synthetic frame height, pixels [default: the sequence's].
     #[arg(long, value_name = "PX")]
     height: Option<u32>,
+    /// The detector of the synthetic sequences: a model dir holding one detector spec
+    /// (e.g. `semcell train detector --out DIR`), masks from depth; the real sequence
+    /// keeps --detector [default: --detector, --segmenter].
+    #[arg(long, value_name = "DIR", conflicts_with = "oracle")]
+    synthetic_models: Option<PathBuf>,
     /// Hold back every K-th frame of the real sequence.
     #[arg(long, value_name = "K", default_value_t = 5)]
     hold_every: usize,
@@ -65,9 +76,33 @@ pub struct Args {
 #[derive(Debug, Serialize)]
 struct Report {
     perceiver: String,
+    synthetic_perceiver: String,
     real: Option<(String, RealFigures)>,
     synthetic: Vec<(u64, sequence::Figures)>,
     failures: Vec<String>,
+}
+
+/// The one detector spec in `dir`, loaded with depth-based masks.
+fn model_dir_perceiver(args: &Args, dir: &Path) -> anyhow::Result<Arc<dyn Perceiver>> {
+    let dirs = ModelDirs::new(vec![dir.to_path_buf()]);
+    let detectors: Vec<String> = dirs
+        .list()
+        .into_iter()
+        .filter(|(_, m)| m.as_ref().is_ok_and(|m| m.spec.task == Task::Detect))
+        .map(|(name, _)| name)
+        .collect();
+    let [name] = detectors.as_slice() else {
+        return Err(bad_input(anyhow::anyhow!(
+            "--synthetic-models {}: {} detector specs ({detectors:?}), need exactly one",
+            dir.display(),
+            detectors.len()
+        )));
+    };
+    let backend = args.perception.models.backend_options();
+    let p = ModelPerceiver::load(&dirs, name, None, &backend, Default::default())
+        .with_context(|| format!("--synthetic-models {}", dir.display()))
+        .bad_input()?;
+    Ok(Arc::new(p))
 }
 
 fn perceiver_for(args: &Args, seq: Option<&Sequence>) -> anyhow::Result<Arc<dyn Perceiver>> {
@@ -145,6 +180,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         real = Some((source.describe(), fig));
     }
     let mut synthetic = Vec::new();
+    let mut described_synthetic = String::new();
+    let taught = match (&args.synthetic_models, seeds.is_empty()) {
+        (Some(dir), false) => Some(model_dir_perceiver(&args, dir)?),
+        _ => None,
+    };
     for &seed in &seeds {
         let mut config = SequenceConfig::with_seed(seed);
         if let Some(w) = args.width {
@@ -154,8 +194,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             config.cell.height = h;
         }
         let seq = Sequence::generate(&config).bad_input()?;
-        let perceiver = perceiver_for(&args, Some(&seq))?;
-        described = perceiver.describe();
+        let perceiver = match &taught {
+            Some(p) => p.clone(),
+            None => perceiver_for(&args, Some(&seq))?,
+        };
+        described_synthetic = perceiver.describe();
         let fig = sequence::run_sequence(&seq, perceiver.as_ref());
         failures.extend(
             sequence::failures(&fig, 1.0)
@@ -166,6 +209,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     }
     let report = Report {
         perceiver: described,
+        synthetic_perceiver: described_synthetic,
         real,
         synthetic,
         failures,
@@ -183,7 +227,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
 }
 
 fn print_lines(r: &Report) {
-    println!("perceiver: {}", r.perceiver);
+    if r.real.is_some() {
+        println!("perceiver: {}", r.perceiver);
+    }
     if let Some((input, fig)) = &r.real {
         let s = &fig.stability;
         let h = &fig.held_back;
@@ -202,6 +248,12 @@ fn print_lines(r: &Report) {
                 j.id, j.class, j.frames, j.rms_m
             );
         }
+        for l in &s.lifetimes {
+            println!(
+                "  instance #{} {}: in view from frame {:?}, first seen at {}, live {}..={}, {} observations",
+                l.id, l.class, l.in_view_from, l.first_seen, l.live.0, l.live.1, l.observations
+            );
+        }
         println!(
             "  held back every {} ({} frames): map agreement {:.3} recall {:.3} | previous warped agreement {:.3} recall {:.3}",
             h.every,
@@ -212,8 +264,44 @@ fn print_lines(r: &Report) {
             h.warp_recall
         );
     }
+    if !r.synthetic.is_empty() {
+        println!("synthetic sequences, perceiver: {}", r.synthetic_perceiver);
+    }
     for (seed, f) in &r.synthetic {
-        println!("synthetic seed {seed}: {f:?}");
+        let found: Vec<String> = f
+            .steady_found
+            .iter()
+            .map(|(c, ok)| format!("{c}{}", if *ok { "" } else { " (missed)" }))
+            .collect();
+        println!(
+            "  seed {seed}: steady tools {}/{} [{}], one instance {}, id switches {}, worst centroid {:.1} mm",
+            f.steady_tools,
+            f.steady_total,
+            found.join(", "),
+            f.steady_one_instance,
+            f.id_switches,
+            1000.0 * f.worst_centroid_error_m
+        );
+        println!(
+            "    removed: absent after {:?} frames, leaves gone {:.2} free {:?} | moved: reported {} at {:.1} mm | added: confirmed after {:?} | occluded {} frames: kept {} | person: {} instances, {} leaves",
+            f.removed_absent_after,
+            f.removed_gone_fraction,
+            f.removed_free_fraction,
+            f.moved_reported,
+            1000.0 * f.moved_error_m,
+            f.added_confirmed_after,
+            f.occluded_frames,
+            f.occluded_kept,
+            f.person_instances,
+            f.person_leaves
+        );
+        println!("    perceived per class: {:?}", f.detections);
+        for t in &f.steady_seen {
+            println!(
+                "    {}: in view in {} frames, detected in {} (mean score {:.2}), another class over it in {}",
+                t.class, t.visible, t.detected, t.mean_score, t.other_class
+            );
+        }
     }
     for f in &r.failures {
         println!("FAIL {f}");
