@@ -40,18 +40,37 @@ pub struct FramePerception {
 /// The class id and score per pixel of `frame` from its perceived `objects` (class
 /// names interned into `classes`): objects painted by ascending score, so the
 /// higher-scored one is on top where masks overlap; [`LABEL_NONE`] and 0 elsewhere.
-/// Objects whose mask is not the frame's size are skipped. These are the images the
-/// live map fuses ([`semcell_map::fusion::integrate_labelled_frame`]).
+/// Objects whose mask is not the frame's size are skipped. [`paint_labels_under`]
+/// with no class painted under the others.
 pub fn paint_labels(
     frame: &RgbdFrame,
     objects: &[SegmentedObject],
     classes: &mut ClassTable,
 ) -> (LabelImage, Image<f32>) {
+    paint_labels_under(frame, objects, classes, &[])
+}
+
+/// [`paint_labels`] with the objects of the classes `under` (the static ones: tables,
+/// shelves) painted first, below every other object whatever the scores: a tool lies on
+/// its support, so where a support's mask covers a tool's (a depth-based mask is the
+/// support's whole box, tools and all) the tool is in front. These are the images the
+/// live map fuses ([`semcell_map::fusion::integrate_labelled_frame`]).
+pub fn paint_labels_under(
+    frame: &RgbdFrame,
+    objects: &[SegmentedObject],
+    classes: &mut ClassTable,
+    under: &[String],
+) -> (LabelImage, Image<f32>) {
     let (w, h) = frame.depth.size();
     let mut labels = LabelImage::filled(w, h, LABEL_NONE);
     let mut scores = Image::filled(w, h, 0.0f32);
     let mut order: Vec<&SegmentedObject> = objects.iter().collect();
-    order.sort_by(|a, b| a.detection.score.total_cmp(&b.detection.score));
+    let on_top = |o: &SegmentedObject| !under.contains(&o.detection.label);
+    order.sort_by(|a, b| {
+        on_top(a)
+            .cmp(&on_top(b))
+            .then(a.detection.score.total_cmp(&b.detection.score))
+    });
     for o in &order {
         if o.mask.size() != (w, h) {
             continue;
@@ -167,17 +186,19 @@ pub fn cut_to_depth(
 }
 
 /// The class and score images the live map fuses for `frame`'s perceived `objects`:
-/// [`cut_to_depth`], then [`paint_labels`].
+/// [`cut_to_depth`], then [`paint_labels_under`] the static classes.
 pub fn fused_labels(
     frame: &RgbdFrame,
     objects: &[SegmentedObject],
     classes: &mut ClassTable,
     config: &LiveConfig,
 ) -> (LabelImage, Image<f32>) {
-    paint_labels(frame, &cut_to_depth(frame, objects, config), classes)
+    let objects = cut_to_depth(frame, objects, config);
+    paint_labels_under(frame, &objects, classes, &config.static_classes)
 }
 
-/// Paints the objects into label and score images ([`paint_labels`]) and
+/// Paints the objects into label and score images ([`paint_labels_under`] the static
+/// classes) and
 /// back-projects the instance-class ones, their masks cut to their depth band first
 /// ([`cut_to_depth`]).
 pub fn prepare(
@@ -189,7 +210,7 @@ pub fn prepare(
 ) -> FramePerception {
     let (w, h) = frame.depth.size();
     let objects = &cut_to_depth(frame, objects, config)[..];
-    let (labels, scores) = paint_labels(frame, objects, classes);
+    let (labels, scores) = paint_labels_under(frame, objects, classes, &config.static_classes);
     let pose = frame.world_from_camera.unwrap_or_default();
     let k = &frame.intrinsics;
     let coder = *tree.coder();
@@ -282,5 +303,51 @@ mod tests {
         assert!(cut.get(6, 6), "1.1 m is within the band");
         assert!(!cut.get(14, 7), "1.5 m is not");
         assert!(!cut.get(4, 4), "outside the mask stays out");
+    }
+
+    /// Regression: a depth-based "dining table" mask is its whole box, scored above
+    /// the book lying on it; painted by score alone it covered the book, no leaf of the
+    /// book took its class and its instance was never confirmed (synthetic seed 22,
+    /// taught detector: 78 observations, tentative to the end).
+    #[test]
+    fn a_tool_is_painted_over_its_support() {
+        use semcell_core::{BBox, Detection};
+        let k = Intrinsics::new(100.0, 100.0, 10.0, 10.0, 20, 20);
+        let frame = RgbdFrame::new(
+            Image::filled(20, 20, [0u8; 3]),
+            Image::filled(20, 20, 1000u16),
+            1000.0,
+            k,
+            "f",
+        )
+        .unwrap();
+        let object = |label: &str, score: f32, x0: u32, x1: u32| {
+            let mut mask = Mask::filled(20, 20, false);
+            for y in x0..x1 {
+                for x in x0..x1 {
+                    mask.set(x, y, true);
+                }
+            }
+            let b = BBox::new(x0 as f32, x0 as f32, x1 as f32, x1 as f32);
+            SegmentedObject::new(
+                Detection {
+                    class_index: 0,
+                    label: label.into(),
+                    score,
+                    bbox: b,
+                },
+                mask,
+            )
+        };
+        let objects = [object("dining table", 0.9, 0, 20), object("book", 0.5, 8, 12)];
+        let mut classes = ClassTable::default();
+        let (by_score, _) = paint_labels(&frame, &objects, &mut classes);
+        let (table, book) = (classes.id("dining table"), classes.id("book"));
+        assert_eq!(Some(by_score.get(10, 10)), table, "by score the table is on top");
+        let statics = LiveConfig::default().static_classes;
+        let (l, s) = paint_labels_under(&frame, &objects, &mut classes, &statics);
+        assert_eq!(Some(l.get(10, 10)), book);
+        assert_eq!(s.get(10, 10), 0.5);
+        assert_eq!(Some(l.get(2, 2)), table);
     }
 }

@@ -16,6 +16,13 @@
 //!   by `K` to `(u, v)` and the grid cell `(round(u / s), round(v / s))`; the nearest
 //!   `p.z` per cell wins (every pixel with depth takes part, unlabelled ones too, so
 //!   that what is in front hides what is behind).
+//! - Map by ray casting (Eq. H.3): the ray of the cell's pixel, `pose * K^-1 (x, y, z)`
+//!   for `z` in steps of half a leaf from half a leaf to the fusion's range, stops at
+//!   the first occupied leaf and takes its winning class (none when unlabelled): the
+//!   map's own first surface, where the splatted render
+//!   ([`semcell_map::fusion::render_expected`], each leaf a square of its projected
+//!   size at its centre's depth) lets a leaf near the camera cover its neighbours'
+//!   pixels on grazing surfaces. Both are reported.
 //! - Agreement (Eq. H.2): with `o` the frame's own label and `q` the prediction at a
 //!   cell, `A = |{o = q != none}| / |{o != none or q != none}|` (an IoU of the labelled
 //!   cells: a wrong label, a missing one and a spurious one all count against it);
@@ -23,7 +30,8 @@
 
 use semcell_core::{ClassTable, Image, LabelImage, RgbdFrame, SegmentedObject, LABEL_NONE};
 use semcell_live::{fused_labels, LiveConfig, LiveError, LiveMap};
-use semcell_map::fusion::render_expected;
+use semcell_core::Pose;
+use semcell_map::fusion::{render_expected, FusedOctree};
 use serde::Serialize;
 
 /// One held-back frame's figures.
@@ -41,6 +49,10 @@ pub struct HeldBackFrame {
     pub warp_agreement: f64,
     /// Recall of the map's labels.
     pub map_recall: f64,
+    /// Eq. H.2 for the map ray cast into the frame (Eq. H.3).
+    pub cast_agreement: f64,
+    /// Recall of the ray-cast map's labels.
+    pub cast_recall: f64,
     /// Recall of the warped labels.
     pub warp_recall: f64,
 }
@@ -60,6 +72,10 @@ pub struct HeldBack {
     pub warp_agreement: f64,
     /// Mean map recall.
     pub map_recall: f64,
+    /// Mean agreement of the ray-cast map (Eq. H.3).
+    pub cast_agreement: f64,
+    /// Mean recall of the ray-cast map.
+    pub cast_recall: f64,
     /// Mean warp recall.
     pub warp_recall: f64,
 }
@@ -115,6 +131,40 @@ fn warp(previous: &RgbdFrame, labels: &[u16], frame: &RgbdFrame, stride: u32) ->
                 depth[c] = p.z;
                 out[c] = labels[(y * w + x) as usize];
             }
+        }
+    }
+    out
+}
+
+/// Eq. H.3: the winning class of the first occupied leaf of `tree` on the ray of each
+/// of `cells` (grid cell `c` is pixel `((c % gw) s, (c / gw) s)`), up to `max_depth_m`.
+fn ray_cast(
+    tree: &FusedOctree,
+    frame: &RgbdFrame,
+    pose: &Pose,
+    cells: &[usize],
+    gw: u32,
+    stride: u32,
+    max_depth_m: f64,
+) -> Vec<u16> {
+    let mut out = vec![LABEL_NONE; (gw * frame.intrinsics.height.div_ceil(stride)) as usize];
+    let (coder, params) = (tree.coder(), tree.params());
+    let step = 0.5 * tree.resolution();
+    let k = &frame.intrinsics;
+    for &c in cells {
+        let (x, y) = ((c as u32 % gw) * stride, (c as u32 / gw) * stride);
+        let mut z = step;
+        while z < max_depth_m {
+            let p = *pose * k.unproject(f64::from(x), f64::from(y), z);
+            let leaf = coder
+                .key_checked(p.to_array())
+                .and_then(|key| tree.search_key(key))
+                .filter(|(leaf, _)| params.is_occupied(leaf.log_odds));
+            if let Some((leaf, _)) = leaf {
+                out[c] = leaf.label().unwrap_or(LABEL_NONE);
+                break;
+            }
+            z += step;
         }
     }
     out
@@ -189,6 +239,19 @@ pub fn held_back(
             .map(|&l| if people.contains(&l) { LABEL_NONE } else { l })
             .collect();
         let (map_agreement, map_recall) = agreement(&own, &map_labels, &cells);
+        let cast: Vec<u16> = ray_cast(
+            map.tree(),
+            frame,
+            &pose,
+            &cells,
+            view.width,
+            stride,
+            max_depth,
+        )
+        .into_iter()
+        .map(|l| if people.contains(&l) { LABEL_NONE } else { l })
+        .collect();
+        let (cast_agreement, cast_recall) = agreement(&own, &cast, &cells);
         let (warp_agreement, warp_recall) = agreement(&own, &warped, &cells);
         out.push(HeldBackFrame {
             frame: i,
@@ -198,6 +261,8 @@ pub fn held_back(
             warp_agreement,
             map_recall,
             warp_recall,
+            cast_agreement,
+            cast_recall,
         });
     }
     let n = out.len().max(1) as f64;
@@ -208,6 +273,8 @@ pub fn held_back(
         map_agreement: mean(|f| f.map_agreement),
         warp_agreement: mean(|f| f.warp_agreement),
         map_recall: mean(|f| f.map_recall),
+        cast_agreement: mean(|f| f.cast_agreement),
+        cast_recall: mean(|f| f.cast_recall),
         warp_recall: mean(|f| f.warp_recall),
         frames: out,
     })

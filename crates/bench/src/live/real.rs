@@ -41,20 +41,19 @@ pub struct Lifetime {
     pub live: (usize, usize),
     /// Its observations by the end (or when it left the map).
     pub observations: u32,
-    /// The first frame whose view holds its last centroid on the measured surface
-    /// (inside the image, measured depth within [`IN_VIEW_TOLERANCE_M`] of the
-    /// centroid's depth, not hidden behind something nearer): when it could first
-    /// have been seen.
+    /// The first frame whose view holds its last centroid (inside the image, not
+    /// hidden: the measured depth there at most [`IN_VIEW_TOLERANCE_M`] in front of
+    /// the centroid's depth): when it could first have been seen.
     pub in_view_from: Option<usize>,
     /// Its centroid when last live, world frame, metres.
     pub centroid_world: [f64; 3],
 }
 
-/// How far the measured depth may lie from a centroid's depth for the centroid to be
-/// in view ([`Lifetime::in_view_from`]), metres: half an object's depth.
+/// How far in front of a centroid the measured surface may lie with the centroid still
+/// in view ([`Lifetime::in_view_from`]), metres: about half an object's depth.
 pub const IN_VIEW_TOLERANCE_M: f64 = 0.1;
 
-/// True when `p` (world frame) projects into `frame` onto the measured surface.
+/// True when `p` (world frame) projects into `frame` and is not hidden there.
 fn in_view(frame: &RgbdFrame, p: DVec3) -> bool {
     let Some(pose) = frame.world_from_camera else {
         return false;
@@ -69,7 +68,7 @@ fn in_view(frame: &RgbdFrame, p: DVec3) -> bool {
     }
     frame
         .depth_m(u as u32, v as u32)
-        .is_some_and(|d| (f64::from(d) - c.z).abs() <= IN_VIEW_TOLERANCE_M)
+        .is_some_and(|d| f64::from(d) >= c.z - IN_VIEW_TOLERANCE_M)
 }
 
 /// The stability figures of one run over a sequence.

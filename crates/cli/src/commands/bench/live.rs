@@ -255,11 +255,13 @@ fn print_lines(r: &Report) {
             );
         }
         println!(
-            "  held back every {} ({} frames): map agreement {:.3} recall {:.3} | previous warped agreement {:.3} recall {:.3}",
+            "  held back every {} ({} frames): map agreement {:.3} recall {:.3} (ray cast: {:.3} recall {:.3}) | previous warped agreement {:.3} recall {:.3}",
             h.every,
             h.frames.len(),
             h.map_agreement,
             h.map_recall,
+            h.cast_agreement,
+            h.cast_recall,
             h.warp_agreement,
             h.warp_recall
         );
