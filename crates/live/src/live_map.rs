@@ -178,11 +178,12 @@ impl LiveMap {
             ..self.config.fusion.clone()
         };
         let (labels, scores) = with_background(&perception.labels, &perception.scores, perceived);
-        report.insert = integrate_labelled_frame(&mut self.tree, frame, &labels, Some(&scores), &fusion)
-        .map_err(|e| LiveError::Frame {
-            frame: frame.name.clone(),
-            message: e.to_string(),
-        })?;
+        report.insert =
+            integrate_labelled_frame(&mut self.tree, frame, &labels, Some(&scores), &fusion)
+                .map_err(|e| LiveError::Frame {
+                    frame: frame.name.clone(),
+                    message: e.to_string(),
+                })?;
 
         let mut seen = vec![false; self.instances.len()];
         for (o, obs) in perception.observations.iter().enumerate() {

@@ -339,11 +339,18 @@ mod tests {
                 mask,
             )
         };
-        let objects = [object("dining table", 0.9, 0, 20), object("book", 0.5, 8, 12)];
+        let objects = [
+            object("dining table", 0.9, 0, 20),
+            object("book", 0.5, 8, 12),
+        ];
         let mut classes = ClassTable::default();
         let (by_score, _) = paint_labels(&frame, &objects, &mut classes);
         let (table, book) = (classes.id("dining table"), classes.id("book"));
-        assert_eq!(Some(by_score.get(10, 10)), table, "by score the table is on top");
+        assert_eq!(
+            Some(by_score.get(10, 10)),
+            table,
+            "by score the table is on top"
+        );
         let statics = LiveConfig::default().static_classes;
         let (l, s) = paint_labels_under(&frame, &objects, &mut classes, &statics);
         assert_eq!(Some(l.get(10, 10)), book);

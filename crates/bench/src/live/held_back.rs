@@ -28,9 +28,9 @@
 //!   cells: a wrong label, a missing one and a spurious one all count against it);
 //!   `recall = |{o = q != none}| / |{o != none}|`.
 
+use semcell_core::Pose;
 use semcell_core::{ClassTable, Image, LabelImage, RgbdFrame, SegmentedObject, LABEL_NONE};
 use semcell_live::{fused_labels, LiveConfig, LiveError, LiveMap};
-use semcell_core::Pose;
 use semcell_map::fusion::{render_expected, FusedOctree};
 use serde::Serialize;
 

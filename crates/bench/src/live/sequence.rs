@@ -153,7 +153,10 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
     let mut seen: Vec<ToolSeen> = steady
         .iter()
         .map(|&id| ToolSeen {
-            class: seq.truth[0].get(id).map(|t| t.class.clone()).unwrap_or_default(),
+            class: seq.truth[0]
+                .get(id)
+                .map(|t| t.class.clone())
+                .unwrap_or_default(),
             ..ToolSeen::default()
         })
         .collect();
