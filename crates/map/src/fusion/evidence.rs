@@ -10,8 +10,8 @@
 //! no object; Eq. F.1). Each gains evidence in proportion to it, `lambda_c = q_c
 //! ln(1 / STEP)`, `lambda_o = q_o ln(1 / STEP)` (Eq. F.2): positive for every labelled
 //! point whatever its score (a detection scored 0.35 is weak evidence *for* its
-//! class, not evidence against it), and at most `ln(1 / STEP)` = 1.61 in all (`sum q_c
-//! + q_o <= 1`) whatever the number of points, so no frame dominates. After adding it (Eq. F.3) the vector is shifted so its maximum is
+//! class, not evidence against it), and at most `ln(1 / STEP)` = 1.61 in all
+//! (`sum q_c + q_o <= 1`) whatever the number of points, so no frame dominates. After adding it (Eq. F.3) the vector is shifted so its maximum is
 //! 0 and clamped at `-CLAMP` = -4 (Eq. F.4): a label that lost can be won back by
 //! `ceil(CLAMP / ln(1 / STEP))` = 3 frames that see the other class with score 1.
 
