@@ -222,9 +222,16 @@ mod tests {
         for (k, (q, q_o)) in observations.iter().cycle().take(50).enumerate() {
             let before = e;
             e.update_with_other(q, *q_o);
-            // Class 99 is never observed: its log-evidence is "other"'s.
-            for a in [1, 2, 3, 4, 5, 99u16] {
-                for b in [1, 2, 3, 4, 5, 99u16] {
+            // Class 99 is never observed: its log-evidence is "other"'s. A class
+            // evicted into "other" (or entering at its level) this frame is left out:
+            // eviction moves no evidence, it forgets.
+            let tracked = |x: &ClassEvidence, c: u16| c == 99 || x.entries().any(|(t, _)| t == c);
+            let kept: Vec<u16> = [1, 2, 3, 4, 5, 99u16]
+                .into_iter()
+                .filter(|&c| tracked(&before, c) && tracked(&e, c))
+                .collect();
+            for &a in &kept {
+                for &b in &kept {
                     let gap = |x: &ClassEvidence| x.log_evidence(a) - x.log_evidence(b);
                     let moved = (gap(&e) - gap(&before)).abs();
                     assert!(moved <= bound, "frame {k}, classes {a} {b}: {moved}");
