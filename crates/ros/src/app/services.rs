@@ -59,29 +59,29 @@ pub(crate) fn serve(
         if let Some(e) = every_frame.as_deref_mut() {
             e.poll(shared);
         }
-        if let Some(r) = s.find_tool.next(POLL) {
+        each_request(&s.find_tool, |r| {
             job(shared, r, find_tool, |message| FindToolResponse {
                 message,
                 ..Default::default()
             });
-        }
-        if let Some(r) = s.survey.next(POLL) {
+        });
+        each_request(&s.survey, |r| {
             job(shared, r, survey, |message| SurveyResponse {
                 message,
                 ..Default::default()
             });
-        }
-        if let Some(r) = s.reconstruct.next(POLL) {
+        });
+        each_request(&s.reconstruct, |r| {
             job(shared, r, reconstruct, |message| ReconstructResponse {
                 message,
                 ..Default::default()
             });
-        }
-        if let Some(r) = s.get_octomap.next(POLL) {
+        });
+        each_request(&s.get_octomap, |r| {
             let response = get_octomap(shared);
             send(r, &response);
-        }
-        if let Some(r) = s.save_map.next(POLL) {
+        });
+        each_request(&s.save_map, |r| {
             let response = match &r.request {
                 Ok(q) => map_store::save(shared, q),
                 Err(e) => SaveMapResponse {
@@ -90,8 +90,8 @@ pub(crate) fn serve(
                 },
             };
             send(r, &response);
-        }
-        if let Some(r) = s.load_map.next(POLL) {
+        });
+        each_request(&s.load_map, |r| {
             let response = match &r.request {
                 Ok(q) => map_store::load(shared, q),
                 Err(e) => LoadMapResponse {
@@ -100,9 +100,28 @@ pub(crate) fn serve(
                 },
             };
             send(r, &response);
-        }
+        });
     }
 }
+
+/// Hands `handle` the requests waiting on `server`: the first waited for at most
+/// [`POLL`], then every one already queued, so requests that arrive together are
+/// answered together (the second of two back-to-back job requests is refused as busy at
+/// once instead of waiting a polling round, by which time the first may be done); at
+/// most [`BURST`] per round, so a flood of requests cannot starve the other services.
+fn each_request<S: Service>(server: &ServiceServer<S>, mut handle: impl FnMut(Request<S>)) {
+    let mut timeout = POLL;
+    for _ in 0..BURST {
+        let Some(r) = server.next(timeout) else {
+            return;
+        };
+        handle(r);
+        timeout = Duration::ZERO;
+    }
+}
+
+/// Requests taken from one service per polling round at most.
+const BURST: usize = 16;
 
 fn send<S: Service>(r: Request<S>, response: &S::Response) {
     if let Err(e) = r.reply(response) {
