@@ -43,7 +43,9 @@ pub use config::LiveConfig;
 pub use gate::GateConfig;
 pub use instance::{Instance, InstanceState, OrientedBox};
 pub use live_map::{FrameReport, LiveMap};
-pub use observe::{cut_to_depth, depth_inliers, fused_labels, paint_labels, paint_labels_under};
+pub use observe::{
+    cut_to_depth, depth_inliers, fused_labels, paint_labels, paint_labels_under, Perceived,
+};
 pub use persist::{LIVE_FORMAT, LIVE_VERSION};
 pub use project::DepthVotes;
 pub use run::{run, FrameDone, PathCost, RunOptions, RunSummary};

@@ -16,7 +16,7 @@ use semcell_map::integrate::InsertStats;
 use serde::Serialize;
 
 use super::instance::{Instance, InstanceState};
-use super::observe::{prepare, with_background, Observation};
+use super::observe::{prepare, with_background, Observation, Perceived};
 use super::project::{overlap, projected_mask};
 use super::{LiveConfig, LiveError};
 
@@ -145,18 +145,16 @@ impl LiveMap {
         frame: &RgbdFrame,
         objects: &[SegmentedObject],
     ) -> Result<FrameReport, LiveError> {
-        let (w, h) = frame.depth.size();
-        self.process_perceived(frame, objects, Some(&vec![true; (w * h) as usize]))
+        self.process_perceived(frame, objects, Perceived::Whole)
     }
 
-    /// [`LiveMap::process`] for a frame perceived on the pixels `perceived` only
-    /// (row-major; `None`: nowhere, geometry only): the unlabelled pixels outside add
-    /// occupancy and no class evidence.
+    /// [`LiveMap::process`] for a frame perceived where `perceived` says only: the
+    /// unlabelled pixels outside add occupancy and no class evidence.
     pub fn process_perceived(
         &mut self,
         frame: &RgbdFrame,
         objects: &[SegmentedObject],
-        perceived: Option<&[bool]>,
+        perceived: Perceived<'_>,
     ) -> Result<FrameReport, LiveError> {
         if frame.world_from_camera.is_none() {
             return Err(LiveError::MissingPose {

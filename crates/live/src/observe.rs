@@ -86,21 +86,43 @@ pub fn paint_labels_under(
     (labels, scores)
 }
 
+/// Where a frame was perceived: what [`with_background`] marks as background.
+#[derive(Debug, Clone, Copy)]
+pub enum Perceived<'a> {
+    /// The whole frame.
+    Whole,
+    /// The pixels set in this row-major mask of the frame's size.
+    Pixels(&'a [bool]),
+    /// Nowhere: geometry only.
+    Nowhere,
+}
+
+impl Perceived<'_> {
+    /// Whether pixel `i` (row-major) was perceived.
+    fn at(&self, i: usize) -> bool {
+        match self {
+            Perceived::Whole => true,
+            Perceived::Pixels(m) => m.get(i).copied().unwrap_or(false),
+            Perceived::Nowhere => false,
+        }
+    }
+}
+
 /// The label and score images the map fuses: `labels` and `scores` with every
-/// unlabelled pixel that was perceived (`perceived`, row-major; `None`: none was)
-/// marked [`LABEL_BACKGROUND`] with score 1, the evidence for "no object here" of
-/// Eq. F.1. Pixels outside it stay unlabelled: occupancy only.
+/// unlabelled pixel that was `perceived` marked [`LABEL_BACKGROUND`] with score 1, the
+/// evidence for "no object here" of Eq. F.1. Pixels outside it stay unlabelled:
+/// occupancy only.
 pub fn with_background(
     labels: &LabelImage,
     scores: &Image<f32>,
-    perceived: Option<&[bool]>,
+    perceived: Perceived<'_>,
 ) -> (LabelImage, Image<f32>) {
     let (mut l, mut s) = (labels.clone(), scores.clone());
-    let Some(perceived) = perceived.filter(|p| p.len() == l.pixels().len()) else {
+    if matches!(perceived, Perceived::Nowhere) {
         return (l, s);
-    };
-    for ((l, s), &p) in l.pixels_mut().iter_mut().zip(s.pixels_mut()).zip(perceived) {
-        if p && *l == LABEL_NONE {
+    }
+    for (i, (l, s)) in l.pixels_mut().iter_mut().zip(s.pixels_mut()).enumerate() {
+        if *l == LABEL_NONE && perceived.at(i) {
             *l = LABEL_BACKGROUND;
             *s = 1.0;
         }

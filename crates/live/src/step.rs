@@ -12,6 +12,7 @@ use serde::Serialize;
 use super::gate::{changes, covered_mask, covered_px, grid_box, merge_boxes, regions};
 use super::instance::InstanceState;
 use super::live_map::{FrameReport, LiveMap};
+use super::observe::Perceived;
 use super::project::cells_box;
 use super::LiveError;
 
@@ -177,12 +178,16 @@ impl LiveMap {
         };
         let perception_ms = t1.elapsed().as_secs_f64() * 1e3;
         let t2 = Instant::now();
-        let perceived = match plan.path {
-            PerceptionPath::Whole => Some(vec![true; (w * h) as usize]),
-            PerceptionPath::Regions => Some(covered_mask(&plan.regions, w, h)),
-            PerceptionPath::GeometryOnly => None,
+        let covered = match plan.path {
+            PerceptionPath::Regions => covered_mask(&plan.regions, w, h),
+            _ => Vec::new(),
         };
-        let report = self.process_perceived(frame, &objects, perceived.as_deref())?;
+        let perceived = match plan.path {
+            PerceptionPath::Whole => Perceived::Whole,
+            PerceptionPath::Regions => Perceived::Pixels(&covered),
+            PerceptionPath::GeometryOnly => Perceived::Nowhere,
+        };
+        let report = self.process_perceived(frame, &objects, perceived)?;
         let fusion_ms = t2.elapsed().as_secs_f64() * 1e3;
         let cost = FrameCost {
             frame: index,
