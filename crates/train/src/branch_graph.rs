@@ -7,6 +7,9 @@
 //! by SiLU, exported as `Mul(x, Sigmoid(x))`. [`find_branches`] walks that back from
 //! the two features the 1x1 predictions read and requires both branches to start from
 //! one tensor, the stem's output: the feature cached when the branches are trained.
+//! [`find_stem`] goes one step further back, to the stem (`BaseConv` 1x1 with its
+//! folded BatchNorm and SiLU) and its input, the feature pyramid's output of the
+//! stride: the feature cached when the stems are trained too.
 
 use semcell_onnx::edit::initializer_f32;
 use semcell_onnx::proto::{GraphProto, NodeProto};
@@ -45,6 +48,15 @@ pub struct Branches {
     pub cls: Vec<Block>,
     /// `reg_convs`, input to output.
     pub reg: Vec<Block>,
+}
+
+/// The 1x1 stem of one stride: `SiLU(Conv1x1(input))`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stem {
+    /// The stem's input (the feature pyramid's output).
+    pub input: String,
+    /// Its 1x1 convolution.
+    pub conv: Conv1x1,
 }
 
 fn producer<'a>(g: &'a GraphProto, tensor: &str) -> Result<&'a NodeProto, String> {
@@ -98,19 +110,50 @@ fn weights(g: &GraphProto, conv: &NodeProto) -> Result<ConvWeights, String> {
     Ok((dims, weight, bias))
 }
 
+/// A 1x1 convolution with bias, group 1, stride 1 and no padding: its weights.
+fn conv1x1(g: &GraphProto, conv: &NodeProto, what: &str) -> Result<Conv1x1, String> {
+    let (dims, weight, bias) = weights(g, conv)?;
+    let [out, inp, 1, 1] = dims[..] else {
+        return Err(format!("the Conv before {what:?} is not 1x1 ({dims:?})"));
+    };
+    let plain = attr_ints(conv, "strides").is_none_or(|s| s.iter().all(|&v| v == 1))
+        && attr_ints(conv, "pads").is_none_or(|s| s.iter().all(|&v| v == 0));
+    if attr_i(conv, "group").unwrap_or(1) != 1 || !plain {
+        return Err(format!(
+            "the 1x1 Conv before {what:?} is grouped, strided or padded"
+        ));
+    }
+    let (out, inp) = (out as usize, inp as usize);
+    if weight.len() != out * inp || bias.len() != out {
+        return Err(format!(
+            "the Conv before {what:?} has weights of the wrong size"
+        ));
+    }
+    Ok(Conv1x1 {
+        out,
+        inp,
+        weight,
+        bias,
+    })
+}
+
+/// The stem computing `stem` (the tensor both branches read), or why it is not
+/// `SiLU(Conv1x1(x))`.
+pub fn find_stem(g: &GraphProto, stem: &str) -> Result<Stem, String> {
+    let conv = silu_conv(g, stem)?;
+    Ok(Stem {
+        conv: conv1x1(g, conv, stem)?,
+        input: conv.input[0].clone(),
+    })
+}
+
 /// One block ending in `t`: the block and its input tensor.
 fn block(g: &GraphProto, t: &str) -> Result<(Block, String), String> {
     let pw = silu_conv(g, t)?;
-    let (dims, weight, bias) = weights(g, pw)?;
-    let [out, inp, 1, 1] = dims[..] else {
-        return Err(format!("the Conv before {t:?} is not 1x1 ({dims:?})"));
-    };
-    if attr_i(pw, "group").unwrap_or(1) != 1 {
-        return Err(format!("the 1x1 Conv before {t:?} is grouped"));
-    }
+    let pw_conv = conv1x1(g, pw, t)?;
     let dw = silu_conv(g, &pw.input[0])?;
     let (ddims, dweight, dbias) = weights(g, dw)?;
-    let c = inp;
+    let c = pw_conv.inp as i64;
     let plain = attr_ints(dw, "strides").is_none_or(|s| s.iter().all(|&v| v == 1))
         && attr_ints(dw, "dilations").is_none_or(|s| s.iter().all(|&v| v == 1))
         && attr_ints(dw, "pads").as_deref() == Some(&[1, 1, 1, 1]);
@@ -120,8 +163,7 @@ fn block(g: &GraphProto, t: &str) -> Result<(Block, String), String> {
             pw.input[0]
         ));
     }
-    let (out, inp) = (out as usize, inp as usize);
-    if weight.len() != out * inp || bias.len() != out || dweight.len() != inp * 9 {
+    if dweight.len() != pw_conv.inp * 9 || dbias.len() != pw_conv.inp {
         return Err(format!(
             "the block before {t:?} has weights of the wrong size"
         ));
@@ -129,16 +171,11 @@ fn block(g: &GraphProto, t: &str) -> Result<(Block, String), String> {
     Ok((
         Block {
             dw: Depthwise3 {
-                channels: inp,
+                channels: pw_conv.inp,
                 weight: dweight,
                 bias: dbias,
             },
-            pw: Conv1x1 {
-                out,
-                inp,
-                weight,
-                bias,
-            },
+            pw: pw_conv,
         },
         dw.input[0].clone(),
     ))

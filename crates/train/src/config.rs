@@ -36,10 +36,49 @@ pub struct TrainConfig {
     /// Also train the branch convolutions (`cls_convs`, `reg_convs`) from their
     /// pretrained weights, on the cached stem feature.
     pub branches: bool,
+    /// Also train the 1x1 stems before the branches (implies `branches`), on the
+    /// cached feature pyramid's outputs.
+    pub stems: bool,
     /// The branch convolutions' learning rate as a fraction of `lr`.
     pub branch_lr: f64,
     /// The augmentation.
     pub augment: AugmentConfig,
+}
+
+impl TrainConfig {
+    /// How far into the base network the run trains.
+    pub fn depth(&self) -> Depth {
+        match (self.stems, self.branches) {
+            (true, _) => Depth::Stems,
+            (false, true) => Depth::Branches,
+            (false, false) => Depth::Head,
+        }
+    }
+}
+
+/// How far back from its predictions a run trains the base network, and so which of
+/// its features are cached ([`crate::head_graph::HeadGraph::feature_names`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Depth {
+    /// The 1x1 predictions only; cached: the two branch outputs of every stride.
+    Head,
+    /// The predictions and the branch convolutions; cached: the stem's output.
+    Branches,
+    /// The predictions, the branches and the 1x1 stem; cached: the stem's input (the
+    /// feature pyramid's output of the stride).
+    Stems,
+}
+
+impl Depth {
+    /// Whether the branch convolutions are trained.
+    pub fn branches(self) -> bool {
+        self != Depth::Head
+    }
+
+    /// Whether the stems are trained.
+    pub fn stems(self) -> bool {
+        self == Depth::Stems
+    }
 }
 
 impl Default for TrainConfig {
@@ -57,6 +96,7 @@ impl Default for TrainConfig {
             valid_score: 0.01,
             threads: 0,
             branches: false,
+            stems: false,
             branch_lr: 0.1,
             augment: AugmentConfig::default(),
         }

@@ -1,6 +1,7 @@
 //! The trained head as a normal semcell model: the base graph cut before its head
 //! ([`HeadGraph`]), then new nodes written with semcell-onnx's builder, per level (the
-//! trained branch convolutions on the stem feature, when they were trained, then)
+//! trained stem on its input and the trained branch convolutions on the stem feature,
+//! when they were trained, then)
 //! `Conv(reg)`, `Sigmoid(Conv(obj))`, `Sigmoid(Conv(cls))`, `Concat` on channels,
 //! `Reshape [1, 5 + C, -1]`, then `Concat` on anchors and `Transpose [0, 2, 1]`: the
 //! `[1, N, 5 + C]` layout of the base export, which the `yolox` decoder reads. Written
@@ -18,7 +19,7 @@ use semcell_perception::{ModelSpec, Thresholds};
 use crate::branch_graph::Block;
 use crate::head::Head;
 use crate::head_graph::{Conv1x1, HeadGraph};
-use crate::{Result, TrainError};
+use crate::{Depth, Result, TrainError};
 
 /// What [`export`] wrote.
 #[derive(Debug, Clone)]
@@ -36,7 +37,7 @@ pub struct Exported {
 /// The exported graph: the base network up to the features, then the trained head,
 /// ending in `output` (the base decoder's output name).
 pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelProto> {
-    let features = graph.features_model(head.trains_branches())?;
+    let features = graph.features_model(head.depth())?;
     let mut g = features.graph.expect("features_model has a graph");
     g.output.clear();
     let mut b = GraphBuilder::from_graph(g);
@@ -71,10 +72,18 @@ pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelP
             format!("{p}.cls_logit"),
         );
         let (cls_feature, reg_feature) = match (head.level_branches(i)?, &level.branches) {
-            (Some((cls, reg)), Ok(found)) => (
-                branch_nodes(&mut b, &found.stem, &cls, &format!("{p}.cls")),
-                branch_nodes(&mut b, &found.stem, &reg, &format!("{p}.reg")),
-            ),
+            (Some((cls, reg)), Ok(found)) => {
+                let stem = match (head.level_stem(i)?, &level.stem) {
+                    (Some(conv), Ok(s)) => {
+                        silu_conv_node(&mut b, &s.input, &conv, 1, 1, &format!("{p}.stem"))
+                    }
+                    _ => found.stem.clone(),
+                };
+                (
+                    branch_nodes(&mut b, &stem, &cls, &format!("{p}.cls")),
+                    branch_nodes(&mut b, &stem, &reg, &format!("{p}.reg")),
+                )
+            }
             _ => (level.cls_feature.clone(), level.reg_feature.clone()),
         };
         conv(&mut b, &reg_feature, &reg, &reg_out);
@@ -118,66 +127,67 @@ pub fn head_model(graph: &HeadGraph, head: &Head, output: &str) -> Result<ModelP
 fn branch_nodes(b: &mut GraphBuilder, input: &str, blocks: &[Block], name: &str) -> String {
     let mut x = input.to_string();
     for (k, block) in blocks.iter().enumerate() {
-        let c = block.dw.channels as i64;
-        let (o, i) = (block.pw.out as i64, block.pw.inp as i64);
-        for (part, shape, weight, bias, kernel, group, pad) in [
-            (
-                "dw",
-                [c, 1, 3, 3],
-                &block.dw.weight,
-                &block.dw.bias,
-                3,
-                c,
-                1,
-            ),
-            (
-                "pw",
-                [o, i, 1, 1],
-                &block.pw.weight,
-                &block.pw.bias,
-                1,
-                1,
-                0,
-            ),
-        ] {
-            let n = format!("{name}{k}.{part}");
-            let w = b.initializer_f32(&format!("{n}.weight"), &shape, weight);
-            let bias = b.initializer_f32(&format!("{n}.bias"), &[shape[0]], bias);
-            let (conv, sig) = (format!("{n}.conv"), format!("{n}.sigmoid"));
-            b.node(
-                "Conv",
-                &[&x, &w, &bias],
-                &[&conv],
-                vec![
-                    Attr::ints("kernel_shape", &[kernel, kernel]),
-                    Attr::ints("strides", &[1, 1]),
-                    Attr::ints("pads", &[pad, pad, pad, pad]),
-                    Attr::ints("dilations", &[1, 1]),
-                    Attr::int("group", group),
-                ],
-            );
-            b.node("Sigmoid", &[&conv], &[&sig], vec![]);
-            b.node("Mul", &[&conv, &sig], &[&n], vec![]);
-            x = n;
-        }
+        let c = block.dw.channels;
+        let dw = Conv1x1 {
+            out: c,
+            inp: 1,
+            weight: block.dw.weight.clone(),
+            bias: block.dw.bias.clone(),
+        };
+        x = silu_conv_node(b, &x, &dw, 3, c, &format!("{name}{k}.dw"));
+        x = silu_conv_node(b, &x, &block.pw, 1, 1, &format!("{name}{k}.pw"));
     }
     x
 }
 
+/// `Mul(c, Sigmoid(c))` for `c = Conv(x)` of a `kernel` x `kernel` convolution
+/// (stride 1, padding `kernel / 2`) in `group` groups, whose weight is `conv.weight`
+/// as `[conv.out, conv.inp, kernel, kernel]` (`conv.inp` the channels per group);
+/// the tensor is named `name`, as the base export writes a `BaseConv`.
+fn silu_conv_node(
+    b: &mut GraphBuilder,
+    x: &str,
+    conv: &Conv1x1,
+    kernel: i64,
+    group: usize,
+    name: &str,
+) -> String {
+    let shape = [conv.out as i64, conv.inp as i64, kernel, kernel];
+    let w = b.initializer_f32(&format!("{name}.weight"), &shape, &conv.weight);
+    let bias = b.initializer_f32(&format!("{name}.bias"), &[shape[0]], &conv.bias);
+    let (c, sig) = (format!("{name}.conv"), format!("{name}.sigmoid"));
+    let pad = kernel / 2;
+    b.node(
+        "Conv",
+        &[x, &w, &bias],
+        &[&c],
+        vec![
+            Attr::ints("kernel_shape", &[kernel, kernel]),
+            Attr::ints("strides", &[1, 1]),
+            Attr::ints("pads", &[pad, pad, pad, pad]),
+            Attr::ints("dilations", &[1, 1]),
+            Attr::int("group", group as i64),
+        ],
+    );
+    b.node("Sigmoid", &[&c], &[&sig], vec![]);
+    b.node("Mul", &[&c, &sig], &[name], vec![]);
+    name.to_string()
+}
+
 /// The exported model's spec: the base's input and decoder, new file names; its
-/// description says what was trained (the head, or the head and the branch
-/// convolutions).
+/// description says what was trained (the head, and the branch convolutions, and
+/// the stems).
 pub fn spec_for(
     base: &ModelSpec,
     name: &str,
     classes: usize,
-    branches: bool,
+    depth: Depth,
     thresholds: Thresholds,
 ) -> ModelSpec {
-    let trained = if branches {
-        "its head and branch convolutions (cls_convs, reg_convs)"
-    } else {
-        "its head"
+    let trained = match depth {
+        Depth::Head => "its head",
+        Depth::Branches => "its head and branch convolutions (cls_convs, reg_convs)",
+        Depth::Stems => "its head, branch convolutions (cls_convs, reg_convs) and stems",
     };
     ModelSpec {
         description: format!(
@@ -217,8 +227,7 @@ pub fn export(
         output
     };
     let model = head_model(graph, head, &output)?;
-    let branches = head.levels.iter().any(|l| l.branches.is_some());
-    let spec = spec_for(base, name, head.classes, branches, base.thresholds);
+    let spec = spec_for(base, name, head.classes, head.depth(), base.thresholds);
     let text = toml::to_string(&spec).map_err(|e| TrainError::Data {
         path: dir.join(format!("{name}.toml")),
         reason: format!("cannot write the spec: {e}"),

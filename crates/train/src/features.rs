@@ -1,7 +1,8 @@
 //! The frozen network's features, computed once per (augmented) image and kept in
 //! memory as `f16`: for every level the classification and regression branch features
-//! feeding the 1x1 predictions, or the stem feature both branches read when their
-//! convolutions are trained, anchor-major (`[gh * gw, channels]`, row `gy * gw + gx`,
+//! feeding the 1x1 predictions, the stem feature both branches read when their
+//! convolutions are trained, or the stem's input when the stems are trained too
+//! ([`crate::Depth`]), anchor-major (`[gh * gw, channels]`, row `gy * gw + gx`,
 //! the output's row order).
 //!
 //! The features graph ([`HeadGraph::features_model`]) is written into the run folder
@@ -16,7 +17,7 @@ use semcell_perception::{backend, prepare, Backend, BackendOptions, InputSpec, L
 
 use crate::augment::ClassBox;
 use crate::head_graph::HeadGraph;
-use crate::{Result, TrainError};
+use crate::{Depth, Result, TrainError};
 
 /// One training or validation sample: features and its boxes in input pixels.
 #[derive(Debug, Clone)]
@@ -29,8 +30,8 @@ pub struct Sample {
     pub boxes: Vec<ClassBox>,
     /// The letterbox of the (augmented) image.
     pub letterbox: Letterbox,
-    /// Per level its features (`[cls, reg]` or `[stem]`), each `anchors x channels`
-    /// row-major.
+    /// Per level its features (`[cls, reg]`, `[stem]` or `[stem input]`), each
+    /// `anchors x channels` row-major.
     pub features: Vec<Vec<Vec<f16>>>,
 }
 
@@ -43,16 +44,16 @@ pub struct FeatureExtractor {
 }
 
 impl FeatureExtractor {
-    /// Writes the features graph of `head` (with `branches`, the stem features) to
-    /// `path` and loads it.
+    /// Writes the features graph of `head` for a run of `depth` to `path` and loads it.
     pub fn new(
         head: &HeadGraph,
-        branches: bool,
+        depth: Depth,
         input: &InputSpec,
         path: &Path,
         options: &BackendOptions,
     ) -> Result<Self> {
-        let model = head.features_model(branches)?;
+        let model = head.features_model(depth)?;
+        let features = head.features(depth)?;
         let bytes = semcell_onnx::Model(model).to_bytes();
         semcell_io::atomic_write(path, |w| std::io::Write::write_all(w, &bytes))?;
         let backend = backend::load(path, &input.name, &input.shape(), options)?;
@@ -62,12 +63,12 @@ impl FeatureExtractor {
             levels: head
                 .levels
                 .iter()
-                .map(|l| (l.grid.0 * l.grid.1, l.channels))
+                .zip(&features)
+                .map(|(l, (_, channels))| (l.grid.0 * l.grid.1, *channels))
                 .collect(),
-            names: head
-                .feature_names(branches)?
+            names: features
                 .iter()
-                .map(|l| l.iter().map(|s| s.to_string()).collect())
+                .map(|(names, _)| names.iter().map(|s| s.to_string()).collect())
                 .collect(),
         })
     }

@@ -9,15 +9,18 @@
 //! With the branches trained too (`TrainConfig::branches`), each level also holds the
 //! pretrained `cls_convs` and `reg_convs` (`branch_graph`): per block the depthwise 3x3
 //! convolution (Eq. D.1, `dwconv`) and the 1x1 convolution as a product, each with its
-//! bias and SiLU, `x sigmoid(x)`, on the stem feature `[B, gh, gw, C]`.
+//! bias and SiLU, `x sigmoid(x)`, on the stem feature `[B, gh, gw, C]`. With the stems
+//! trained as well (`TrainConfig::stems`), each level starts from its pretrained 1x1
+//! stem, `SiLU(x W + b)` on the cached stem input (the feature pyramid's output).
 
 use candle_core::{DType, Device, Tensor, Var};
 use semcell_core::rng::SplitMix64;
 
+use crate::bias_silu::bias_silu;
 use crate::branch_graph::Block;
 pub use crate::branch_vars::BlockVars;
 use crate::head_graph::{Conv1x1, HeadGraph};
-use crate::Result;
+use crate::{Depth, Result};
 
 /// Prior probability of the fresh classification bias.
 pub const PRIOR: f64 = 0.01;
@@ -38,6 +41,8 @@ pub struct LevelVars {
     pub cls_b: Var,
     /// The trained branches, `(cls, reg)` blocks, and the grid `(gw, gh)`.
     pub branches: Option<LevelBranches>,
+    /// The trained stem, `[C_in, C]` and `[C]`.
+    pub stem: Option<(Var, Var)>,
 }
 
 /// A product's `[in, out]` matrix and bias back as a 1x1 convolution.
@@ -81,10 +86,10 @@ pub(crate) fn matrix(c: &Conv1x1, device: &Device) -> Result<(Var, Var)> {
 
 impl Head {
     /// A new head for `classes` classes on `graph`'s features, seeded by `seed`, with
-    /// the branch convolutions among its parameters if `branches` (they must have been
-    /// found: [`HeadGraph::feature_names`] says why not).
-    pub fn new(graph: &HeadGraph, classes: usize, seed: u64, branches: bool) -> Result<Self> {
-        graph.feature_names(branches)?;
+    /// the branch convolutions (and the stems) among its parameters as `depth` says
+    /// (they must have been found: [`HeadGraph::features`] says why not).
+    pub fn new(graph: &HeadGraph, classes: usize, seed: u64, depth: Depth) -> Result<Self> {
+        graph.features(depth)?;
         let device = Device::Cpu;
         let mut rng = SplitMix64::stream(seed, 0xc1a5);
         let mut levels = Vec::new();
@@ -101,7 +106,7 @@ impl Head {
                 bias: vec![-((1.0 - PRIOR) / PRIOR).ln() as f32; classes],
             };
             let (cls_w, cls_b) = matrix(&cls, &device)?;
-            let branches = match (&l.branches, branches) {
+            let branches = match (&l.branches, depth.branches()) {
                 (Ok(b), true) => {
                     let vars = |bs: &[Block]| -> Result<Vec<BlockVars>> {
                         bs.iter().map(|b| BlockVars::new(b, &device)).collect()
@@ -110,8 +115,13 @@ impl Head {
                 }
                 _ => None,
             };
+            let stem = match (&l.stem, depth.stems()) {
+                (Ok(s), true) => Some(matrix(&s.conv, &device)?),
+                _ => None,
+            };
             levels.push(LevelVars {
                 branches,
+                stem,
                 reg_w,
                 reg_b,
                 obj_w,
@@ -141,6 +151,10 @@ impl Head {
             ] {
                 out.push((format!("l{i}.{n}"), v));
             }
+            if let Some((w, b)) = &l.stem {
+                out.push((format!("l{i}.branch.stem_w"), w));
+                out.push((format!("l{i}.branch.stem_b"), b));
+            }
             if let Some((cls, reg, _)) = &l.branches {
                 for (side, blocks) in [("cls", cls), ("reg", reg)] {
                     for (k, b) in blocks.iter().enumerate() {
@@ -159,7 +173,8 @@ impl Head {
         out
     }
 
-    /// Whether a name of [`Head::named_vars`] is a branch convolution's.
+    /// Whether a name of [`Head::named_vars`] is a branch convolution's or a stem's
+    /// (trained at `TrainConfig::branch_lr`).
     pub fn is_branch(name: &str) -> bool {
         name.contains(".branch.")
     }
@@ -169,8 +184,20 @@ impl Head {
         self.levels.iter().any(|l| l.branches.is_some())
     }
 
+    /// How far back the head's parameters reach.
+    pub fn depth(&self) -> Depth {
+        if self.levels.iter().any(|l| l.stem.is_some()) {
+            Depth::Stems
+        } else if self.trains_branches() {
+            Depth::Branches
+        } else {
+            Depth::Head
+        }
+    }
+
     /// The features of a level that the 1x1 predictions read, `(cls, reg)` `[B * A, C]`:
-    /// the cached ones, or the branches run on the cached stem.
+    /// the cached ones, or the branches run on the cached stem (or on the stem run on
+    /// its cached input).
     fn branch_features(
         &self,
         l: &LevelVars,
@@ -180,8 +207,12 @@ impl Head {
         let Some((cls, reg, (gw, gh))) = &l.branches else {
             return Ok((features[0].clone(), features[1].clone()));
         };
-        let c = features[0].dim(1)?;
-        let stem = features[0].reshape((batch, *gh, *gw, c))?;
+        let stem = match &l.stem {
+            Some((w, b)) => bias_silu(&features[0].matmul(w.as_tensor())?, b.as_tensor())?,
+            None => features[0].clone(),
+        };
+        let c = stem.dim(1)?;
+        let stem = stem.reshape((batch, *gh, *gw, c))?;
         let run = |blocks: &[BlockVars]| -> Result<Tensor> {
             let mut x = stem.clone();
             for b in blocks {
@@ -193,8 +224,8 @@ impl Head {
     }
 
     /// Raw predictions `[B, N, 5 + C]` (box, objectness logit, class logits) from
-    /// per-level features `[B * A_l, channels]` (`[cls, reg]`, or `[stem]` when the
-    /// branches are trained).
+    /// per-level features `[B * A_l, channels]` (`[cls, reg]`, `[stem]` when the
+    /// branches are trained, `[stem input]` when the stems are too).
     pub fn forward(&self, features: &[Vec<Tensor>], batch: usize) -> Result<Tensor> {
         let mut parts = Vec::with_capacity(self.levels.len());
         for (l, f) in self.levels.iter().zip(features) {
@@ -228,6 +259,15 @@ impl Head {
         ])
     }
 
+    /// A level's trained stem as a 1x1 convolution, if it is trained.
+    pub fn level_stem(&self, level: usize) -> Result<Option<Conv1x1>> {
+        self.levels[level]
+            .stem
+            .as_ref()
+            .map(|(w, b)| conv_of(w, b))
+            .transpose()
+    }
+
     /// A level's trained branches `(cls, reg)` in ONNX layouts, if they are trained.
     pub fn level_branches(&self, level: usize) -> Result<Option<(Vec<Block>, Vec<Block>)>> {
         let Some((cls, reg, _)) = &self.levels[level].branches else {
@@ -238,8 +278,8 @@ impl Head {
     }
 }
 
-/// Features of a batch as candle tensors: per level its features (`[cls, reg]` or
-/// `[stem]`), `[B * A_l, C_l]` each (`channels[l]` = `C_l`).
+/// Features of a batch as candle tensors: per level its features (`[cls, reg]`,
+/// `[stem]` or `[stem input]`), `[B * A_l, C_l]` each (`channels[l]` = `C_l`).
 pub fn batch_features(
     samples: &[&crate::features::Sample],
     channels: &[usize],

@@ -8,8 +8,9 @@
 //! `Concat` on the anchors, `Transpose [0, 2, 1]` into the `[1, N, 5 + C]` output the
 //! `yolox` decoder reads. [`find_head`] walks that pattern back from the output; the
 //! features graph ([`HeadGraph::features_model`]) is the network pruned to the two branch
-//! features of every stride, or to the stem feature both branches read when the branch
-//! convolutions are trained too (`branch_graph`).
+//! features of every stride, to the stem feature both branches read when the branch
+//! convolutions are trained too (`branch_graph`), or to the stem's input when the stems
+//! are trained as well ([`Depth`]).
 
 use std::path::{Path, PathBuf};
 
@@ -17,8 +18,8 @@ use semcell_onnx::edit::{initializer_f32, prune_to, read_model};
 use semcell_onnx::proto::{GraphProto, ModelProto, NodeProto};
 use semcell_onnx::GraphBuilder;
 
-use crate::branch_graph::{find_branches, Branches};
-use crate::{Result, TrainError};
+use crate::branch_graph::{find_branches, find_stem, Branches, Stem};
+use crate::{Depth, Result, TrainError};
 
 /// A 1x1 convolution's parameters: weight `[out][in]` row-major, bias `[out]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,6 +56,9 @@ pub struct HeadLevel {
     /// The branch convolutions before the features, or why they were not found (only
     /// needed when they are trained).
     pub branches: Result<Branches, String>,
+    /// The 1x1 stem before the branches, or why it was not found (only needed when the
+    /// stems are trained).
+    pub stem: Result<Stem, String>,
 }
 
 /// The head of a base model and the model itself.
@@ -78,33 +82,60 @@ impl HeadGraph {
         self.levels.iter().map(|l| l.grid.0 * l.grid.1).sum()
     }
 
-    /// The feature tensors in the order the features model outputs them, per level:
-    /// `[cls, reg]` when only the predictions are trained, `[stem]` when the branches
-    /// are too (`branches`).
-    pub fn feature_names(&self, branches: bool) -> Result<Vec<Vec<&str>>> {
+    /// The feature tensors in the order the features model outputs them, per level,
+    /// with their channels: `[cls, reg]` when only the predictions are trained,
+    /// `[stem]` when the branches are too, `[stem input]` when the stems are as well.
+    pub fn features(&self, depth: Depth) -> Result<Vec<(Vec<&str>, usize)>> {
         self.levels
             .iter()
-            .map(|l| match (&l.branches, branches) {
-                (_, false) => Ok(vec![l.cls_feature.as_str(), l.reg_feature.as_str()]),
-                (Ok(b), true) => Ok(vec![b.stem.as_str()]),
-                (Err(why), true) => Err(self.no_head(format!(
-                    "cannot train the branch convolutions of stride {}: {why}",
-                    l.stride
-                ))),
+            .map(|l| {
+                let refused = |what: &str, why: &str| {
+                    self.no_head(format!(
+                        "cannot train the {what} of stride {}: {why}",
+                        l.stride
+                    ))
+                };
+                let branches = || {
+                    l.branches
+                        .as_ref()
+                        .map_err(|why| refused("branch convolutions", why))
+                };
+                match depth {
+                    Depth::Head => Ok((
+                        vec![l.cls_feature.as_str(), l.reg_feature.as_str()],
+                        l.channels,
+                    )),
+                    Depth::Branches => Ok((vec![branches()?.stem.as_str()], l.channels)),
+                    Depth::Stems => {
+                        branches()?;
+                        let stem = l.stem.as_ref().map_err(|why| refused("stem", why))?;
+                        Ok((vec![stem.input.as_str()], stem.conv.inp))
+                    }
+                }
             })
             .collect()
     }
 
-    /// The base network pruned to the features ([`HeadGraph::feature_names`]), which
-    /// are its outputs (`[1, channels, gh, gw]` each, in that order).
-    pub fn features_model(&self, branches: bool) -> Result<ModelProto> {
-        let names = self.feature_names(branches)?;
-        let flat: Vec<&str> = names.iter().flatten().copied().collect();
+    /// The feature tensors per level ([`HeadGraph::features`] without the channels).
+    pub fn feature_names(&self, depth: Depth) -> Result<Vec<Vec<&str>>> {
+        Ok(self.features(depth)?.into_iter().map(|(n, _)| n).collect())
+    }
+
+    /// The channels of each level's cached features ([`HeadGraph::features`]).
+    pub fn feature_channels(&self, depth: Depth) -> Result<Vec<usize>> {
+        Ok(self.features(depth)?.into_iter().map(|(_, c)| c).collect())
+    }
+
+    /// The base network pruned to the features ([`HeadGraph::features`]), which are its
+    /// outputs (`[1, channels, gh, gw]` each, in that order).
+    pub fn features_model(&self, depth: Depth) -> Result<ModelProto> {
+        let features = self.features(depth)?;
+        let flat: Vec<&str> = features.iter().flat_map(|(n, _)| n).copied().collect();
         let mut graph = self.graph().clone();
         prune_to(&mut graph, &flat).map_err(|e| self.no_head(e.to_string()))?;
         let mut b = GraphBuilder::from_graph(graph);
-        for (l, names) in self.levels.iter().zip(&names) {
-            let shape = [1, l.channels as i64, l.grid.1 as i64, l.grid.0 as i64];
+        for (l, (names, channels)) in self.levels.iter().zip(&features) {
+            let shape = [1, *channels as i64, l.grid.1 as i64, l.grid.0 as i64];
             for n in names {
                 b.output(n, &shape);
             }
@@ -266,8 +297,22 @@ impl Walk<'_> {
                 return Err("the cls and reg features differ in channels".into());
             }
             let branches = find_branches(self.graph, &cls_feature, &reg_feature);
+            let stem = match &branches {
+                Ok(b) => find_stem(self.graph, &b.stem).and_then(|s| {
+                    if s.conv.out == reg.inp {
+                        Ok(s)
+                    } else {
+                        Err(format!(
+                            "the stem gives {} channels, the branches read {}",
+                            s.conv.out, reg.inp
+                        ))
+                    }
+                }),
+                Err(why) => Err(why.clone()),
+            };
             levels.push(HeadLevel {
                 branches,
+                stem,
                 stride,
                 grid: (w.div_ceil(stride) as usize, h.div_ceil(stride) as usize),
                 cls_feature,

@@ -40,7 +40,7 @@ pub mod segmenter;
 pub mod trainer;
 pub mod validate;
 
-pub use config::TrainConfig;
+pub use config::{Depth, TrainConfig};
 pub use error::{Result, TrainError};
 pub use segmenter::{train_segmenter, SegmenterOutcome, SegmenterRequest};
 pub use trainer::{train_detector, KillAt, Progress, Quiet, TrainOutcome, TrainRequest};

@@ -76,9 +76,7 @@ fn check_inputs(req: &TrainRequest) -> Result<Inputs> {
         strides,
         (spec.input.width, spec.input.height),
     )?;
-    if req.config.branches {
-        head.feature_names(true)?;
-    }
+    head.features(req.config.depth())?;
     if req.config.epochs == 0 || req.config.batch == 0 {
         return Err(TrainError::Data {
             path: req.out.clone(),
@@ -151,7 +149,7 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
     let threads = req.backend.effective_threads();
     let ex = FeatureExtractor::new(
         &inputs.head,
-        cfg.branches,
+        cfg.depth(),
         &req.base.spec.input,
         &run.join("features.onnx"),
         &req.backend,
@@ -172,7 +170,7 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
     drop(ex);
 
     let classes = inputs.train.classes.clone();
-    let head = Head::new(&inputs.head, classes.len(), cfg.seed, cfg.branches)?;
+    let head = Head::new(&inputs.head, classes.len(), cfg.seed, cfg.depth())?;
     let vars = head.named_vars();
     let mut opt = AdamW::new(&vars, cfg.weight_decay)?;
     for (name, _) in vars.iter().filter(|(n, _)| Head::is_branch(n)) {
@@ -199,7 +197,7 @@ pub fn train_detector(req: &TrainRequest, progress: &mut dyn Progress) -> Result
         .map(|l| (l.grid, l.stride))
         .collect();
     let anchor_list: Vec<Anchor> = anchors(&levels);
-    let channels: Vec<usize> = inputs.head.levels.iter().map(|l| l.channels).collect();
+    let channels = inputs.head.feature_channels(cfg.depth())?;
     let decoder = DecoderSpec::Yolox {
         output: "output".into(),
         strides: inputs.strides.clone(),

@@ -30,7 +30,7 @@ use semcell_train::head::Head;
 use semcell_train::head_graph::{find_head, HeadGraph};
 use semcell_train::validate::{decode_rows, output_rows, Decoding};
 use semcell_train::{
-    checkpoint, train_detector, KillAt, Quiet, TrainConfig, TrainOutcome, TrainRequest,
+    checkpoint, train_detector, Depth, KillAt, Quiet, TrainConfig, TrainOutcome, TrainRequest,
 };
 
 const ROKEY: &str = "data/tools/rokey";
@@ -125,6 +125,7 @@ fn trained() -> Option<&'static Trained> {
             patience: 12,
             min_instances: 1,
             branches: true,
+            stems: true,
             ..TrainConfig::default()
         };
         let outcome = train_detector(&request(&data, &out, config), &mut Quiet).unwrap();
@@ -171,10 +172,10 @@ fn a_small_subset_trains_and_its_export_detects_the_training_objects() {
     }
 }
 
-/// The trained head of the shared run (branches trained too).
+/// The trained head of the shared run (branches and stems trained too).
 fn trained_head(t: &Trained) -> Head {
     let graph = base_graph();
-    let head = Head::new(&graph, 3, 0, true).unwrap();
+    let head = Head::new(&graph, 3, 0, Depth::Stems).unwrap();
     checkpoint::load(&head, None, &t.out.join("train/best.safetensors")).unwrap();
     head
 }
@@ -194,26 +195,24 @@ fn candle_rows(
     let base = base_model();
     let graph = base_graph();
     let options = BackendOptions { kind, threads: 2 };
-    let branches = head.trains_branches();
+    let depth = head.depth();
     let ex = FeatureExtractor::new(
         &graph,
-        branches,
+        depth,
         &base.spec.input,
-        &dir.join(format!("features-{kind}-{branches}.onnx")),
+        &dir.join(format!("features-{kind}-{depth:?}.onnx")),
         &options,
     )
     .unwrap();
     let (feats, lb) = ex.features_f32(img).unwrap();
+    let channels = graph.feature_channels(depth).unwrap();
     let tensors: Vec<Vec<Tensor>> = feats
         .iter()
-        .zip(&graph.levels)
-        .map(|(level, l)| {
+        .zip(&channels)
+        .map(|(level, &c)| {
             level
                 .iter()
-                .map(|f| {
-                    let rows = f.len() / l.channels;
-                    Tensor::from_vec(f.clone(), (rows, l.channels), &head.device).unwrap()
-                })
+                .map(|f| Tensor::from_vec(f.clone(), (f.len() / c, c), &head.device).unwrap())
                 .collect()
         })
         .collect();
@@ -243,16 +242,29 @@ fn the_export_equals_the_training_forward_in_tract_and_ort() {
 }
 
 #[test]
-fn a_head_only_export_equals_its_forward() {
-    // The other recipe (branches frozen): an untrained head with the base's reg/obj
-    // weights and a seeded cls, exported and run like the trained one.
+fn head_only_and_branch_exports_equal_their_forward() {
+    // The other recipes (branches frozen; branches trained, stems frozen): an untrained
+    // head with the base's reg/obj (and branch) weights and a seeded cls, exported and
+    // run like the trained one.
     let Some(t) = trained() else { return };
-    let head = Head::new(&base_graph(), 3, 5, false).unwrap();
-    let out = t.out.join("head-only");
-    let base = base_model();
-    let labels = ["a", "b", "c"].map(String::from);
-    export(&base_graph(), &head, &base.spec, &labels, "plain", &out).unwrap();
-    equal_to_the_forward(&head, &out, "plain", &t.data, false);
+    for (depth, name) in [(Depth::Head, "plain"), (Depth::Branches, "branches")] {
+        let head = Head::new(&base_graph(), 3, 5, depth).unwrap();
+        assert_eq!(head.depth(), depth);
+        let out = t.out.join(name);
+        let base = base_model();
+        let labels = ["a", "b", "c"].map(String::from);
+        let exported = export(&base_graph(), &head, &base.spec, &labels, name, &out).unwrap();
+        assert_eq!(
+            exported
+                .model_spec
+                .description
+                .contains("branch convolutions"),
+            depth == Depth::Branches,
+            "{}",
+            exported.model_spec.description
+        );
+        equal_to_the_forward(&head, &out, name, &t.data, false);
+    }
 }
 
 /// The exported model `name` in `dir` gives `head`'s candle forward on the first three
@@ -515,7 +527,14 @@ fn the_branches_of_yolox_nano_are_found_and_other_convolutions_refused() {
         let b = l.branches.as_ref().unwrap();
         assert_eq!((b.cls.len(), b.reg.len(), b.cls[0].dw.channels), (2, 2, 64));
         assert_eq!(b.cls[0].dw.weight.len(), 64 * 9);
+        let s = l.stem.as_ref().unwrap();
+        assert_eq!(s.conv.out, 64);
+        assert_eq!(s.conv.inp, [64, 128, 256][(l.stride / 16) as usize]);
     }
+    assert_eq!(
+        graph.feature_channels(Depth::Stems).unwrap(),
+        [64, 128, 256]
+    );
     // The depthwise convolutions made dense (group 1): no branches to train, and a run
     // asking for them is refused naming the base file, before anything is written.
     let mut model = graph.model.clone();
@@ -535,10 +554,12 @@ fn the_branches_of_yolox_nano_are_found_and_other_convolutions_refused() {
     let dense = find_head(&path, "output", &[8, 16, 32], (416, 416)).unwrap();
     let why = dense.levels[0].branches.as_ref().unwrap_err();
     assert!(why.contains("not a depthwise 3x3"), "{why}");
-    let err = Head::new(&dense, 3, 0, true).err().unwrap().to_string();
-    assert!(
-        err.starts_with(&path.display().to_string()) && err.contains("branch convolutions"),
-        "{err}"
-    );
-    assert!(Head::new(&dense, 3, 0, false).is_ok());
+    for depth in [Depth::Branches, Depth::Stems] {
+        let err = Head::new(&dense, 3, 0, depth).err().unwrap().to_string();
+        assert!(
+            err.starts_with(&path.display().to_string()) && err.contains("branch convolutions"),
+            "{err}"
+        );
+    }
+    assert!(Head::new(&dense, 3, 0, Depth::Head).is_ok());
 }

@@ -30,8 +30,11 @@ classes with >= 10 validation objects) picks the best head; training stops after
 --patience epochs without a better one.
 
 Default recipe: --epochs 30 --batch 16 --lr 0.002 --copies 3 --patience 8 --seed 0,
-weight decay 5e-4, 1 warm-up epoch. The backbone and the branch convolutions are
-frozen: training them (a trainable backbone) is out of scope for now.
+weight decay 5e-4, 1 warm-up epoch. The branch convolutions (two blocks of a
+depthwise 3x3 and a 1x1 convolution per branch and stride) are frozen unless
+--train-convs trains them too, and the 1x1 stems before them unless --train-stems;
+the features cached are then the stems' outputs, or their inputs. The backbone and the
+feature pyramid stay frozen.
 
 Data: --data is a labelled dataset (ultralytics data.yaml folder by default; --format
 for yolo, labelme, voc, coco); its `train` split is trained on, its `valid` split
@@ -119,7 +122,11 @@ pub struct DetectorArgs {
     /// their pretrained weights, at --branch-lr times the head's rate).
     #[arg(long)]
     train_convs: bool,
-    /// The branch convolutions' learning rate as a fraction of --lr.
+    /// Also train the 1x1 stems before the branches (implies --train-convs), from
+    /// their pretrained weights, at --branch-lr times the head's rate.
+    #[arg(long)]
+    train_stems: bool,
+    /// The branch convolutions' (and stems') learning rate as a fraction of --lr.
     #[arg(long, value_name = "X")]
     branch_lr: Option<f64>,
     #[command(flatten)]
@@ -144,7 +151,8 @@ fn detector(a: DetectorArgs) -> anyhow::Result<ExitCode> {
         copies: a.copies.unwrap_or(defaults.copies),
         patience: a.patience.unwrap_or(defaults.patience),
         threads: a.models.threads,
-        branches: a.train_convs,
+        branches: a.train_convs || a.train_stems,
+        stems: a.train_stems,
         branch_lr: a.branch_lr.unwrap_or(defaults.branch_lr),
         ..defaults
     };
