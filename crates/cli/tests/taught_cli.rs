@@ -1,14 +1,14 @@
 //! The taught cell, small (issue 11, "the taught objects in the cell"): `semcell dataset
 //! synth --region-crops` renders labelled views and the crops the online stage
-//! searches, `semcell train detector --train-convs` teaches
-//! YOLOX-nano their classes, and `semcell eval synthetic` runs the online stage with
+//! searches, `semcell train detector` (its default recipe: stems, branches and head)
+//! teaches YOLOX-nano their classes, and `semcell eval synthetic` runs the online stage with
 //! that detector (no oracle) against the truth. The full run (seeds 1-20 taught, 21-30
 //! measured) is `bench/taught_synth.sh`; here 3 seeds are taught and measured on their
 //! own views, which a working pipeline must mostly find (a broken dataset writer,
 //! class order, export or scoring finds almost nothing: the COCO detector, which knows
 //! neither the tables nor the tools, is the negative control). The taught spec's score
-//! threshold is the validation set's best-F1 row, its description says the branches
-//! were trained, and `--misses` lists exactly the tools not found.
+//! threshold is the validation set's best-F1 row, its description says the stems and
+//! branches were trained, and `--misses` lists exactly the tools not found.
 
 mod common;
 
@@ -60,9 +60,8 @@ fn a_detector_taught_on_rendered_views_finds_the_tools_in_their_regions() {
             s(&data),
             "--out",
             s(&out),
-            "--train-convs",
             "--epochs",
-            "20",
+            "10",
             "--copies",
             "2",
             "--batch",
@@ -76,7 +75,10 @@ fn a_detector_taught_on_rendered_views_finds_the_tools_in_their_regions() {
     );
     assert!(o.status.success(), "{}", stderr(&o));
     let spec = std::fs::read_to_string(out.join("detector.toml")).unwrap();
-    assert!(spec.contains("branch convolutions"), "{spec}");
+    assert!(
+        spec.contains("branch convolutions (cls_convs, reg_convs) and stems"),
+        "{spec}"
+    );
     let report: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(out.join("train/valid_report.json")).unwrap(),
     )

@@ -4,10 +4,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::augment::AugmentConfig;
 
-/// The default recipe: frozen YOLOX-nano features of each training image and 3
-/// augmented copies, a new head trained 30 epochs (batch 16, AdamW lr 2e-3 with 1
-/// epoch of warm-up then cosine to lr/20, weight decay 5e-4), validation mAP@0.5 each
-/// epoch, stopping after 8 epochs without a better one.
+/// The default recipe: frozen YOLOX-nano features (the stems' inputs) of each training
+/// image and 2 augmented copies, the head trained from its stems on (stems and branch
+/// convolutions from their pretrained weights at the head's rate, a new class conv)
+/// 12 epochs (batch 16, AdamW lr 2e-3 with 1 epoch of warm-up then cosine to lr/20,
+/// weight decay 5e-4), validation mAP@0.5 each epoch, stopping after 8 epochs without
+/// a better one.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TrainConfig {
@@ -84,20 +86,20 @@ impl Depth {
 impl Default for TrainConfig {
     fn default() -> Self {
         Self {
-            epochs: 30,
+            epochs: 12,
             batch: 16,
             lr: 2e-3,
             weight_decay: 5e-4,
             warmup_epochs: 1.0,
             seed: 0,
-            copies: 3,
+            copies: 2,
             patience: 8,
             min_instances: 10,
             valid_score: 0.01,
             threads: 0,
-            branches: false,
-            stems: false,
-            branch_lr: 0.1,
+            branches: true,
+            stems: true,
+            branch_lr: 1.0,
             augment: AugmentConfig::default(),
         }
     }

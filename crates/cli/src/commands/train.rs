@@ -18,23 +18,23 @@ use crate::exit::bad_input;
 
 const DETECTOR_HELP: &str = "\
 Teaches a YOLOX detector new classes on a CPU. The base network (YOLOX-nano by
-default) is frozen and cut before its last 1x1 predictions; its features of every
-training image and of --copies augmented copies (horizontal flip p 0.5, scale jitter
-0.6-1.4 by padding or cropping, brightness/contrast/saturation x 0.7-1.3; seeded) are
-computed once with the backend (ONNX Runtime when found, else tract) and kept in
-memory as f16. A new head (box and objectness 1x1 convs from the base, a fresh class
-conv with prior 0.01) is trained in candle with YOLOX's SimOTA assignment and loss
-(5 IoU + objectness + class BCE), AdamW with warm-up and cosine decay. Each epoch,
-mAP@0.5 on the validation set (the COCO evaluator of `semcell eval detections`, over
-classes with >= 10 validation objects) picks the best head; training stops after
---patience epochs without a better one.
+default) is frozen up to its head's 1x1 stems; its features there (the feature
+pyramid's outputs) of every training image and of --copies augmented copies
+(horizontal flip p 0.5, scale jitter 0.6-1.4 by padding or cropping,
+brightness/contrast/saturation x 0.7-1.3; seeded) are computed once with the backend
+(ONNX Runtime when found, else tract) and kept in memory as f16. The head is trained
+in candle from the base's weights: the stems, the branch convolutions (two blocks of
+a depthwise 3x3 and a 1x1 convolution per branch and stride) and the box and
+objectness 1x1 convs, with a fresh class conv (prior 0.01); --train branches keeps
+the stems frozen (its cache is their outputs), --train head the branches too. YOLOX's
+SimOTA assignment and loss (5 IoU + objectness + class BCE), AdamW with warm-up and
+cosine decay. Each epoch, mAP@0.5 on the validation set (the COCO evaluator of
+`semcell eval detections`, over classes with >= 10 validation objects) picks the best
+head; training stops after --patience epochs without a better one.
 
-Default recipe: --epochs 30 --batch 16 --lr 0.002 --copies 3 --patience 8 --seed 0,
-weight decay 5e-4, 1 warm-up epoch. The branch convolutions (two blocks of a
-depthwise 3x3 and a 1x1 convolution per branch and stride) are frozen unless
---train-convs trains them too, and the 1x1 stems before them unless --train-stems;
-the features cached are then the stems' outputs, or their inputs. The backbone and the
-feature pyramid stay frozen.
+Default recipe: --train stems --epochs 12 --batch 16 --lr 0.002 --branch-lr 1
+--copies 2 --patience 8 --seed 0, weight decay 5e-4, 1 warm-up epoch. The feature
+pyramid and the backbone stay frozen.
 
 Data: --data is a labelled dataset (ultralytics data.yaml folder by default; --format
 for yolo, labelme, voc, coco); its `train` split is trained on, its `valid` split
@@ -74,6 +74,17 @@ enum Which {
     /// Train a new classifier of a DeepLabV3 segmenter for a crops folder's classes.
     #[command(after_long_help = segmenter::HELP)]
     Segmenter(segmenter::SegmenterArgs),
+}
+
+/// How far back from its predictions `semcell train detector` trains the base network.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Part {
+    /// The 1x1 predictions only.
+    Head,
+    /// The predictions and the branch convolutions.
+    Branches,
+    /// The predictions, the branch convolutions and the stems.
+    Stems,
 }
 
 /// Arguments of `semcell train detector`.
@@ -118,14 +129,11 @@ pub struct DetectorArgs {
     /// Go on from OUT/train/last.safetensors (same data and classes).
     #[arg(long)]
     resume: bool,
-    /// Also train the branch convolutions (YOLOX's cls_convs and reg_convs, from
-    /// their pretrained weights, at --branch-lr times the head's rate).
-    #[arg(long)]
-    train_convs: bool,
-    /// Also train the 1x1 stems before the branches (implies --train-convs), from
-    /// their pretrained weights, at --branch-lr times the head's rate.
-    #[arg(long)]
-    train_stems: bool,
+    /// What is trained: `head` (the 1x1 predictions), `branches` (and YOLOX's
+    /// cls_convs and reg_convs), `stems` (and the 1x1 stems before them), each from
+    /// its pretrained weights [default: stems].
+    #[arg(long, value_enum, value_name = "PART")]
+    train: Option<Part>,
     /// The branch convolutions' (and stems') learning rate as a fraction of --lr.
     #[arg(long, value_name = "X")]
     branch_lr: Option<f64>,
@@ -151,8 +159,8 @@ fn detector(a: DetectorArgs) -> anyhow::Result<ExitCode> {
         copies: a.copies.unwrap_or(defaults.copies),
         patience: a.patience.unwrap_or(defaults.patience),
         threads: a.models.threads,
-        branches: a.train_convs || a.train_stems,
-        stems: a.train_stems,
+        branches: a.train.map_or(defaults.branches, |p| p != Part::Head),
+        stems: a.train.map_or(defaults.stems, |p| p == Part::Stems),
         branch_lr: a.branch_lr.unwrap_or(defaults.branch_lr),
         ..defaults
     };
