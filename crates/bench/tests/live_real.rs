@@ -49,6 +49,25 @@ fn apc_shelf_with_the_default_detector() {
     )
     .unwrap();
     let config = RealFiguresConfig::default();
+    if std::env::var_os("SEMCELL_PRINT_CLASSES").is_some() {
+        let mut classes = semcell_core::ClassTable::default();
+        for (i, (f, objects)) in frames.iter().enumerate() {
+            let (l, s) = semcell_live::fused_labels(f, objects, &mut classes, &config.live);
+            let mut counts = std::collections::BTreeMap::new();
+            for (&l, &s) in l.pixels().iter().zip(s.pixels()) {
+                if l != 0 && s >= 0.3 {
+                    *counts
+                        .entry(classes.name(l).unwrap_or("?").to_string())
+                        .or_insert(0usize) += 1;
+                }
+            }
+            let dets: Vec<String> = objects
+                .iter()
+                .map(|o| format!("{}:{:.2}", o.detection.label, o.detection.score))
+                .collect();
+            eprintln!("frame {i}: {counts:?} {dets:?}");
+        }
+    }
     let fig = real_figures(&frames, &config).unwrap();
     let s = &fig.stability;
     let h = &fig.held_back;
@@ -56,7 +75,7 @@ fn apc_shelf_with_the_default_detector() {
         "apc_shelf, {} by {}: live instances from frame {}: {}..{} (per frame {:?}); labelled \
          leaves changing label per frame: mean {:.4}, max {:.4}; centroid RMS jitter {:?}; \
          held back every {}: map agreement {:.3} (recall {:.3}), previous frame warped {:.3} \
-         (recall {:.3}), per frame {:?}",
+         (recall {:.3}), per frame {}",
         s.frames,
         perceiver.describe(),
         s.stable_from,
@@ -71,8 +90,22 @@ fn apc_shelf_with_the_default_detector() {
         h.map_recall,
         h.warp_agreement,
         h.warp_recall,
-        h.frames,
+        serde_json::to_string(&h.frames).unwrap(),
     );
+    for f in &h.frames {
+        eprintln!(
+            "held-back frame {} split: {}",
+            f.frame,
+            serde_json::to_string(&f.split).unwrap()
+        );
+    }
+    // With SEMCELL_HELD_BACK_PNG=DIR, each held-back frame's own | map | warp label grids
+    // side by side, 2x, as DIR/held_back_<frame>.png, to look at.
+    if let Some(dir) = std::env::var_os("SEMCELL_HELD_BACK_PNG") {
+        for f in &h.frames {
+            write_grids(std::path::Path::new(&dir), f);
+        }
+    }
     // The map holds labelled objects, and its labels settle: on average fewer than 1 %
     // of the labelled leaves seen in two frames in a row change label.
     assert!(s.count_range.1 > 0, "no live instance");
@@ -85,6 +118,32 @@ fn apc_shelf_with_the_default_detector() {
         .expect("an instance seen in 20+ frames");
     assert!(worst <= 1.0, "{:?}", s.jitter);
     assert_eq!(h.frames.len(), (ds.len() - 1) / config.hold_every);
+}
+
+/// The own, map and warp grids of `f` side by side, each cell 2x2 pixels, a white
+/// column between them.
+fn write_grids(dir: &std::path::Path, f: &semcell_bench::live::held_back::HeldBackFrame) {
+    use semcell_core::{ClassTable, Image};
+    let g = &f.grids;
+    let (gw, gh) = (g.width, g.own.len() as u32 / g.width);
+    let img = Image::from_fn(3 * (2 * gw + 2), 2 * gh, |x, y| {
+        let (panel, px) = (x / (2 * gw + 2), x % (2 * gw + 2));
+        if px >= 2 * gw {
+            return [255u8; 3];
+        }
+        let c = ((y / 2) * gw + px / 2) as usize;
+        ClassTable::color([&g.own, &g.map, &g.warp][panel as usize][c])
+    });
+    let path = dir.join(format!("held_back_{:02}.png", f.frame));
+    semcell_io::write_color_png(&path, &img).unwrap();
+    let mut csv = String::from("cell,own,map,warp,cast_offset_m\n");
+    for c in 0..g.own.len() {
+        csv += &format!(
+            "{c},{},{},{},{}\n",
+            g.own[c], g.map[c], g.warp[c], g.cast_offset_m[c]
+        );
+    }
+    std::fs::write(dir.join(format!("held_back_{:02}.csv", f.frame)), csv).unwrap();
 }
 
 #[test]

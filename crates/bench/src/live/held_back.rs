@@ -28,11 +28,15 @@
 //!   cells: a wrong label, a missing one and a spurious one all count against it);
 //!   `recall = |{o = q != none}| / |{o != none}|`.
 
+pub mod split;
+
 use semcell_core::Pose;
 use semcell_core::{ClassTable, Image, LabelImage, RgbdFrame, SegmentedObject, LABEL_NONE};
 use semcell_live::{fused_labels, LiveConfig, LiveError, LiveMap};
 use semcell_map::fusion::{render_expected, FusedOctree};
 use serde::Serialize;
+
+use split::{CastLeaf, HeldBackSplit};
 
 /// One held-back frame's figures.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -55,6 +59,29 @@ pub struct HeldBackFrame {
     pub cast_recall: f64,
     /// Recall of the warped labels.
     pub warp_recall: f64,
+    /// The ray-cast map's disagreements with the frame, by kind ([`split`]).
+    pub split: HeldBackSplit,
+    /// The compared grids (row-major, [`HeldBack::stride`] pixels apart, `LABEL_NONE`
+    /// outside the compared cells): the frame's own labels, the splatted map's and
+    /// the warped previous frame's.
+    #[serde(skip)]
+    pub grids: Grids,
+}
+
+/// The label grids of one held-back frame ([`HeldBackFrame::grids`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Grids {
+    /// Grid columns.
+    pub width: u32,
+    /// The frame's own labels.
+    pub own: Vec<u16>,
+    /// The map rendered into the frame.
+    pub map: Vec<u16>,
+    /// The previous frame warped into it.
+    pub warp: Vec<u16>,
+    /// The ray cast's first occupied leaf's depth minus the measured depth, metres
+    /// (NaN where nothing was cast).
+    pub cast_offset_m: Vec<f64>,
 }
 
 /// The held-back figures of one run.
@@ -136,8 +163,9 @@ fn warp(previous: &RgbdFrame, labels: &[u16], frame: &RgbdFrame, stride: u32) ->
     out
 }
 
-/// Eq. H.3: the winning class of the first occupied leaf of `tree` on the ray of each
-/// of `cells` (grid cell `c` is pixel `((c % gw) s, (c / gw) s)`), up to `max_depth_m`.
+/// Eq. H.3: the first occupied leaf of `tree` on the ray of each of `cells` (grid cell
+/// `c` is pixel `((c % gw) s, (c / gw) s)`), up to `max_depth_m`, with its camera depth
+/// offset from the frame's measured depth there; its winning class is the prediction.
 fn ray_cast(
     tree: &FusedOctree,
     frame: &RgbdFrame,
@@ -146,8 +174,8 @@ fn ray_cast(
     gw: u32,
     stride: u32,
     max_depth_m: f64,
-) -> Vec<u16> {
-    let mut out = vec![LABEL_NONE; (gw * frame.intrinsics.height.div_ceil(stride)) as usize];
+) -> Vec<Option<CastLeaf>> {
+    let mut out = vec![None; (gw * frame.intrinsics.height.div_ceil(stride)) as usize];
     let (coder, params) = (tree.coder(), tree.params());
     let step = 0.5 * tree.resolution();
     let k = &frame.intrinsics;
@@ -161,7 +189,11 @@ fn ray_cast(
                 .and_then(|key| tree.search_key(key))
                 .filter(|(leaf, _)| params.is_occupied(leaf.log_odds));
             if let Some((leaf, _)) = leaf {
-                out[c] = leaf.label().unwrap_or(LABEL_NONE);
+                let measured = frame.depth_m(x, y).map_or(z, f64::from);
+                out[c] = Some(CastLeaf {
+                    payload: *leaf,
+                    depth_offset_m: z - measured,
+                });
                 break;
             }
             z += step;
@@ -239,7 +271,7 @@ pub fn held_back(
             .map(|&l| if people.contains(&l) { LABEL_NONE } else { l })
             .collect();
         let (map_agreement, map_recall) = agreement(&own, &map_labels, &cells);
-        let cast: Vec<u16> = ray_cast(
+        let leaves = ray_cast(
             map.tree(),
             frame,
             &pose,
@@ -247,12 +279,47 @@ pub fn held_back(
             view.width,
             stride,
             max_depth,
-        )
-        .into_iter()
-        .map(|l| if people.contains(&l) { LABEL_NONE } else { l })
-        .collect();
+        );
+        let cast: Vec<u16> = leaves
+            .iter()
+            .map(|leaf| {
+                let l = leaf
+                    .and_then(|leaf| leaf.payload.label())
+                    .unwrap_or(LABEL_NONE);
+                if people.contains(&l) {
+                    LABEL_NONE
+                } else {
+                    l
+                }
+            })
+            .collect();
         let (cast_agreement, cast_recall) = agreement(&own, &cast, &cells);
         let (warp_agreement, warp_recall) = agreement(&own, &warped, &cells);
+        let mut split = HeldBackSplit::default();
+        for &c in &cells {
+            split.add(
+                own[c],
+                cast[c],
+                warped[c],
+                leaves[c],
+                config.resolution_m,
+                &classes,
+            );
+        }
+        let mut grids = Grids {
+            width: view.width,
+            own: own.clone(),
+            map: vec![LABEL_NONE; own.len()],
+            warp: vec![LABEL_NONE; own.len()],
+            cast_offset_m: leaves
+                .iter()
+                .map(|l| l.map_or(f64::NAN, |l| l.depth_offset_m))
+                .collect(),
+        };
+        for &c in &cells {
+            grids.map[c] = map_labels[c];
+            grids.warp[c] = warped[c];
+        }
         out.push(HeldBackFrame {
             frame: i,
             cells: cells.len(),
@@ -263,6 +330,8 @@ pub fn held_back(
             warp_recall,
             cast_agreement,
             cast_recall,
+            split,
+            grids,
         });
     }
     let n = out.len().max(1) as f64;

@@ -22,6 +22,14 @@ pub const TOP_K: usize = 4;
 pub const STEP: f32 = 0.2;
 /// The clamp `C` on the log-evidence gap to the best class (Eq. F.4).
 pub const CLAMP: f32 = 4.0;
+/// `C_b` of Eq. F.4b: how far "no object" may lead the best class, half a frame of
+/// certain evidence (`ln(1 / STEP) / 2`): a detection scored above 0.5 wins a leaf back
+/// from background in one frame, a weaker one in two, however many frames saw nothing
+/// there (a detector's misses repeat from frame to frame, they are not independent
+/// evidence).
+pub const BACKGROUND_LEAD: f32 = 0.804_719;
+
+use super::LABEL_BACKGROUND;
 
 /// Sparse top-k log-evidence with an "other" mass (see the module docs). The default
 /// is "no evidence": nothing tracked, `l_o = 0`.
@@ -57,15 +65,17 @@ impl ClassEvidence {
     }
 
     /// The winning class: the tracked class with the highest log-evidence (smaller id
-    /// on ties) when it beats "other"; `None` without evidence or when "other" leads.
+    /// on ties) when it beats "other" and "no object"; `None` without evidence or when
+    /// either leads.
     pub fn label(&self) -> Option<u16> {
         let mut best: Option<(u16, f32)> = None;
-        for (c, l) in self.entries() {
+        for (c, l) in self.entries().filter(|&(c, _)| c != LABEL_BACKGROUND) {
             if best.is_none_or(|(bc, bl)| l > bl || (l == bl && c < bc)) {
                 best = Some((c, l));
             }
         }
-        best.filter(|&(_, l)| l > self.other).map(|(c, _)| c)
+        let beaten = self.other.max(self.background());
+        best.filter(|&(_, l)| l > beaten).map(|(c, _)| c)
     }
 
     /// The normalised probability of `class` over the tracked classes and "other"
@@ -108,13 +118,26 @@ impl ClassEvidence {
     }
 
     /// [`ClassEvidence::update`] with the background share `q_other` (`sum q_c +
-    /// q_other <= 1`), which gains "other" `q_other ln(1 / STEP)`.
+    /// q_other <= 1`): "no object" is tracked as an entry of its own
+    /// ([`LABEL_BACKGROUND`], never evicted, never a label) that gains `q_other ln(1 /
+    /// STEP)` (Eq. F.3), so a class seen for the first time enters at the untracked
+    /// classes' level `l_o`, not at the level the frames that saw nothing there gave
+    /// "no object"; and "no object" leads the best class by at most
+    /// [`BACKGROUND_LEAD`] (Eq. F.4b).
     pub fn update_with_other(&mut self, q: &[(u16, f32)], q_other: f32) {
         // Eq. F.2: evidence relative to "other", positive for every labelled point.
         let lambda = |v: f32| v.clamp(0.0, 1.0) * (1.0 / STEP).ln();
         // Start tracking observed classes at the "other" level, evicting the weakest
-        // tracked class into "other" when full (the largest q first).
-        let mut observed: Vec<(u16, f32)> = q.iter().copied().filter(|&(_, v)| v > 0.0).collect();
+        // tracked class into "other" when full (the largest q first; background is
+        // tracked like a class but never evicted).
+        let mut observed: Vec<(u16, f32)> = q
+            .iter()
+            .copied()
+            .filter(|&(c, v)| v > 0.0 && c != LABEL_BACKGROUND)
+            .collect();
+        if q_other > 0.0 {
+            observed.push((LABEL_BACKGROUND, q_other));
+        }
         observed.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
         for &(c, _) in observed.iter().take(TOP_K) {
             if self.entries().any(|(t, _)| t == c) {
@@ -128,7 +151,10 @@ impl ClassEvidence {
                 self.len += 1;
             } else {
                 let weakest = (0..TOP_K)
-                    .filter(|&i| !observed.iter().any(|&(o, _)| o == self.ids[i]))
+                    .filter(|&i| {
+                        self.ids[i] != LABEL_BACKGROUND
+                            && !observed.iter().any(|&(o, _)| o == self.ids[i])
+                    })
                     .min_by(|&a, &b| self.log_evidence[a].total_cmp(&self.log_evidence[b]));
                 let Some(i) = weakest else { continue };
                 self.other = self.other.max(self.log_evidence[i]);
@@ -138,22 +164,42 @@ impl ClassEvidence {
         }
         // Eq. F.3: add the frame's evidence (unobserved classes: 0).
         for i in 0..self.len as usize {
-            let v = q
+            let v = observed
                 .iter()
                 .find(|&&(c, _)| c == self.ids[i])
                 .map_or(0.0, |&(_, v)| v);
             self.log_evidence[i] += lambda(v);
         }
-        self.other += lambda(q_other);
         // Eq. F.4: best at 0, gaps clamped at -CLAMP.
-        let m = self.log_evidence[..self.len as usize]
+        let n = self.len as usize;
+        let m = self.log_evidence[..n]
             .iter()
             .copied()
             .fold(self.other, f32::max);
-        for l in &mut self.log_evidence[..self.len as usize] {
+        for l in &mut self.log_evidence[..n] {
             *l = (*l - m).max(-CLAMP);
         }
         self.other = (self.other - m).max(-CLAMP);
+        // Eq. F.4b: "no object" leads every class by at most BACKGROUND_LEAD: when it
+        // leads by more, the classes (tracked and untracked) are raised together.
+        let best_class = (0..n)
+            .filter(|&i| self.ids[i] != LABEL_BACKGROUND)
+            .map(|i| self.log_evidence[i])
+            .fold(self.other, f32::max);
+        let background = self.log_evidence(LABEL_BACKGROUND);
+        let raise = background - BACKGROUND_LEAD - best_class;
+        if raise > 0.0 {
+            for i in (0..n).filter(|&i| self.ids[i] != LABEL_BACKGROUND) {
+                self.log_evidence[i] += raise;
+            }
+            self.other += raise;
+        }
+    }
+
+    /// The log-evidence of "no object" ([`LABEL_BACKGROUND`]; "other"'s when the leaf
+    /// was never seen as background).
+    pub fn background(&self) -> f32 {
+        self.log_evidence(LABEL_BACKGROUND)
     }
 }
 
@@ -209,7 +255,7 @@ mod tests {
     #[test]
     fn one_frame_moves_a_gap_by_at_most_ln_one_over_step() {
         let bound = (1.0 / STEP).ln() + 1e-5; // f32 rounding
-        let observations: [(&[(u16, f32)], f32); 7] = [
+        let observations: [(&[(u16, f32)], f32); 9] = [
             (&[(1, 1.0)], 0.0),
             (&[(2, 1.0)], 0.0),
             (&[(1, 0.5), (2, 0.5)], 0.0),
@@ -217,6 +263,8 @@ mod tests {
             (&[(2, 0.3)], 0.7),
             (&[], 1.0),
             (&[(5, 0.2)], 0.0),
+            (&[], 1.0),
+            (&[], 1.0),
         ];
         let mut e = ClassEvidence::default();
         for (k, (q, q_o)) in observations.iter().cycle().take(50).enumerate() {
@@ -224,9 +272,14 @@ mod tests {
             e.update_with_other(q, *q_o);
             // Class 99 is never observed: its log-evidence is "other"'s. A class
             // evicted into "other" (or entering at its level) this frame is left out:
-            // eviction moves no evidence, it forgets.
-            let tracked = |x: &ClassEvidence, c: u16| c == 99 || x.entries().any(|(t, _)| t == c);
-            let kept: Vec<u16> = [1, 2, 3, 4, 5, 99u16]
+            // eviction moves no evidence, it forgets; so is "other" itself on a frame
+            // with an eviction (`l_o = max(l_o, l_evicted)` merges the evicted class
+            // into it; with "no object" taking a slot since Eq. F.4b, this cycle
+            // evicts).
+            let entry = |x: &ClassEvidence, c: u16| x.entries().any(|(t, _)| t == c);
+            let evicted = before.entries().any(|(c, _)| !entry(&e, c));
+            let tracked = |x: &ClassEvidence, c: u16| (c == 99 && !evicted) || entry(x, c);
+            let kept: Vec<u16> = [1, 2, 3, 4, 5, 99u16, LABEL_BACKGROUND]
                 .into_iter()
                 .filter(|&c| tracked(&before, c) && tracked(&e, c))
                 .collect();
@@ -254,6 +307,51 @@ mod tests {
         assert_eq!(e.label(), Some(3), "gap 4 - 2 * 1.609 = 0.78 left");
         e.update(&[(5, 1.0)]);
         assert_eq!(e.label(), Some(5));
+    }
+
+    /// Regression: with "no object" pooled into "other", a class seen for the first
+    /// time entered at the level the background frames had given "other" and one weak
+    /// detection took a leaf from the class seen there before (apc_shelf: a 0.33
+    /// "microwave" over the cup).
+    #[test]
+    fn a_new_class_does_not_inherit_the_background_evidence() {
+        let mut e = ClassEvidence::default();
+        for _ in 0..3 {
+            e.update(&[(3, 1.0)]);
+        }
+        for _ in 0..3 {
+            e.update_with_other(&[], 1.0);
+        }
+        assert_eq!(e.label(), None, "background leads: {e:?}");
+        e.update(&[(9, 0.35)]);
+        assert_ne!(e.label(), Some(9), "{e:?}");
+        // Class 3 comes back with one detection scored 0.6 (0.97 > the lead of 0.80).
+        e.update(&[(3, 0.6)]);
+        assert_eq!(e.label(), Some(3), "{e:?}");
+    }
+
+    /// Regression: a run of frames that saw nothing at a leaf buried its class under
+    /// the clamp (4), so the detector's next detection there (apc_shelf's cup, seen
+    /// again in frame 34 after 6 frames without it) left the leaf unlabelled for
+    /// 3 more frames while the previous frame predicted the next one's label.
+    #[test]
+    fn a_confident_detection_wins_a_leaf_back_from_background_at_once() {
+        let mut e = ClassEvidence::default();
+        e.update(&[(3, 0.5)]);
+        for _ in 0..20 {
+            e.update_with_other(&[], 1.0);
+        }
+        // Eq. F.4b: the lead is ln 5 / 2 (f32 tolerance).
+        assert!((e.background() - e.log_evidence(3) - (1.0 / STEP).ln() / 2.0).abs() < 1e-5);
+        assert!((BACKGROUND_LEAD - (1.0 / STEP).ln() / 2.0).abs() < 1e-6);
+        let mut weak = e;
+        e.update(&[(3, 0.55)]);
+        assert_eq!(e.label(), Some(3), "{e:?}");
+        // A weak one (0.4: 0.64 < 0.80) needs a second frame.
+        weak.update(&[(3, 0.4)]);
+        assert_eq!(weak.label(), None, "{weak:?}");
+        weak.update(&[(3, 0.4)]);
+        assert_eq!(weak.label(), Some(3), "{weak:?}");
     }
 
     #[test]

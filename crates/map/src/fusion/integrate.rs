@@ -10,6 +10,7 @@
 use semcell_core::{Image, LabelImage, PointCloud, RgbdFrame, LABEL_NONE};
 use serde::{Deserialize, Serialize};
 
+use super::see_through::see_through;
 use super::FusedOctree;
 use crate::cloud::{for_each_point, CloudConfig, CloudError};
 use crate::integrate::{insert_posed_cloud_weighted, InsertConfig, InsertStats};
@@ -30,6 +31,14 @@ pub struct FusionConfig {
     pub exclusion_margin_px: u32,
     /// Labels scored below this are integrated as unlabelled points.
     pub min_score: f32,
+    /// Eq. F.5 ([`super::see_through`]): every this many perceived points cast a ray
+    /// that gives the labelled leaves it passes through background evidence; 0 = off.
+    pub see_through_every: u32,
+    /// How far before its point a see-through ray stops, metres: the point's own
+    /// leaf and the one the ray enters before it (2 leaves of 2 cm) plus the axial
+    /// noise of a Kinect-like sensor (3 sigma = 1.8 cm at 2 m, Nguyen et al. 2012),
+    /// so a surface's own leaves are not seen through.
+    pub see_through_margin_m: f32,
 }
 
 impl Default for FusionConfig {
@@ -43,6 +52,8 @@ impl Default for FusionConfig {
             excluded_classes: Vec::new(),
             exclusion_margin_px: 2,
             min_score: 0.3,
+            see_through_every: 16,
+            see_through_margin_m: 0.06,
         }
     }
 }
@@ -135,13 +146,25 @@ pub fn integrate_labelled_frame(
 ) -> Result<InsertStats, CloudError> {
     let LabelledCloud { cloud, weights } = labelled_cloud(frame, labels, scores, config)?;
     let pose = frame.world_from_camera.unwrap_or_default();
-    Ok(insert_posed_cloud_weighted(
-        tree,
-        &cloud,
-        &weights,
-        &pose,
-        &config.insert,
-    ))
+    let stats = insert_posed_cloud_weighted(tree, &cloud, &weights, &pose, &config.insert);
+    // Eq. F.5: the labelled leaves the perceived rays pass through.
+    if config.see_through_every > 0 && cloud.labels.iter().any(|&l| l != LABEL_NONE) {
+        let points: Vec<[f32; 3]> = cloud
+            .positions
+            .iter()
+            .map(|&p| (pose * p).as_vec3().to_array())
+            .collect();
+        let origin = pose.translation.as_vec3().to_array();
+        see_through(
+            tree,
+            &points,
+            &cloud.labels,
+            origin,
+            config.see_through_every as usize,
+            config.see_through_margin_m,
+        );
+    }
+    Ok(stats)
 }
 
 /// Pixels of `classes` grown by `margin` pixels (a square neighbourhood): the pixels

@@ -32,13 +32,15 @@ mod evidence;
 pub mod export;
 mod integrate;
 mod render;
+mod see_through;
 mod store;
 
-pub use evidence::{ClassEvidence, CLAMP, STEP, TOP_K};
+pub use evidence::{ClassEvidence, BACKGROUND_LEAD, CLAMP, STEP, TOP_K};
 pub use integrate::{
     exclusion_mask, integrate_labelled_frame, labelled_cloud, FusionConfig, LabelledCloud,
 };
 pub use render::{render_expected, ExpectedView};
+pub use see_through::see_through;
 pub use store::{decode, encode, load, save, FusionError, MAP_FORMAT_VERSION, MAP_MAGIC};
 
 use semcell_core::LABEL_NONE;
