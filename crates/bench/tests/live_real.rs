@@ -48,7 +48,10 @@ fn apc_shelf_with_the_default_detector() {
         &perceiver,
     )
     .unwrap();
-    let config = RealFiguresConfig::default();
+    let mut config = RealFiguresConfig::default();
+    if let Some(v) = std::env::var_os("SEMCELL_SEE_THROUGH_EVERY") {
+        config.live.fusion.see_through_every = v.to_str().unwrap().parse().unwrap();
+    }
     if std::env::var_os("SEMCELL_PRINT_CLASSES").is_some() {
         let mut classes = semcell_core::ClassTable::default();
         for (i, (f, objects)) in frames.iter().enumerate() {
@@ -73,7 +76,8 @@ fn apc_shelf_with_the_default_detector() {
     let h = &fig.held_back;
     eprintln!(
         "apc_shelf, {} by {}: live instances from frame {}: {}..{} (per frame {:?}); labelled \
-         leaves changing label per frame: mean {:.4}, max {:.4}; centroid RMS jitter {:?}; \
+         leaves changing label per frame: mean {:.4}, max {:.4}; leaves labelled in either frame \
+         changing label (unlabelled included): mean {:.4}, max {:.4}; centroid RMS jitter {:?}; \
          held back every {}: map agreement {:.3} (recall {:.3}), previous frame warped {:.3} \
          (recall {:.3}), per frame {}",
         s.frames,
@@ -84,6 +88,8 @@ fn apc_shelf_with_the_default_detector() {
         s.live_counts,
         s.label_change_mean,
         s.label_change_max,
+        s.either_change_mean,
+        s.either_change_max,
         s.jitter,
         h.every,
         h.map_agreement,

@@ -89,6 +89,14 @@ pub struct Stability {
     pub label_change_mean: f64,
     /// Largest of `label_change`.
     pub label_change_max: f64,
+    /// Per frame pair: of the leaves occupied in both and labelled in either, the
+    /// share whose label changed, unlabelled counted as a label of its own (a leaf
+    /// losing or gaining its class changes; `label_change` counts neither).
+    pub either_change: Vec<f64>,
+    /// Mean of `either_change`.
+    pub either_change_mean: f64,
+    /// Largest of `either_change`.
+    pub either_change_max: f64,
     /// Instances observed in `min_jitter_frames` frames or more, by id.
     pub jitter: Vec<Jitter>,
     /// The largest of their RMS jitters in leaves (`None` without such instances).
@@ -109,6 +117,8 @@ pub fn stability(
     let mut live_counts = Vec::new();
     let mut label_change = Vec::new();
     let mut previous: HashMap<(u64, u8), u16> = HashMap::new();
+    let mut either_change = Vec::new();
+    let mut previous_labels: HashMap<(u64, u8), Option<u16>> = HashMap::new();
     let mut centroids: BTreeMap<u32, Vec<DVec3>> = BTreeMap::new();
     let mut lifetimes: BTreeMap<u32, Lifetime> = BTreeMap::new();
     for (i, (frame, objects)) in frames.iter().enumerate() {
@@ -145,6 +155,23 @@ pub fn stability(
             label_change.push(changed as f64 / both as f64);
         }
         previous = now;
+        let labels: HashMap<(u64, u8), Option<u16>> = map
+            .tree()
+            .leaves()
+            .filter(|l| params.is_occupied(l.payload.log_odds))
+            .map(|l| ((l.key.morton(), l.depth), l.payload.label()))
+            .collect();
+        let (mut seen, mut flipped) = (0usize, 0usize);
+        for (k, l) in &labels {
+            if let Some(p) = previous_labels.get(k).filter(|p| p.is_some() || l.is_some()) {
+                seen += 1;
+                flipped += usize::from(p != l);
+            }
+        }
+        if seen > 0 {
+            either_change.push(flipped as f64 / seen as f64);
+        }
+        previous_labels = labels;
         for t in map.instances().iter().filter(|t| t.state.is_live()) {
             if t.last_seen_frame == i {
                 centroids.entry(t.id).or_default().push(t.centroid_world);
@@ -179,6 +206,7 @@ pub fn stability(
         .map(|j| j.rms_m / config.resolution_m)
         .reduce(f64::max);
     let n = label_change.len().max(1) as f64;
+    let n_observed = either_change.len().max(1) as f64;
     Ok(Stability {
         frames: frames.len(),
         stable_from,
@@ -186,6 +214,9 @@ pub fn stability(
         label_change_mean: label_change.iter().sum::<f64>() / n,
         label_change_max: label_change.iter().copied().fold(0.0, f64::max),
         label_change,
+        either_change_mean: either_change.iter().sum::<f64>() / n_observed,
+        either_change_max: either_change.iter().copied().fold(0.0, f64::max),
+        either_change,
         live_counts,
         jitter,
         worst_jitter_voxels,
