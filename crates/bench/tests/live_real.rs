@@ -49,16 +49,19 @@ fn apc_shelf_with_the_default_detector() {
     )
     .unwrap();
     let mut config = RealFiguresConfig::default();
+    // SEMCELL_SEE_THROUGH_EVERY=N overrides Eq. F.5's ray subsampling (0 = off), for ablations.
     if let Some(v) = std::env::var_os("SEMCELL_SEE_THROUGH_EVERY") {
         config.live.fusion.see_through_every = v.to_str().unwrap().parse().unwrap();
     }
+    // With SEMCELL_PRINT_CLASSES set: per frame, the fused labels' pixels per class and
+    // the detections (what the held-back split is read against).
     if std::env::var_os("SEMCELL_PRINT_CLASSES").is_some() {
         let mut classes = semcell_core::ClassTable::default();
         for (i, (f, objects)) in frames.iter().enumerate() {
             let (l, s) = semcell_live::fused_labels(f, objects, &mut classes, &config.live);
             let mut counts = std::collections::BTreeMap::new();
             for (&l, &s) in l.pixels().iter().zip(s.pixels()) {
-                if l != 0 && s >= 0.3 {
+                if l != 0 && s >= config.live.fusion.min_score {
                     *counts
                         .entry(classes.name(l).unwrap_or("?").to_string())
                         .or_insert(0usize) += 1;
@@ -78,8 +81,8 @@ fn apc_shelf_with_the_default_detector() {
         "apc_shelf, {} by {}: live instances from frame {}: {}..{} (per frame {:?}); labelled \
          leaves changing label per frame: mean {:.4}, max {:.4}; leaves labelled in either frame \
          changing label (unlabelled included): mean {:.4}, max {:.4}; centroid RMS jitter {:?}; \
-         held back every {}: map agreement {:.3} (recall {:.3}), previous frame warped {:.3} \
-         (recall {:.3}), per frame {}",
+         held back every {}: map agreement {:.3} (recall {:.3}), ray cast {:.3} (recall {:.3}), \
+         previous frame warped {:.3} (recall {:.3}), per frame {}",
         s.frames,
         perceiver.describe(),
         s.stable_from,
@@ -94,6 +97,8 @@ fn apc_shelf_with_the_default_detector() {
         h.every,
         h.map_agreement,
         h.map_recall,
+        h.cast_agreement,
+        h.cast_recall,
         h.warp_agreement,
         h.warp_recall,
         serde_json::to_string(&h.frames).unwrap(),

@@ -163,7 +163,10 @@ pub fn stability(
             .collect();
         let (mut seen, mut flipped) = (0usize, 0usize);
         for (k, l) in &labels {
-            if let Some(p) = previous_labels.get(k).filter(|p| p.is_some() || l.is_some()) {
+            if let Some(p) = previous_labels
+                .get(k)
+                .filter(|p| p.is_some() || l.is_some())
+            {
                 seen += 1;
                 flipped += usize::from(p != l);
             }
