@@ -129,3 +129,76 @@ impl HeldBackSplit {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use semcell_map::fusion::ClassEvidence;
+
+    #[test]
+    fn cells_are_split_by_kind_worked_by_hand() {
+        let classes = ClassTable::from_names(["cup", "book"]);
+        let (cup, book) = (classes.id("cup").unwrap(), classes.id("book").unwrap());
+        let leaf = |e: ClassEvidence, offset: f64| {
+            Some(CastLeaf {
+                payload: FusedPayload {
+                    log_odds: 1.0,
+                    evidence: e,
+                },
+                depth_offset_m: offset,
+            })
+        };
+        let mut background = ClassEvidence::default();
+        background.update(&[(cup, 0.5)]);
+        background.update_with_other(&[], 1.0);
+        let mut s = HeldBackSplit::default();
+        // The frame sees a cup, the map's leaf 10 cm in front is "no object" with the
+        // cup tracked (gap -0.80); the warp agrees with the frame.
+        s.add(
+            cup,
+            LABEL_NONE,
+            cup,
+            leaf(background, -0.10),
+            0.02,
+            &classes,
+        );
+        // The map has a book where the frame sees nothing; leaf at the surface.
+        s.add(
+            LABEL_NONE,
+            book,
+            LABEL_NONE,
+            leaf(ClassEvidence::certain(book), 0.0),
+            0.02,
+            &classes,
+        );
+        // Both labelled, different: no leaf on the ray.
+        s.add(cup, book, book, None, 0.02, &classes);
+        // Agreement and "both none" (not counted anywhere).
+        s.add(
+            cup,
+            cup,
+            cup,
+            leaf(ClassEvidence::certain(cup), -0.01),
+            0.02,
+            &classes,
+        );
+        s.add(LABEL_NONE, LABEL_NONE, cup, None, 0.02, &classes);
+        let m = &s.map_none;
+        assert_eq!((m.cells, m.warp_agrees, m.in_front, m.behind), (1, 1, 1, 0));
+        assert_eq!((m.other_leads, m.own_tracked, m.no_evidence), (1, 1, 0));
+        // Eq. F.4b: "no object" leads the cup by ln 5 / 2 (f32 tolerance).
+        assert!((m.own_gap_mean + 0.804_719).abs() < 1e-5, "{m:?}");
+        let o = &s.own_none;
+        assert_eq!(
+            (o.cells, o.warp_agrees, o.in_front, o.own_tracked),
+            (1, 1, 0, 0)
+        );
+        assert_eq!(o.by_class.get("book"), Some(&1));
+        // `certain`: the class at 0, "other" at -4.
+        assert!((o.winner_margin_mean - 4.0).abs() < 1e-6);
+        let d = &s.different;
+        assert_eq!((d.cells, d.no_leaf, d.warp_agrees), (1, 1, 0));
+        assert_eq!(d.by_class.get("cup -> book"), Some(&1));
+        assert_eq!((s.agree.cells, s.agree.in_front), (1, 0));
+    }
+}
