@@ -28,15 +28,16 @@
 //!   cells: a wrong label, a missing one and a spurious one all count against it);
 //!   `recall = |{o = q != none}| / |{o != none}|`.
 
+mod predict;
 pub mod split;
 
-use semcell_core::Pose;
 use semcell_core::{ClassTable, Image, LabelImage, RgbdFrame, SegmentedObject, LABEL_NONE};
 use semcell_live::{fused_labels, LiveConfig, LiveError, LiveMap};
-use semcell_map::fusion::{render_expected, FusedOctree};
+use semcell_map::fusion::render_expected;
 use serde::Serialize;
 
-use split::{CastLeaf, HeldBackSplit};
+use predict::{ray_cast, warp};
+use split::HeldBackSplit;
 
 /// One held-back frame's figures.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -121,85 +122,6 @@ fn usable(labels: &LabelImage, scores: &Image<f32>, min_score: f32, people: &[u1
             }
         })
         .collect()
-}
-
-/// Eq. H.1: `previous`'s labels warped into `frame`'s grid.
-fn warp(previous: &RgbdFrame, labels: &[u16], frame: &RgbdFrame, stride: u32) -> Vec<u16> {
-    let (gw, gh) = (
-        frame.intrinsics.width.div_ceil(stride),
-        frame.intrinsics.height.div_ceil(stride),
-    );
-    let mut depth = vec![f64::INFINITY; (gw * gh) as usize];
-    let mut out = vec![LABEL_NONE; (gw * gh) as usize];
-    let (Some(from), Some(to)) = (previous.world_from_camera, frame.world_from_camera) else {
-        return out;
-    };
-    let camera_from_previous = to.inverse() * from;
-    let (w, h) = previous.depth.size();
-    let s = f64::from(stride);
-    for y in 0..h {
-        for x in 0..w {
-            let Some(z) = previous.depth_m(x, y) else {
-                continue;
-            };
-            let p = camera_from_previous
-                * previous
-                    .intrinsics
-                    .unproject(f64::from(x), f64::from(y), f64::from(z));
-            let Some((u, v)) = frame.intrinsics.project(p) else {
-                continue;
-            };
-            let (i, j) = ((u / s).round(), (v / s).round());
-            if p.z <= 0.0 || i < 0.0 || j < 0.0 || i >= f64::from(gw) || j >= f64::from(gh) {
-                continue;
-            }
-            let c = (j as u32 * gw + i as u32) as usize;
-            if p.z < depth[c] {
-                depth[c] = p.z;
-                out[c] = labels[(y * w + x) as usize];
-            }
-        }
-    }
-    out
-}
-
-/// Eq. H.3: the first occupied leaf of `tree` on the ray of each of `cells` (grid cell
-/// `c` is pixel `((c % gw) s, (c / gw) s)`), up to `max_depth_m`, with its camera depth
-/// offset from the frame's measured depth there; its winning class is the prediction.
-fn ray_cast(
-    tree: &FusedOctree,
-    frame: &RgbdFrame,
-    pose: &Pose,
-    cells: &[usize],
-    gw: u32,
-    stride: u32,
-    max_depth_m: f64,
-) -> Vec<Option<CastLeaf>> {
-    let mut out = vec![None; (gw * frame.intrinsics.height.div_ceil(stride)) as usize];
-    let (coder, params) = (tree.coder(), tree.params());
-    let step = 0.5 * tree.resolution();
-    let k = &frame.intrinsics;
-    for &c in cells {
-        let (x, y) = ((c as u32 % gw) * stride, (c as u32 / gw) * stride);
-        let mut z = step;
-        while z < max_depth_m {
-            let p = *pose * k.unproject(f64::from(x), f64::from(y), z);
-            let leaf = coder
-                .key_checked(p.to_array())
-                .and_then(|key| tree.search_key(key))
-                .filter(|(leaf, _)| params.is_occupied(leaf.log_odds));
-            if let Some((leaf, _)) = leaf {
-                let measured = frame.depth_m(x, y).map_or(z, f64::from);
-                out[c] = Some(CastLeaf {
-                    payload: *leaf,
-                    depth_offset_m: z - measured,
-                });
-                break;
-            }
-            z += step;
-        }
-    }
-    out
 }
 
 /// Eq. H.2 over `cells`: `(agreement, recall)`.
@@ -350,36 +272,4 @@ pub fn held_back(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn agreement_worked_by_hand() {
-        let n = LABEL_NONE;
-        // Cells: both 1 (agree), own 1 / predicted 2 (wrong), own 1 / none (missing),
-        // none / predicted 3 (spurious), none / none (not counted), and one cell
-        // outside the compared set.
-        let own = [1, 1, 1, n, n, 1];
-        let predicted = [1, 2, n, 3, n, 1];
-        let (a, r) = agreement(&own, &predicted, &[0, 1, 2, 3, 4]);
-        assert_eq!(a, 1.0 / 4.0);
-        assert_eq!(r, 1.0 / 3.0);
-    }
-
-    #[test]
-    fn a_frame_warped_into_itself_is_itself() {
-        use semcell_core::{Intrinsics, Pose};
-        let k = Intrinsics::new(20.0, 20.0, 7.5, 5.5, 16, 12);
-        let mut depth = Image::filled(16, 12, 1000u16);
-        depth.set(3, 3, 0); // no depth: nothing lands in its cell
-        let frame = RgbdFrame::new(Image::filled(16, 12, [0u8; 3]), depth, 1000.0, k, "f")
-            .unwrap()
-            .with_pose(Pose::IDENTITY);
-        let labels: Vec<u16> = (0..16 * 12).map(|i| (i % 7) as u16).collect();
-        let warped = warp(&frame, &labels, &frame, 1);
-        for (c, (&w, &l)) in warped.iter().zip(&labels).enumerate() {
-            let expected = if c == 3 * 16 + 3 { LABEL_NONE } else { l };
-            assert_eq!(w, expected, "cell {c}");
-        }
-    }
-}
+mod tests;
