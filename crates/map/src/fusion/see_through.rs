@@ -26,8 +26,9 @@ use crate::octree::{for_each_ray_key, TREE_DEPTH};
 
 /// Eq. F.5: every `every`-th point of `points` (world frame, with `labels`; points
 /// [`LABEL_NONE`] were not perceived and are skipped) casts its ray from `origin` to
-/// `margin_m` before the point; each occupied leaf with class evidence on those rays
-/// that no point of `hit_points` falls into gains `q_o = 1` once. Returns the leaves
+/// `margin_m` before the point; each occupied leaf with class evidence whose centre
+/// lies within half a leaf of one of those rays (the ray crosses its inscribed sphere)
+/// and that no point of `points` falls into gains `q_b = 1` once. Returns the leaves
 /// updated. Pruned nodes (several leaves with equal evidence) are left alone.
 pub fn see_through(
     tree: &mut FusedOctree,
@@ -41,6 +42,7 @@ pub fn see_through(
         return 0;
     }
     let coder = *tree.coder();
+    let inner = 0.5 * coder.resolution();
     let mut hit: Vec<u64> = points
         .iter()
         .filter_map(|&p| coder.key_checked_f32(p).map(|k| k.morton()))
@@ -65,7 +67,19 @@ pub fn see_through(
             origin[1] + t * d[1],
             origin[2] + t * d[2],
         ];
-        for_each_ray_key(&coder, origin, end, |k| passed.push(k.morton()));
+        let u = d.map(|v| f64::from(v / len));
+        for_each_ray_key(&coder, origin, end, |k| {
+            // Only leaves the ray crosses through their inscribed sphere (centre
+            // within half a leaf of the ray): one that the ray clips at a corner or an
+            // edge may hold the surface right beside the ray (an object's silhouette).
+            let c = coder.center(k);
+            let v = [0, 1, 2].map(|i| c[i] - f64::from(origin[i]));
+            let along = v[0] * u[0] + v[1] * u[1] + v[2] * u[2];
+            let off2 = v.iter().map(|x| x * x).sum::<f64>() - along * along;
+            if off2 < inner * inner {
+                passed.push(k.morton());
+            }
+        });
     }
     passed.sort_unstable();
     passed.dedup();
@@ -115,7 +129,7 @@ mod tests {
     #[test]
     fn a_leaf_seen_through_loses_its_class_in_three_frames() {
         let mut tree = labelled_leaf(10);
-        let (origin, behind) = ([0.001f32, 0.001, 0.0], [0.001f32, 0.001, 1.5]);
+        let (origin, behind) = ([0.01f32, 0.01, 0.0], [0.01f32, 0.01, 1.5]);
         for k in 0..3 {
             assert_eq!(label(&tree), Some(4), "after {k} frames");
             // Many rays through it in one frame count once.
@@ -135,7 +149,7 @@ mod tests {
     #[test]
     fn unperceived_rays_and_hit_leaves_are_not_seen_through() {
         let mut tree = labelled_leaf(10);
-        let (origin, behind) = ([0.001f32, 0.001, 0.0], [0.001f32, 0.001, 1.5]);
+        let (origin, behind) = ([0.01f32, 0.01, 0.0], [0.01f32, 0.01, 1.5]);
         for _ in 0..5 {
             // Not perceived: no class evidence.
             assert_eq!(
@@ -143,12 +157,16 @@ mod tests {
                 0
             );
             // The leaf itself holds a point of this frame: it is a surface here.
-            let at = [0.001f32, 0.001, 1.0];
+            let at = [0.01f32, 0.01, 1.0];
             let n = see_through(&mut tree, &[behind, at], &[7, LABEL_NONE], origin, 1, 0.06);
             assert_eq!(n, 0);
             // Within the margin of the point: not seen through.
-            let near = [0.001f32, 0.001, 1.05];
+            let near = [0.01f32, 0.01, 1.05];
             assert_eq!(see_through(&mut tree, &[near], &[7], origin, 1, 0.06), 0);
+            // A ray through the leaf's corner (1.27 cm from its centre; half a leaf
+            // is 1 cm): it may pass beside the surface the leaf holds.
+            let (o2, b2) = ([0.001f32, 0.001, 0.0], [0.001f32, 0.001, 1.5]);
+            assert_eq!(see_through(&mut tree, &[b2], &[7], o2, 1, 0.06), 0);
         }
         assert_eq!(label(&tree), Some(4));
     }
