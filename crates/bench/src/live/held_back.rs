@@ -28,11 +28,16 @@
 //!   cells: a wrong label, a missing one and a spurious one all count against it);
 //!   `recall = |{o = q != none}| / |{o != none}|`.
 
-use semcell_core::Pose;
+mod predict;
+pub mod split;
+
 use semcell_core::{ClassTable, Image, LabelImage, RgbdFrame, SegmentedObject, LABEL_NONE};
 use semcell_live::{fused_labels, LiveConfig, LiveError, LiveMap};
-use semcell_map::fusion::{render_expected, FusedOctree};
+use semcell_map::fusion::render_expected;
 use serde::Serialize;
+
+use predict::{ray_cast, warp};
+use split::HeldBackSplit;
 
 /// One held-back frame's figures.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -55,6 +60,29 @@ pub struct HeldBackFrame {
     pub cast_recall: f64,
     /// Recall of the warped labels.
     pub warp_recall: f64,
+    /// The ray-cast map's disagreements with the frame, by kind ([`split`]).
+    pub split: HeldBackSplit,
+    /// The compared grids (row-major, [`HeldBack::stride`] pixels apart, `LABEL_NONE`
+    /// outside the compared cells): the frame's own labels, the splatted map's and
+    /// the warped previous frame's.
+    #[serde(skip)]
+    pub grids: Grids,
+}
+
+/// The label grids of one held-back frame ([`HeldBackFrame::grids`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Grids {
+    /// Grid columns.
+    pub width: u32,
+    /// The frame's own labels.
+    pub own: Vec<u16>,
+    /// The map rendered into the frame.
+    pub map: Vec<u16>,
+    /// The previous frame warped into it.
+    pub warp: Vec<u16>,
+    /// The ray cast's first occupied leaf's depth minus the measured depth, metres
+    /// (NaN where nothing was cast).
+    pub cast_offset_m: Vec<f64>,
 }
 
 /// The held-back figures of one run.
@@ -94,80 +122,6 @@ fn usable(labels: &LabelImage, scores: &Image<f32>, min_score: f32, people: &[u1
             }
         })
         .collect()
-}
-
-/// Eq. H.1: `previous`'s labels warped into `frame`'s grid.
-fn warp(previous: &RgbdFrame, labels: &[u16], frame: &RgbdFrame, stride: u32) -> Vec<u16> {
-    let (gw, gh) = (
-        frame.intrinsics.width.div_ceil(stride),
-        frame.intrinsics.height.div_ceil(stride),
-    );
-    let mut depth = vec![f64::INFINITY; (gw * gh) as usize];
-    let mut out = vec![LABEL_NONE; (gw * gh) as usize];
-    let (Some(from), Some(to)) = (previous.world_from_camera, frame.world_from_camera) else {
-        return out;
-    };
-    let camera_from_previous = to.inverse() * from;
-    let (w, h) = previous.depth.size();
-    let s = f64::from(stride);
-    for y in 0..h {
-        for x in 0..w {
-            let Some(z) = previous.depth_m(x, y) else {
-                continue;
-            };
-            let p = camera_from_previous
-                * previous
-                    .intrinsics
-                    .unproject(f64::from(x), f64::from(y), f64::from(z));
-            let Some((u, v)) = frame.intrinsics.project(p) else {
-                continue;
-            };
-            let (i, j) = ((u / s).round(), (v / s).round());
-            if p.z <= 0.0 || i < 0.0 || j < 0.0 || i >= f64::from(gw) || j >= f64::from(gh) {
-                continue;
-            }
-            let c = (j as u32 * gw + i as u32) as usize;
-            if p.z < depth[c] {
-                depth[c] = p.z;
-                out[c] = labels[(y * w + x) as usize];
-            }
-        }
-    }
-    out
-}
-
-/// Eq. H.3: the winning class of the first occupied leaf of `tree` on the ray of each
-/// of `cells` (grid cell `c` is pixel `((c % gw) s, (c / gw) s)`), up to `max_depth_m`.
-fn ray_cast(
-    tree: &FusedOctree,
-    frame: &RgbdFrame,
-    pose: &Pose,
-    cells: &[usize],
-    gw: u32,
-    stride: u32,
-    max_depth_m: f64,
-) -> Vec<u16> {
-    let mut out = vec![LABEL_NONE; (gw * frame.intrinsics.height.div_ceil(stride)) as usize];
-    let (coder, params) = (tree.coder(), tree.params());
-    let step = 0.5 * tree.resolution();
-    let k = &frame.intrinsics;
-    for &c in cells {
-        let (x, y) = ((c as u32 % gw) * stride, (c as u32 / gw) * stride);
-        let mut z = step;
-        while z < max_depth_m {
-            let p = *pose * k.unproject(f64::from(x), f64::from(y), z);
-            let leaf = coder
-                .key_checked(p.to_array())
-                .and_then(|key| tree.search_key(key))
-                .filter(|(leaf, _)| params.is_occupied(leaf.log_odds));
-            if let Some((leaf, _)) = leaf {
-                out[c] = leaf.label().unwrap_or(LABEL_NONE);
-                break;
-            }
-            z += step;
-        }
-    }
-    out
 }
 
 /// Eq. H.2 over `cells`: `(agreement, recall)`.
@@ -239,7 +193,7 @@ pub fn held_back(
             .map(|&l| if people.contains(&l) { LABEL_NONE } else { l })
             .collect();
         let (map_agreement, map_recall) = agreement(&own, &map_labels, &cells);
-        let cast: Vec<u16> = ray_cast(
+        let leaves = ray_cast(
             map.tree(),
             frame,
             &pose,
@@ -247,12 +201,47 @@ pub fn held_back(
             view.width,
             stride,
             max_depth,
-        )
-        .into_iter()
-        .map(|l| if people.contains(&l) { LABEL_NONE } else { l })
-        .collect();
+        );
+        let cast: Vec<u16> = leaves
+            .iter()
+            .map(|leaf| {
+                let l = leaf
+                    .and_then(|leaf| leaf.payload.label())
+                    .unwrap_or(LABEL_NONE);
+                if people.contains(&l) {
+                    LABEL_NONE
+                } else {
+                    l
+                }
+            })
+            .collect();
         let (cast_agreement, cast_recall) = agreement(&own, &cast, &cells);
         let (warp_agreement, warp_recall) = agreement(&own, &warped, &cells);
+        let mut split = HeldBackSplit::default();
+        for &c in &cells {
+            split.add(
+                own[c],
+                cast[c],
+                warped[c],
+                leaves[c],
+                config.resolution_m,
+                &classes,
+            );
+        }
+        let mut grids = Grids {
+            width: view.width,
+            own: own.clone(),
+            map: vec![LABEL_NONE; own.len()],
+            warp: vec![LABEL_NONE; own.len()],
+            cast_offset_m: leaves
+                .iter()
+                .map(|l| l.map_or(f64::NAN, |l| l.depth_offset_m))
+                .collect(),
+        };
+        for &c in &cells {
+            grids.map[c] = map_labels[c];
+            grids.warp[c] = warped[c];
+        }
         out.push(HeldBackFrame {
             frame: i,
             cells: cells.len(),
@@ -263,6 +252,8 @@ pub fn held_back(
             warp_recall,
             cast_agreement,
             cast_recall,
+            split,
+            grids,
         });
     }
     let n = out.len().max(1) as f64;
@@ -281,36 +272,4 @@ pub fn held_back(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn agreement_worked_by_hand() {
-        let n = LABEL_NONE;
-        // Cells: both 1 (agree), own 1 / predicted 2 (wrong), own 1 / none (missing),
-        // none / predicted 3 (spurious), none / none (not counted), and one cell
-        // outside the compared set.
-        let own = [1, 1, 1, n, n, 1];
-        let predicted = [1, 2, n, 3, n, 1];
-        let (a, r) = agreement(&own, &predicted, &[0, 1, 2, 3, 4]);
-        assert_eq!(a, 1.0 / 4.0);
-        assert_eq!(r, 1.0 / 3.0);
-    }
-
-    #[test]
-    fn a_frame_warped_into_itself_is_itself() {
-        use semcell_core::{Intrinsics, Pose};
-        let k = Intrinsics::new(20.0, 20.0, 7.5, 5.5, 16, 12);
-        let mut depth = Image::filled(16, 12, 1000u16);
-        depth.set(3, 3, 0); // no depth: nothing lands in its cell
-        let frame = RgbdFrame::new(Image::filled(16, 12, [0u8; 3]), depth, 1000.0, k, "f")
-            .unwrap()
-            .with_pose(Pose::IDENTITY);
-        let labels: Vec<u16> = (0..16 * 12).map(|i| (i % 7) as u16).collect();
-        let warped = warp(&frame, &labels, &frame, 1);
-        for (c, (&w, &l)) in warped.iter().zip(&labels).enumerate() {
-            let expected = if c == 3 * 16 + 3 { LABEL_NONE } else { l };
-            assert_eq!(w, expected, "cell {c}");
-        }
-    }
-}
+mod tests;

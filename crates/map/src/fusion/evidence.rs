@@ -22,6 +22,14 @@ pub const TOP_K: usize = 4;
 pub const STEP: f32 = 0.2;
 /// The clamp `C` on the log-evidence gap to the best class (Eq. F.4).
 pub const CLAMP: f32 = 4.0;
+/// `C_b` of Eq. F.4b: how far "no object" may lead the best class, half a frame of
+/// certain evidence (`ln(1 / STEP) / 2`): a detection scored above 0.5 wins a leaf back
+/// from background in one frame, a weaker one in two, however many frames saw nothing
+/// there (a detector's misses repeat from frame to frame, they are not independent
+/// evidence).
+pub const BACKGROUND_LEAD: f32 = 0.804_719;
+
+use super::LABEL_BACKGROUND;
 
 /// Sparse top-k log-evidence with an "other" mass (see the module docs). The default
 /// is "no evidence": nothing tracked, `l_o = 0`.
@@ -57,15 +65,17 @@ impl ClassEvidence {
     }
 
     /// The winning class: the tracked class with the highest log-evidence (smaller id
-    /// on ties) when it beats "other"; `None` without evidence or when "other" leads.
+    /// on ties) when it beats "other" and "no object"; `None` without evidence or when
+    /// either leads.
     pub fn label(&self) -> Option<u16> {
         let mut best: Option<(u16, f32)> = None;
-        for (c, l) in self.entries() {
+        for (c, l) in self.entries().filter(|&(c, _)| c != LABEL_BACKGROUND) {
             if best.is_none_or(|(bc, bl)| l > bl || (l == bl && c < bc)) {
                 best = Some((c, l));
             }
         }
-        best.filter(|&(_, l)| l > self.other).map(|(c, _)| c)
+        let beaten = self.other.max(self.background());
+        best.filter(|&(_, l)| l > beaten).map(|(c, _)| c)
     }
 
     /// The normalised probability of `class` over the tracked classes and "other"
@@ -108,13 +118,26 @@ impl ClassEvidence {
     }
 
     /// [`ClassEvidence::update`] with the background share `q_other` (`sum q_c +
-    /// q_other <= 1`), which gains "other" `q_other ln(1 / STEP)`.
+    /// q_other <= 1`): "no object" is tracked as an entry of its own
+    /// ([`LABEL_BACKGROUND`], never evicted, never a label) that gains `q_other ln(1 /
+    /// STEP)` (Eq. F.3), so a class seen for the first time enters at the untracked
+    /// classes' level `l_o`, not at the level the frames that saw nothing there gave
+    /// "no object"; and "no object" leads the best class by at most
+    /// [`BACKGROUND_LEAD`] (Eq. F.4b).
     pub fn update_with_other(&mut self, q: &[(u16, f32)], q_other: f32) {
         // Eq. F.2: evidence relative to "other", positive for every labelled point.
         let lambda = |v: f32| v.clamp(0.0, 1.0) * (1.0 / STEP).ln();
         // Start tracking observed classes at the "other" level, evicting the weakest
-        // tracked class into "other" when full (the largest q first).
-        let mut observed: Vec<(u16, f32)> = q.iter().copied().filter(|&(_, v)| v > 0.0).collect();
+        // tracked class into "other" when full (the largest q first; background is
+        // tracked like a class but never evicted).
+        let mut observed: Vec<(u16, f32)> = q
+            .iter()
+            .copied()
+            .filter(|&(c, v)| v > 0.0 && c != LABEL_BACKGROUND)
+            .collect();
+        if q_other > 0.0 {
+            observed.push((LABEL_BACKGROUND, q_other));
+        }
         observed.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
         for &(c, _) in observed.iter().take(TOP_K) {
             if self.entries().any(|(t, _)| t == c) {
@@ -128,7 +151,10 @@ impl ClassEvidence {
                 self.len += 1;
             } else {
                 let weakest = (0..TOP_K)
-                    .filter(|&i| !observed.iter().any(|&(o, _)| o == self.ids[i]))
+                    .filter(|&i| {
+                        self.ids[i] != LABEL_BACKGROUND
+                            && !observed.iter().any(|&(o, _)| o == self.ids[i])
+                    })
                     .min_by(|&a, &b| self.log_evidence[a].total_cmp(&self.log_evidence[b]));
                 let Some(i) = weakest else { continue };
                 self.other = self.other.max(self.log_evidence[i]);
@@ -138,133 +164,44 @@ impl ClassEvidence {
         }
         // Eq. F.3: add the frame's evidence (unobserved classes: 0).
         for i in 0..self.len as usize {
-            let v = q
+            let v = observed
                 .iter()
                 .find(|&&(c, _)| c == self.ids[i])
                 .map_or(0.0, |&(_, v)| v);
             self.log_evidence[i] += lambda(v);
         }
-        self.other += lambda(q_other);
         // Eq. F.4: best at 0, gaps clamped at -CLAMP.
-        let m = self.log_evidence[..self.len as usize]
+        let n = self.len as usize;
+        let m = self.log_evidence[..n]
             .iter()
             .copied()
             .fold(self.other, f32::max);
-        for l in &mut self.log_evidence[..self.len as usize] {
+        for l in &mut self.log_evidence[..n] {
             *l = (*l - m).max(-CLAMP);
         }
         self.other = (self.other - m).max(-CLAMP);
+        // Eq. F.4b: "no object" leads every class by at most BACKGROUND_LEAD: when it
+        // leads by more, the classes (tracked and untracked) are raised together.
+        let best_class = (0..n)
+            .filter(|&i| self.ids[i] != LABEL_BACKGROUND)
+            .map(|i| self.log_evidence[i])
+            .fold(self.other, f32::max);
+        let background = self.log_evidence(LABEL_BACKGROUND);
+        let raise = background - BACKGROUND_LEAD - best_class;
+        if raise > 0.0 {
+            for i in (0..n).filter(|&i| self.ids[i] != LABEL_BACKGROUND) {
+                self.log_evidence[i] += raise;
+            }
+            self.other += raise;
+        }
+    }
+
+    /// The log-evidence of "no object" ([`LABEL_BACKGROUND`]; "other"'s when the leaf
+    /// was never seen as background).
+    pub fn background(&self) -> f32 {
+        self.log_evidence(LABEL_BACKGROUND)
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn one_frame_worked_by_hand() {
-        let mut e = ClassEvidence::default();
-        // q = 0.75 of class 7: lambda_7 = 0.75 ln 5 = 1.2071, lambda_o = 0; shifted by
-        // the max: l_7 = 0, l_o = -0.75 ln 5.
-        e.update(&[(7, 0.75)]);
-        // Tolerance: f32 logarithms, a few ulps.
-        assert!((e.log_evidence(7) - 0.0).abs() < 1e-6);
-        assert!((e.other() + 0.75 * 5f32.ln()).abs() < 1e-6, "{e:?}");
-        assert_eq!(e.label(), Some(7));
-        // p_7 = 1 / (1 + 5^-0.75) = 1 / 1.29907.
-        assert!((e.probability(7) - 1.0 / (1.0 + 5f64.powf(-0.75))).abs() < 1e-6);
-    }
-
-    /// Regression: under the floored likelihood `ln(eps + (1 - eps) q)` a detection
-    /// scored below 0.5 gave "other" more evidence than its class, so apc_shelf's many
-    /// 0.3-0.5 detections never labelled a leaf.
-    #[test]
-    fn a_weak_detection_is_evidence_for_its_class() {
-        let mut e = ClassEvidence::default();
-        e.update(&[(7, 0.35)]);
-        assert_eq!(e.label(), Some(7), "{e:?}");
-        // Gap 0.35 ln 5 = 0.5633 (f32 tolerance).
-        assert!((e.other() + 0.35 * 5f32.ln()).abs() < 1e-6, "{e:?}");
-        // Two weak frames of another class beat one of it.
-        e.update(&[(9, 0.35)]);
-        e.update(&[(9, 0.35)]);
-        assert_eq!(e.label(), Some(9), "{e:?}");
-    }
-
-    #[test]
-    fn background_wins_a_leaf_back_from_a_class() {
-        let mut e = ClassEvidence::default();
-        for _ in 0..10 {
-            e.update(&[(4, 1.0)]);
-        }
-        // Seen three times more as perceived background (q_o = 1): the gap of 4 is
-        // closed after 3 * 1.609 = 4.83.
-        for k in 0..3 {
-            assert_eq!(e.label(), Some(4), "after {k} background frames");
-            e.update_with_other(&[], 1.0);
-        }
-        assert_eq!(e.label(), None, "{e:?}");
-    }
-
-    #[test]
-    fn one_frame_moves_a_gap_by_at_most_ln_one_over_step() {
-        let bound = (1.0 / STEP).ln() + 1e-5; // f32 rounding
-        let observations: [(&[(u16, f32)], f32); 7] = [
-            (&[(1, 1.0)], 0.0),
-            (&[(2, 1.0)], 0.0),
-            (&[(1, 0.5), (2, 0.5)], 0.0),
-            (&[(3, 0.9), (4, 0.1)], 0.0),
-            (&[(2, 0.3)], 0.7),
-            (&[], 1.0),
-            (&[(5, 0.2)], 0.0),
-        ];
-        let mut e = ClassEvidence::default();
-        for (k, (q, q_o)) in observations.iter().cycle().take(50).enumerate() {
-            let before = e;
-            e.update_with_other(q, *q_o);
-            // Class 99 is never observed: its log-evidence is "other"'s. A class
-            // evicted into "other" (or entering at its level) this frame is left out:
-            // eviction moves no evidence, it forgets.
-            let tracked = |x: &ClassEvidence, c: u16| c == 99 || x.entries().any(|(t, _)| t == c);
-            let kept: Vec<u16> = [1, 2, 3, 4, 5, 99u16]
-                .into_iter()
-                .filter(|&c| tracked(&before, c) && tracked(&e, c))
-                .collect();
-            for &a in &kept {
-                for &b in &kept {
-                    let gap = |x: &ClassEvidence| x.log_evidence(a) - x.log_evidence(b);
-                    let moved = (gap(&e) - gap(&before)).abs();
-                    assert!(moved <= bound, "frame {k}, classes {a} {b}: {moved}");
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn a_label_is_won_back_in_three_frames_whatever_the_history() {
-        let mut e = ClassEvidence::default();
-        for _ in 0..1000 {
-            e.update(&[(3, 1.0)]);
-        }
-        assert_eq!(e.label(), Some(3));
-        assert_eq!(e.other(), -CLAMP, "clamped");
-        e.update(&[(5, 1.0)]);
-        assert_eq!(e.label(), Some(3));
-        e.update(&[(5, 1.0)]);
-        assert_eq!(e.label(), Some(3), "gap 4 - 2 * 1.609 = 0.78 left");
-        e.update(&[(5, 1.0)]);
-        assert_eq!(e.label(), Some(5));
-    }
-
-    #[test]
-    fn only_top_k_classes_are_tracked() {
-        let mut e = ClassEvidence::default();
-        for c in 1..=6u16 {
-            e.update(&[(c, 1.0)]);
-        }
-        assert_eq!(e.entries().count(), TOP_K);
-        // The newest class wins; evicted ones live on in "other".
-        assert_eq!(e.label(), Some(6));
-        assert!(e.entries().all(|(_, l)| (-CLAMP..=0.0).contains(&l)));
-    }
-}
+mod tests;
