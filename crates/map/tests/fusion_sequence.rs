@@ -161,11 +161,12 @@ fn map_file_round_trips_and_refuses_damage() {
         "{err}"
     );
     let mut old = bytes.clone();
-    old[fusion::MAP_MAGIC.len()] = 0; // version 0
+    // Version 1: "no object" kept in "other" (before Eq. F.4b).
+    old[fusion::MAP_MAGIC.len()] = 1;
     std::fs::write(&path, &old).unwrap();
     let err = fusion::load(&path).unwrap_err().to_string();
     assert!(
-        err.contains("map.semcell") && err.contains("version 0"),
+        err.contains("map.semcell") && err.contains("version 1, this build reads version 2"),
         "{err}"
     );
     std::fs::write(&path, &bytes[..bytes.len() - 3]).unwrap();

@@ -16,8 +16,10 @@ use crate::octree::{OccupancyConfig, Octree, TREE_DEPTH};
 
 /// First bytes of a fused map file.
 pub const MAP_MAGIC: &[u8] = b"semcell fused map\n";
-/// The version this build writes and reads.
-pub const MAP_FORMAT_VERSION: u32 = 1;
+/// The version this build writes and reads. Version 2: "no object" is an entry of its
+/// own ([`super::LABEL_BACKGROUND`], Eq. F.4b); version 1 kept it in "other", so its
+/// evidence means something else and is refused, not reinterpreted.
+pub const MAP_FORMAT_VERSION: u32 = 2;
 
 /// Errors saving or loading a fused map.
 #[derive(Debug, thiserror::Error)]
