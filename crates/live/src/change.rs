@@ -40,26 +40,26 @@ impl LiveMap {
             if seen.get(k).copied().unwrap_or(false) || !self.instances[k].state.is_live() {
                 continue;
             }
-            let class_id = self.classes.id(&self.instances[k].class).unwrap_or(0);
+            let class_ids = self.instances[k].class_ids(&self.classes);
             let cells: Vec<OcTreeKey> = self.instances[k]
                 .core_leaves
                 .iter()
                 .map(|&m| OcTreeKey::from_morton(m))
                 .collect();
-            let votes = depth_votes(frame, labels, &coder, &cells, class_id, excluded, tol);
+            let votes = depth_votes(frame, labels, &coder, &cells, &class_ids, excluded, tol);
             let inst = &mut self.instances[k];
             match votes.verdict(MIN_TEST_CELLS) {
                 Some(true) => inst.absent_votes += 1,
                 Some(false) => inst.absent_votes = 0,
                 None => {}
             }
-            tracing::trace!(id = inst.id, ?votes, "change test");
+            tracing::debug!(frame = i, id = inst.id, class = %inst.class, ?votes, absent_votes = inst.absent_votes, "change test");
             if inst.absent_votes >= self.config.absent_frames {
                 inst.state = InstanceState::Absent;
                 inst.state_frame = i;
                 // Its cells that still hold its class (the ones now showing what was
                 // under it keep that).
-                let still = inst.core_keys(&self.tree, class_id);
+                let still = inst.core_keys(&self.tree, &inst.class_ids(&self.classes));
                 clear_keys(&mut self.tree, &still);
                 report.absent.push(inst.id);
                 gone.push(inst.id);
@@ -88,13 +88,13 @@ impl LiveMap {
             {
                 continue;
             }
-            let class_id = self.classes.id(&self.instances[k].class).unwrap_or(0);
+            let class_ids = self.instances[k].class_ids(&self.classes);
             let cells: Vec<OcTreeKey> = self.instances[k]
                 .leaves
                 .iter()
                 .map(|&(m, _)| OcTreeKey::from_morton(m))
                 .collect();
-            let votes = depth_votes(frame, labels, &coder, &cells, class_id, excluded, tol);
+            let votes = depth_votes(frame, labels, &coder, &cells, &class_ids, excluded, tol);
             if votes.verdict(MIN_TEST_CELLS).is_some() {
                 self.instances[k].misses += 1;
             }
@@ -117,8 +117,8 @@ impl LiveMap {
             .filter(|t| t.state == InstanceState::Tentative && t.observations >= need)
             .filter(|t| f64::from(t.observations) >= ratio * f64::from(t.observations + t.misses))
             .filter(|t| {
-                let id = self.classes.id(&t.class).unwrap_or(0);
-                !t.core_keys(&self.tree, id).is_empty()
+                !t.core_keys(&self.tree, &t.class_ids(&self.classes))
+                    .is_empty()
             })
             .map(|t| t.id)
             .collect();
@@ -178,7 +178,6 @@ impl LiveMap {
         };
         let n = self.instances.remove(pos);
         let i = self.frames;
-        let class_id = self.classes.id(&n.class).unwrap_or(0);
         if let Some(a) = self.instances.iter_mut().find(|t| t.id == old) {
             a.moved_from_world = Some(a.centroid_world);
             a.leaves = n.leaves;
@@ -193,7 +192,9 @@ impl LiveMap {
             a.state_frame = i;
             a.absent_votes = 0;
             a.misses = 0;
-            a.update_geometry(&self.tree, class_id);
+            a.recompute_class();
+            let ids = a.class_ids(&self.classes);
+            a.update_geometry(&self.tree, &ids);
             report.moved.push(old);
             tracing::info!(id = old, from = ?a.moved_from_world, to = ?a.centroid_world, "instance moved");
         }
@@ -209,8 +210,7 @@ impl LiveMap {
             if !t.state.is_live() {
                 return true;
             }
-            let id = classes.id(&t.class).unwrap_or(0);
-            let keep = !t.core_keys(tree, id).is_empty();
+            let keep = !t.core_keys(tree, &t.class_ids(classes)).is_empty();
             if !keep {
                 report.dropped.push(t.id);
             }
@@ -218,40 +218,62 @@ impl LiveMap {
         });
     }
 
-    /// Merges instances of one class whose core cells overlap by `merge_overlap` of the
-    /// smaller (the later into the earlier).
+    /// Merges duplicates, the later into the earlier: two instances of one class whose
+    /// core cells overlap by `merge_overlap` of the smaller core, or two of different
+    /// instance classes (a detector that flips an object's class starts an instance per
+    /// class) whose occupied cells overlap by `merge_overlap` of the larger set (both
+    /// hold about the same cells). The kept one's class is the merged histogram's mode.
     pub(crate) fn merge_duplicates(&mut self, report: &mut FrameReport) {
+        let params = *self.tree.params();
         loop {
-            let cores: Vec<Vec<u64>> = self
+            let cells: Vec<(Vec<u64>, Vec<u64>)> = self
                 .instances
                 .iter()
                 .map(|t| {
                     if t.state == InstanceState::Absent {
-                        return Vec::new();
+                        return (Vec::new(), Vec::new());
                     }
-                    let id = self.classes.id(&t.class).unwrap_or(0);
-                    let mut v: Vec<u64> = t
-                        .core_keys(&self.tree, id)
+                    let mut core: Vec<u64> = t
+                        .core_keys(&self.tree, &t.class_ids(&self.classes))
                         .into_iter()
                         .map(OcTreeKey::morton)
                         .collect();
-                    v.sort_unstable();
-                    v
+                    core.sort_unstable();
+                    let occupied: Vec<u64> = t
+                        .leaves
+                        .iter()
+                        .map(|&(m, _)| m)
+                        .filter(|&m| {
+                            self.tree
+                                .search_key(OcTreeKey::from_morton(m))
+                                .is_some_and(|(p, _)| params.is_occupied(p.log_odds))
+                        })
+                        .collect();
+                    (core, occupied)
                 })
                 .collect();
+            let shared =
+                |a: &[u64], b: &[u64]| a.iter().filter(|m| b.binary_search(m).is_ok()).count();
             let mut pair = None;
             'outer: for a in 0..self.instances.len() {
                 for b in a + 1..self.instances.len() {
                     let (ta, tb) = (&self.instances[a], &self.instances[b]);
-                    if ta.class != tb.class || cores[a].is_empty() || cores[b].is_empty() {
-                        continue;
-                    }
-                    let both = cores[a]
-                        .iter()
-                        .filter(|m| cores[b].binary_search(m).is_ok())
-                        .count();
-                    let smaller = cores[a].len().min(cores[b].len());
-                    if both as f64 >= self.config.merge_overlap * smaller as f64 {
+                    let duplicate = if ta.class == tb.class {
+                        let (ca, cb) = (&cells[a].0, &cells[b].0);
+                        let smaller = ca.len().min(cb.len());
+                        smaller > 0
+                            && shared(ca, cb) as f64 >= self.config.merge_overlap * smaller as f64
+                    } else if self.is_instance_class(&ta.class) && self.is_instance_class(&tb.class)
+                    {
+                        let (oa, ob) = (&cells[a].1, &cells[b].1);
+                        let larger = oa.len().max(ob.len());
+                        !oa.is_empty()
+                            && !ob.is_empty()
+                            && shared(oa, ob) as f64 >= self.config.merge_overlap * larger as f64
+                    } else {
+                        false
+                    };
+                    if duplicate {
                         pair = Some((a, b));
                         break 'outer;
                     }
@@ -267,19 +289,20 @@ impl LiveMap {
                     (b, a)
                 };
             let d = self.instances[drop].clone();
-            let class_id = self.classes.id(&d.class).unwrap_or(0);
             let k = &mut self.instances[keep];
             k.add_leaves(&d.leaves);
             for (c, n) in d.class_histogram {
                 *k.class_histogram.entry(c).or_insert(0) += n;
             }
+            k.recompute_class();
             k.observations = k.observations.max(d.observations);
             k.first_seen_frame = k.first_seen_frame.min(d.first_seen_frame);
             k.last_seen_frame = k.last_seen_frame.max(d.last_seen_frame);
             if d.state.is_live() && k.state == InstanceState::Tentative {
                 k.state = d.state;
             }
-            k.update_geometry(&self.tree, class_id);
+            let ids = k.class_ids(&self.classes);
+            k.update_geometry(&self.tree, &ids);
             report.merged.push((k.id, d.id));
             self.instances.remove(drop);
         }

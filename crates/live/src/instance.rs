@@ -147,6 +147,19 @@ impl Instance {
     /// Counts one more observation of class `class` and re-derives the class.
     pub fn count_class(&mut self, class: &str) {
         *self.class_histogram.entry(class.to_string()).or_insert(0) += 1;
+        self.recompute_class();
+    }
+
+    /// The ids in `classes` of the classes it was observed as.
+    pub fn class_ids(&self, classes: &semcell_core::ClassTable) -> Vec<u16> {
+        self.class_histogram
+            .keys()
+            .filter_map(|c| classes.id(c))
+            .collect()
+    }
+
+    /// Re-derives the class: the histogram's most frequent (the first name on ties).
+    pub fn recompute_class(&mut self) {
         if let Some((c, _)) = self
             .class_histogram
             .iter()
@@ -156,26 +169,30 @@ impl Instance {
         }
     }
 
-    /// Its cells that `tree` holds occupied with class id `class_id` (the core of
-    /// the instance: cells on its outline that hold more of the background drop out).
-    pub fn core_keys(&self, tree: &FusedOctree, class_id: u16) -> Vec<OcTreeKey> {
+    /// Its cells that `tree` holds occupied with one of the class ids `class_ids` (the
+    /// classes it was observed as: a detector that flips an object's class labels some
+    /// of its cells with the other; the core of the instance: cells on its outline that
+    /// hold more of the background drop out).
+    pub fn core_keys(&self, tree: &FusedOctree, class_ids: &[u16]) -> Vec<OcTreeKey> {
         let params = *tree.params();
         self.leaves
             .iter()
             .map(|&(m, _)| OcTreeKey::from_morton(m))
             .filter(|&k| {
                 tree.search_key(k).is_some_and(|(p, _)| {
-                    params.is_occupied(p.log_odds) && p.label() == Some(class_id)
+                    params.is_occupied(p.log_odds)
+                        && p.label().is_some_and(|l| class_ids.contains(&l))
                 })
             })
             .collect()
     }
 
-    /// Re-derives centroid, extent and oriented box from the core cells' centres;
+    /// Re-derives centroid, extent and oriented box from the core cells' centres (of
+    /// the classes `class_ids`, [`Instance::core_keys`]);
     /// keeps the old values when there are none.
-    pub fn update_geometry(&mut self, tree: &FusedOctree, class_id: u16) {
+    pub fn update_geometry(&mut self, tree: &FusedOctree, class_ids: &[u16]) {
         let coder = tree.coder();
-        let core = self.core_keys(tree, class_id);
+        let core = self.core_keys(tree, class_ids);
         if core.is_empty() {
             return;
         }

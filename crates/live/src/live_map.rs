@@ -17,7 +17,7 @@ use serde::Serialize;
 
 use super::instance::{Instance, InstanceState};
 use super::observe::{prepare, with_background, Observation, Perceived};
-use super::project::{overlap, projected_mask};
+use super::project::{overlap, overlap_of_larger, projected_mask};
 use super::{LiveConfig, LiveError};
 
 /// What one frame changed.
@@ -129,10 +129,6 @@ impl LiveMap {
         v
     }
 
-    fn class_id(&self, class: &str) -> u16 {
-        self.classes.id(class).unwrap_or(0)
-    }
-
     fn excluded(&mut self) -> Vec<u16> {
         let names = self.config.person_classes.clone();
         names.iter().map(|c| self.classes.intern(c)).collect()
@@ -185,7 +181,11 @@ impl LiveMap {
 
         let mut seen = vec![false; self.instances.len()];
         for (o, obs) in perception.observations.iter().enumerate() {
-            let class_id = self.class_id(&obs.class);
+            let matched = matches
+                .iter()
+                .find(|m| m.0 == o)
+                .map(|m| self.instances[m.1].id);
+            tracing::debug!(frame = i, class = %obs.class, centroid = ?obs.centroid_world, cells = obs.cells.len(), ?matched, "observation");
             match matches.iter().find(|m| m.0 == o) {
                 Some(&(_, k)) => {
                     seen[k] = true;
@@ -193,20 +193,21 @@ impl LiveMap {
                     let inst = &mut self.instances[k];
                     inst.add_leaves(&obs.cells);
                     inst.count_class(&obs.class);
+                    let ids = inst.class_ids(&self.classes);
                     if inst.last_seen_frame != i {
                         inst.observations += 1;
                     }
                     inst.last_seen_frame = i;
                     inst.last_seen_s = time;
                     inst.absent_votes = 0;
-                    inst.update_geometry(&self.tree, class_id);
+                    inst.update_geometry(&self.tree, &ids);
                 }
                 None => {
                     let mut inst = Instance::new(self.next_id, &obs.class, i, time);
                     self.next_id += 1;
                     inst.add_leaves(&obs.cells);
                     inst.centroid_world = obs.centroid_world;
-                    inst.update_geometry(&self.tree, class_id);
+                    inst.update_geometry(&self.tree, &inst.class_ids(&self.classes));
                     report.created.push(inst.id);
                     self.instances.push(inst);
                     seen.push(true);
@@ -231,19 +232,32 @@ impl LiveMap {
         Ok(report)
     }
 
-    /// `(observation, instance index)` pairs, greedily by mask overlap.
+    /// True for the classes that make instances (neither people nor static objects).
+    pub(crate) fn is_instance_class(&self, class: &str) -> bool {
+        !(self.config.person_classes.iter().any(|c| c == class)
+            || self.config.static_classes.iter().any(|c| c == class))
+    }
+
+    /// `(observation, instance index)` pairs, greedily: first the pairs of one class
+    /// by mask overlap (of the smaller mask), then pairs of two instance classes whose
+    /// masks overlap by `min_overlap` of the larger (the detector flipped the class of
+    /// an object it saw before: both masks cover about the same pixels).
     fn associate(&self, frame: &RgbdFrame, observations: &[Observation]) -> Vec<(usize, usize)> {
         let coder = *self.tree.coder();
         let tol = self.config.surface_tolerance_m;
-        let mut candidates: Vec<(f64, usize, usize)> = Vec::new();
+        let mut candidates: Vec<(bool, f64, usize, usize)> = Vec::new();
         for (k, inst) in self.instances.iter().enumerate() {
             if !(inst.state.is_live() || inst.state == InstanceState::Tentative) {
                 continue;
             }
-            if !observations.iter().any(|o| o.class == inst.class) {
+            let flip_ok = self.is_instance_class(&inst.class);
+            if !observations
+                .iter()
+                .any(|o| o.class == inst.class || (flip_ok && self.is_instance_class(&o.class)))
+            {
                 continue;
             }
-            let mut cells = inst.core_keys(&self.tree, self.class_id(&inst.class));
+            let mut cells = inst.core_keys(&self.tree, &inst.class_ids(&self.classes));
             if cells.is_empty() {
                 cells = inst
                     .leaves
@@ -254,20 +268,30 @@ impl LiveMap {
             let projected = projected_mask(frame, &coder, &cells, tol);
             let reach = 0.5 * inst.extent_m.max_element() + 0.15;
             for (o, obs) in observations.iter().enumerate() {
-                if obs.class != inst.class
+                let same = obs.class == inst.class;
+                if !(same || (flip_ok && self.is_instance_class(&obs.class)))
                     || (obs.centroid_world - inst.centroid_world).length() > reach
                 {
                     continue;
                 }
-                let score = overlap(&projected, &obs.mask);
+                let score = if same {
+                    overlap(&projected, &obs.mask)
+                } else {
+                    overlap_of_larger(&projected, &obs.mask)
+                };
                 if score >= self.config.min_overlap {
-                    candidates.push((score, o, k));
+                    candidates.push((same, score, o, k));
                 }
             }
         }
-        candidates.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+        candidates.sort_by(|a, b| {
+            b.0.cmp(&a.0)
+                .then(b.1.total_cmp(&a.1))
+                .then(a.2.cmp(&b.2))
+                .then(a.3.cmp(&b.3))
+        });
         let mut out: Vec<(usize, usize)> = Vec::new();
-        for (_, o, k) in candidates {
+        for (_, _, o, k) in candidates {
             if out.iter().all(|&(oo, kk)| oo != o && kk != k) {
                 out.push((o, k));
             }

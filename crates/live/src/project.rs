@@ -139,14 +139,31 @@ pub fn overlap(a: &Mask, b: &Mask) -> f64 {
     }
 }
 
-/// The change test of `cells` (an instance of class id `class_id`) against the
-/// frame's depth and perceived labels.
+/// Overlap of two masks as a fraction of the larger (0 when either is empty): high only
+/// when both cover about the same pixels.
+pub fn overlap_of_larger(a: &Mask, b: &Mask) -> f64 {
+    let (mut both, mut na, mut nb) = (0usize, 0usize, 0usize);
+    for (&x, &y) in a.pixels().iter().zip(b.pixels()) {
+        na += usize::from(x);
+        nb += usize::from(y);
+        both += usize::from(x && y);
+    }
+    if na == 0 || nb == 0 {
+        0.0
+    } else {
+        both as f64 / na.max(nb) as f64
+    }
+}
+
+/// The change test of `cells` (an instance observed as the class ids `class_ids`:
+/// a label of any of them at its surface is its own) against the frame's depth and
+/// perceived labels.
 pub fn depth_votes(
     frame: &RgbdFrame,
     labels: &LabelImage,
     coder: &KeyCoder,
     cells: &[OcTreeKey],
-    class_id: u16,
+    class_ids: &[u16],
     excluded: &[u16],
     tol_m: f64,
 ) -> DepthVotes {
@@ -164,7 +181,7 @@ pub fn depth_votes(
             votes.in_front += 1;
         } else if d > p.z + tol_m {
             votes.seen_through += 1;
-        } else if label != LABEL_NONE && label != class_id {
+        } else if label != LABEL_NONE && !class_ids.contains(&label) {
             votes.other_class += 1;
         } else {
             votes.at_surface += 1;
@@ -216,7 +233,7 @@ mod tests {
             .unwrap()
             .with_pose(Pose::IDENTITY);
             let labels = Image::filled(21, 21, label);
-            depth_votes(&frame, &labels, &coder, &[key], 7, &[9], 0.02)
+            depth_votes(&frame, &labels, &coder, &[key], &[7], &[9], 0.02)
         };
         assert_eq!(vote(z - 0.1, 0).in_front, 1);
         assert_eq!(vote(z + 0.1, 0).seen_through, 1);

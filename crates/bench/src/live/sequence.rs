@@ -77,6 +77,9 @@ pub struct Figures {
     pub steady_one_instance: usize,
     /// Changes of the instance nearest a steady tool's truth over the run.
     pub id_switches: usize,
+    /// Per steady tool: its class and `(frame, instance id)` each time the live instance
+    /// nearest its truth changed (the id switches, frame by frame).
+    pub steady_id_history: Vec<(String, Vec<(usize, u32)>)>,
     /// The largest distance between a steady tool's instance centroid and its truth.
     pub worst_centroid_error_m: f64,
     /// Per steady tool with one instance: its centroid error.
@@ -89,6 +92,11 @@ pub struct Figures {
     pub detections: BTreeMap<String, usize>,
     /// Per steady tool, what the perceiver saw of it (whole-frame runs only).
     pub steady_seen: Vec<ToolSeen>,
+    /// The sequence's scripted events (classes, frames, places).
+    pub events: Vec<semcell_synth::ScriptedEvent>,
+    /// The instance taken for the removed, moved and occluded tools (the live one
+    /// nearest each the frame before its event), by event name.
+    pub event_instances: Vec<(String, Option<u32>)>,
     /// Frames from the removed tool's place coming into view to its instance absent.
     pub removed_absent_after: Option<usize>,
     /// Leaves labelled as the removed tool before its removal.
@@ -143,6 +151,7 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
     let mut fig = Figures::default();
     let steady = seq.steady_tools();
     let mut steady_ids: Vec<Vec<u32>> = vec![Vec::new(); steady.len()];
+    let mut steady_history: Vec<Vec<(usize, u32)>> = vec![Vec::new(); steady.len()];
     let mut removed_id = None;
     let mut removed_cells: Vec<(DVec3, bool)> = Vec::new();
     let removed_view =
@@ -203,6 +212,7 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
             if let Some(i) = nearest(&map, &t.class, t.centroid_world, 0.15) {
                 if steady_ids[k].last() != Some(&i) {
                     steady_ids[k].push(i);
+                    steady_history[k].push((f, i));
                 }
             }
         }
@@ -306,6 +316,8 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
     for (k, ids) in steady_ids.iter().enumerate() {
         let t = seq.truth[n - 1].get(steady[k]).unwrap();
         fig.steady_found.push((t.class.clone(), !ids.is_empty()));
+        fig.steady_id_history
+            .push((t.class.clone(), steady_history[k].clone()));
         if ids.is_empty() {
             continue; // never confirmed near its truth: counted below as a miss
         }
@@ -335,6 +347,12 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
         fig.moved_reported = i.state == InstanceState::Moved;
         fig.moved_error_m = (i.centroid_world - moved.to_centroid_world.unwrap()).length();
     }
+    fig.events = seq.events.clone();
+    fig.event_instances = vec![
+        ("removed".into(), removed_id),
+        ("moved".into(), moved_id),
+        ("occluded".into(), hidden_id),
+    ];
     fig.occluded_kept =
         hidden_id.is_some_and(|id| map.instance(id).is_some_and(|i| i.state.is_live()));
     fig.occluded_frames = hidden.until.unwrap() - hidden.frame;
