@@ -14,6 +14,10 @@ use super::project::depth_votes;
 /// Fewest cells that must meet a measurement for a change test to count.
 const MIN_TEST_CELLS: usize = 4;
 
+/// Centroids nearer than this are one place (a new instance there is the absent one
+/// again); farther, a new one of its class and size is it moved, metres.
+const SAME_PLACE_M: f64 = 0.1;
+
 /// True when two extents describe objects of about one size: the largest dimensions
 /// within a factor of 2 (shells seen from different sides differ that much).
 fn similar_size(a: &Instance, b: &Instance) -> bool {
@@ -127,16 +131,32 @@ impl LiveMap {
             let Some(new) = self.instance(id).cloned() else {
                 continue;
             };
+            // The absence was false (a detector that missed it for a few frames while
+            // the support's mask covered its place): the instance confirmed at an
+            // absent one's own place, of a class it was observed as, is that one again.
+            let again = self
+                .instances
+                .iter()
+                .filter(|a| a.state == InstanceState::Absent)
+                .filter(|a| a.class_histogram.contains_key(&new.class))
+                .filter(|a| i - a.state_frame <= window)
+                .filter(|a| (a.centroid_world - new.centroid_world).length() <= SAME_PLACE_M)
+                .max_by_key(|a| a.state_frame)
+                .map(|a| a.id);
+            if let Some(old) = again {
+                self.take_over(old, id, false, report);
+                continue;
+            }
             let old = self
                 .instances
                 .iter()
                 .filter(|a| a.state == InstanceState::Absent && a.class == new.class)
                 .filter(|a| i - a.state_frame <= window && similar_size(a, &new))
-                .filter(|a| (a.centroid_world - new.centroid_world).length() > 0.1)
+                .filter(|a| (a.centroid_world - new.centroid_world).length() > SAME_PLACE_M)
                 .max_by_key(|a| a.state_frame)
                 .map(|a| a.id);
             match old {
-                Some(old) => self.become_moved(old, id, report),
+                Some(old) => self.take_over(old, id, true, report),
                 None => {
                     if let Some(t) = self.instances.iter_mut().find(|t| t.id == id) {
                         t.state = InstanceState::Confirmed;
@@ -163,23 +183,27 @@ impl LiveMap {
             })
             .filter(|n| n.first_seen_frame > old.last_seen_frame)
             .filter(|n| self.frames - n.first_seen_frame <= window && similar_size(&old, n))
-            .filter(|n| (n.centroid_world - old.centroid_world).length() > 0.1)
+            .filter(|n| (n.centroid_world - old.centroid_world).length() > SAME_PLACE_M)
             .min_by_key(|n| n.first_seen_frame)
             .map(|n| n.id);
         if let Some(new) = new {
-            self.become_moved(absent_id, new, report);
+            self.take_over(absent_id, new, true, report);
         }
     }
 
-    /// Instance `old` takes over `new` (its new place) and is reported moved.
-    fn become_moved(&mut self, old: u32, new: u32, report: &mut FrameReport) {
+    /// Instance `old` takes over `new` (its place now): reported moved when `moved`,
+    /// else back in the live map in the state it had before its absence (confirmed, or
+    /// moved if it had moved before), with its id.
+    fn take_over(&mut self, old: u32, new: u32, moved: bool, report: &mut FrameReport) {
         let Some(pos) = self.instances.iter().position(|t| t.id == new) else {
             return;
         };
         let n = self.instances.remove(pos);
         let i = self.frames;
         if let Some(a) = self.instances.iter_mut().find(|t| t.id == old) {
-            a.moved_from_world = Some(a.centroid_world);
+            if moved {
+                a.moved_from_world = Some(a.centroid_world);
+            }
             a.leaves = n.leaves;
             for (c, k) in n.class_histogram {
                 *a.class_histogram.entry(c).or_insert(0) += k;
@@ -188,15 +212,28 @@ impl LiveMap {
             a.last_seen_frame = n.last_seen_frame;
             a.last_seen_s = n.last_seen_s;
             a.centroid_world = n.centroid_world;
-            a.state = InstanceState::Moved;
+            a.state = if a.moved_from_world.is_some() {
+                InstanceState::Moved
+            } else {
+                InstanceState::Confirmed
+            };
             a.state_frame = i;
             a.absent_votes = 0;
             a.misses = 0;
             a.recompute_class();
             let ids = a.class_ids(&self.classes);
             a.update_geometry(&self.tree, &ids);
-            report.moved.push(old);
-            tracing::info!(id = old, from = ?a.moved_from_world, to = ?a.centroid_world, "instance moved");
+            if moved {
+                report.moved.push(old);
+                tracing::info!(id = old, from = ?a.moved_from_world, to = ?a.centroid_world, "instance moved");
+            } else {
+                report.confirmed.push(old);
+                tracing::debug!(
+                    id = old,
+                    folded = new,
+                    "absent instance seen again at its place"
+                );
+            }
         }
     }
 
