@@ -237,17 +237,26 @@ impl LiveMap {
         }
     }
 
-    /// Takes out of the live map the live instances none of whose cells the map holds
-    /// occupied with their class any more (their evidence went to other classes, or
-    /// their cells were cleared): the map is the memory, an instance is a view of it.
+    /// Takes out of the live map the live instances the map no longer supports: none of
+    /// their cells holds one of their classes, and none of the core cells they had when
+    /// last observed is still occupied without a class (their cells were cleared, seen
+    /// free, or their evidence went to other classes): the map is the memory, an
+    /// instance is a view of it. A core cell occupied with no class left is a detector
+    /// that stopped seeing the object (Eq. F.1's background evidence of the frames that
+    /// missed it), not an object gone: the change tests decide that.
     pub(crate) fn drop_unsupported(&mut self, report: &mut FrameReport) {
         let tree = &self.tree;
         let classes = &self.classes;
+        let params = *tree.params();
         self.instances.retain(|t| {
             if !t.state.is_live() {
                 return true;
             }
-            let keep = !t.core_keys(tree, &t.class_ids(classes)).is_empty();
+            let keep = !t.core_keys(tree, &t.class_ids(classes)).is_empty()
+                || t.core_leaves.iter().any(|&m| {
+                    tree.search_key(OcTreeKey::from_morton(m))
+                        .is_some_and(|(p, _)| params.is_occupied(p.log_odds) && p.label().is_none())
+                });
             if !keep {
                 report.dropped.push(t.id);
             }

@@ -153,3 +153,45 @@ fn a_missed_tool_seen_again_keeps_its_id() {
     assert_eq!(near.len(), 1, "one live instance at the tool: {near:?}");
     assert_eq!(ids.len(), 1, "no id switch: {ids:?}");
 }
+
+/// The tool's detection is missed for 6 frames in a row after it was confirmed, its
+/// pixels perceived as background (Eq. F.1: the frames that miss it take its leaves'
+/// class away): the instance stays the same (same id), live at the end.
+#[test]
+fn a_tool_missed_on_background_keeps_its_id() {
+    let seq = sequence();
+    let oracle = OraclePerceiver::from_cell(&seq.cell);
+    let labels = oracle.labels();
+    let (tool, class) = lone_tool(&seq);
+    let mut map = LiveMap::new(LiveConfig::default()).unwrap();
+    let mut ids: Vec<u32> = Vec::new();
+    let (mut detected, mut missed) = (0, 0);
+    for (f, sf) in seq.cell.frames.iter().enumerate() {
+        let mut objects = oracle.perceive(&sf.frame, &labels, None).unwrap().objects;
+        if let Some(k) = objects.iter().position(|o| o.detection.label == class) {
+            detected += 1;
+            if (4..10).contains(&detected) {
+                objects.remove(k);
+                missed += 1;
+            }
+        }
+        map.process(&sf.frame, &objects).unwrap();
+        let at = seq.truth[f].get(tool).unwrap().centroid_world;
+        if let Some(&(id, _)) = live_near(&map, at, 0.15, Some(&class)).first() {
+            if ids.last() != Some(&id) {
+                ids.push(id);
+            }
+        }
+    }
+    let at = seq.truth[seq.truth.len() - 1]
+        .get(tool)
+        .unwrap()
+        .centroid_world;
+    let near = live_near(&map, at, 0.15, Some(&class));
+    eprintln!(
+        "{class} missed in {missed} frames on background: live near it {near:?}, ids {ids:?}"
+    );
+    assert!(missed >= 5, "the tool was missed ({missed})");
+    assert_eq!(near.len(), 1, "one live instance at the tool: {near:?}");
+    assert_eq!(ids.len(), 1, "no id switch: {ids:?}");
+}
