@@ -14,6 +14,10 @@ use super::project::depth_votes;
 /// Fewest cells that must meet a measurement for a change test to count.
 const MIN_TEST_CELLS: usize = 4;
 
+/// Centroids nearer than this are one place (a new instance there is the absent one
+/// again); farther, a new one of its class and size is it moved, metres.
+const SAME_PLACE_M: f64 = 0.1;
+
 /// True when two extents describe objects of about one size: the largest dimensions
 /// within a factor of 2 (shells seen from different sides differ that much).
 fn similar_size(a: &Instance, b: &Instance) -> bool {
@@ -40,26 +44,26 @@ impl LiveMap {
             if seen.get(k).copied().unwrap_or(false) || !self.instances[k].state.is_live() {
                 continue;
             }
-            let class_id = self.classes.id(&self.instances[k].class).unwrap_or(0);
+            let class_ids = self.instances[k].class_ids(&self.classes);
             let cells: Vec<OcTreeKey> = self.instances[k]
                 .core_leaves
                 .iter()
                 .map(|&m| OcTreeKey::from_morton(m))
                 .collect();
-            let votes = depth_votes(frame, labels, &coder, &cells, class_id, excluded, tol);
+            let votes = depth_votes(frame, labels, &coder, &cells, &class_ids, excluded, tol);
             let inst = &mut self.instances[k];
             match votes.verdict(MIN_TEST_CELLS) {
                 Some(true) => inst.absent_votes += 1,
                 Some(false) => inst.absent_votes = 0,
                 None => {}
             }
-            tracing::trace!(id = inst.id, ?votes, "change test");
+            tracing::debug!(frame = i, id = inst.id, class = %inst.class, ?votes, absent_votes = inst.absent_votes, "change test");
             if inst.absent_votes >= self.config.absent_frames {
                 inst.state = InstanceState::Absent;
                 inst.state_frame = i;
                 // Its cells that still hold its class (the ones now showing what was
                 // under it keep that).
-                let still = inst.core_keys(&self.tree, class_id);
+                let still = inst.core_keys(&self.tree, &inst.class_ids(&self.classes));
                 clear_keys(&mut self.tree, &still);
                 report.absent.push(inst.id);
                 gone.push(inst.id);
@@ -88,13 +92,13 @@ impl LiveMap {
             {
                 continue;
             }
-            let class_id = self.classes.id(&self.instances[k].class).unwrap_or(0);
+            let class_ids = self.instances[k].class_ids(&self.classes);
             let cells: Vec<OcTreeKey> = self.instances[k]
                 .leaves
                 .iter()
                 .map(|&(m, _)| OcTreeKey::from_morton(m))
                 .collect();
-            let votes = depth_votes(frame, labels, &coder, &cells, class_id, excluded, tol);
+            let votes = depth_votes(frame, labels, &coder, &cells, &class_ids, excluded, tol);
             if votes.verdict(MIN_TEST_CELLS).is_some() {
                 self.instances[k].misses += 1;
             }
@@ -117,8 +121,8 @@ impl LiveMap {
             .filter(|t| t.state == InstanceState::Tentative && t.observations >= need)
             .filter(|t| f64::from(t.observations) >= ratio * f64::from(t.observations + t.misses))
             .filter(|t| {
-                let id = self.classes.id(&t.class).unwrap_or(0);
-                !t.core_keys(&self.tree, id).is_empty()
+                !t.core_keys(&self.tree, &t.class_ids(&self.classes))
+                    .is_empty()
             })
             .map(|t| t.id)
             .collect();
@@ -127,16 +131,32 @@ impl LiveMap {
             let Some(new) = self.instance(id).cloned() else {
                 continue;
             };
+            // The absence was false (a detector that missed it for a few frames while
+            // the support's mask covered its place): the instance confirmed at an
+            // absent one's own place, of a class it was observed as, is that one again.
+            let again = self
+                .instances
+                .iter()
+                .filter(|a| a.state == InstanceState::Absent)
+                .filter(|a| a.class_histogram.contains_key(&new.class))
+                .filter(|a| i - a.state_frame <= window)
+                .filter(|a| (a.centroid_world - new.centroid_world).length() <= SAME_PLACE_M)
+                .max_by_key(|a| a.state_frame)
+                .map(|a| a.id);
+            if let Some(old) = again {
+                self.take_over(old, id, false, report);
+                continue;
+            }
             let old = self
                 .instances
                 .iter()
                 .filter(|a| a.state == InstanceState::Absent && a.class == new.class)
                 .filter(|a| i - a.state_frame <= window && similar_size(a, &new))
-                .filter(|a| (a.centroid_world - new.centroid_world).length() > 0.1)
+                .filter(|a| (a.centroid_world - new.centroid_world).length() > SAME_PLACE_M)
                 .max_by_key(|a| a.state_frame)
                 .map(|a| a.id);
             match old {
-                Some(old) => self.become_moved(old, id, report),
+                Some(old) => self.take_over(old, id, true, report),
                 None => {
                     if let Some(t) = self.instances.iter_mut().find(|t| t.id == id) {
                         t.state = InstanceState::Confirmed;
@@ -163,24 +183,27 @@ impl LiveMap {
             })
             .filter(|n| n.first_seen_frame > old.last_seen_frame)
             .filter(|n| self.frames - n.first_seen_frame <= window && similar_size(&old, n))
-            .filter(|n| (n.centroid_world - old.centroid_world).length() > 0.1)
+            .filter(|n| (n.centroid_world - old.centroid_world).length() > SAME_PLACE_M)
             .min_by_key(|n| n.first_seen_frame)
             .map(|n| n.id);
         if let Some(new) = new {
-            self.become_moved(absent_id, new, report);
+            self.take_over(absent_id, new, true, report);
         }
     }
 
-    /// Instance `old` takes over `new` (its new place) and is reported moved.
-    fn become_moved(&mut self, old: u32, new: u32, report: &mut FrameReport) {
+    /// Instance `old` takes over `new` (its place now): reported moved when `moved`,
+    /// else back in the live map in the state it had before its absence (confirmed, or
+    /// moved if it had moved before), with its id.
+    fn take_over(&mut self, old: u32, new: u32, moved: bool, report: &mut FrameReport) {
         let Some(pos) = self.instances.iter().position(|t| t.id == new) else {
             return;
         };
         let n = self.instances.remove(pos);
         let i = self.frames;
-        let class_id = self.classes.id(&n.class).unwrap_or(0);
         if let Some(a) = self.instances.iter_mut().find(|t| t.id == old) {
-            a.moved_from_world = Some(a.centroid_world);
+            if moved {
+                a.moved_from_world = Some(a.centroid_world);
+            }
             a.leaves = n.leaves;
             for (c, k) in n.class_histogram {
                 *a.class_histogram.entry(c).or_insert(0) += k;
@@ -189,28 +212,51 @@ impl LiveMap {
             a.last_seen_frame = n.last_seen_frame;
             a.last_seen_s = n.last_seen_s;
             a.centroid_world = n.centroid_world;
-            a.state = InstanceState::Moved;
+            a.state = if a.moved_from_world.is_some() {
+                InstanceState::Moved
+            } else {
+                InstanceState::Confirmed
+            };
             a.state_frame = i;
             a.absent_votes = 0;
             a.misses = 0;
-            a.update_geometry(&self.tree, class_id);
-            report.moved.push(old);
-            tracing::info!(id = old, from = ?a.moved_from_world, to = ?a.centroid_world, "instance moved");
+            a.recompute_class();
+            let ids = a.class_ids(&self.classes);
+            a.update_geometry(&self.tree, &ids);
+            if moved {
+                report.moved.push(old);
+                tracing::info!(id = old, from = ?a.moved_from_world, to = ?a.centroid_world, "instance moved");
+            } else {
+                report.confirmed.push(old);
+                tracing::debug!(
+                    id = old,
+                    folded = new,
+                    "absent instance seen again at its place"
+                );
+            }
         }
     }
 
-    /// Takes out of the live map the live instances none of whose cells the map holds
-    /// occupied with their class any more (their evidence went to other classes, or
-    /// their cells were cleared): the map is the memory, an instance is a view of it.
+    /// Takes out of the live map the live instances the map no longer supports: none of
+    /// their cells holds one of their classes, and none of the core cells they had when
+    /// last observed is still occupied without a class (their cells were cleared, seen
+    /// free, or their evidence went to other classes): the map is the memory, an
+    /// instance is a view of it. A core cell occupied with no class left is a detector
+    /// that stopped seeing the object (Eq. F.1's background evidence of the frames that
+    /// missed it), not an object gone: the change tests decide that.
     pub(crate) fn drop_unsupported(&mut self, report: &mut FrameReport) {
         let tree = &self.tree;
         let classes = &self.classes;
+        let params = *tree.params();
         self.instances.retain(|t| {
             if !t.state.is_live() {
                 return true;
             }
-            let id = classes.id(&t.class).unwrap_or(0);
-            let keep = !t.core_keys(tree, id).is_empty();
+            let keep = !t.core_keys(tree, &t.class_ids(classes)).is_empty()
+                || t.core_leaves.iter().any(|&m| {
+                    tree.search_key(OcTreeKey::from_morton(m))
+                        .is_some_and(|(p, _)| params.is_occupied(p.log_odds) && p.label().is_none())
+                });
             if !keep {
                 report.dropped.push(t.id);
             }
@@ -218,40 +264,62 @@ impl LiveMap {
         });
     }
 
-    /// Merges instances of one class whose core cells overlap by `merge_overlap` of the
-    /// smaller (the later into the earlier).
+    /// Merges duplicates, the later into the earlier: two instances of one class whose
+    /// core cells overlap by `merge_overlap` of the smaller core, or two of different
+    /// instance classes (a detector that flips an object's class starts an instance per
+    /// class) whose occupied cells overlap by `merge_overlap` of the larger set (both
+    /// hold about the same cells). The kept one's class is the merged histogram's mode.
     pub(crate) fn merge_duplicates(&mut self, report: &mut FrameReport) {
+        let params = *self.tree.params();
         loop {
-            let cores: Vec<Vec<u64>> = self
+            let cells: Vec<(Vec<u64>, Vec<u64>)> = self
                 .instances
                 .iter()
                 .map(|t| {
                     if t.state == InstanceState::Absent {
-                        return Vec::new();
+                        return (Vec::new(), Vec::new());
                     }
-                    let id = self.classes.id(&t.class).unwrap_or(0);
-                    let mut v: Vec<u64> = t
-                        .core_keys(&self.tree, id)
+                    let mut core: Vec<u64> = t
+                        .core_keys(&self.tree, &t.class_ids(&self.classes))
                         .into_iter()
                         .map(OcTreeKey::morton)
                         .collect();
-                    v.sort_unstable();
-                    v
+                    core.sort_unstable();
+                    let occupied: Vec<u64> = t
+                        .leaves
+                        .iter()
+                        .map(|&(m, _)| m)
+                        .filter(|&m| {
+                            self.tree
+                                .search_key(OcTreeKey::from_morton(m))
+                                .is_some_and(|(p, _)| params.is_occupied(p.log_odds))
+                        })
+                        .collect();
+                    (core, occupied)
                 })
                 .collect();
+            let shared =
+                |a: &[u64], b: &[u64]| a.iter().filter(|m| b.binary_search(m).is_ok()).count();
             let mut pair = None;
             'outer: for a in 0..self.instances.len() {
                 for b in a + 1..self.instances.len() {
                     let (ta, tb) = (&self.instances[a], &self.instances[b]);
-                    if ta.class != tb.class || cores[a].is_empty() || cores[b].is_empty() {
-                        continue;
-                    }
-                    let both = cores[a]
-                        .iter()
-                        .filter(|m| cores[b].binary_search(m).is_ok())
-                        .count();
-                    let smaller = cores[a].len().min(cores[b].len());
-                    if both as f64 >= self.config.merge_overlap * smaller as f64 {
+                    let duplicate = if ta.class == tb.class {
+                        let (ca, cb) = (&cells[a].0, &cells[b].0);
+                        let smaller = ca.len().min(cb.len());
+                        smaller > 0
+                            && shared(ca, cb) as f64 >= self.config.merge_overlap * smaller as f64
+                    } else if self.is_instance_class(&ta.class) && self.is_instance_class(&tb.class)
+                    {
+                        let (oa, ob) = (&cells[a].1, &cells[b].1);
+                        let larger = oa.len().max(ob.len());
+                        !oa.is_empty()
+                            && !ob.is_empty()
+                            && shared(oa, ob) as f64 >= self.config.merge_overlap * larger as f64
+                    } else {
+                        false
+                    };
+                    if duplicate {
                         pair = Some((a, b));
                         break 'outer;
                     }
@@ -267,19 +335,20 @@ impl LiveMap {
                     (b, a)
                 };
             let d = self.instances[drop].clone();
-            let class_id = self.classes.id(&d.class).unwrap_or(0);
             let k = &mut self.instances[keep];
             k.add_leaves(&d.leaves);
             for (c, n) in d.class_histogram {
                 *k.class_histogram.entry(c).or_insert(0) += n;
             }
+            k.recompute_class();
             k.observations = k.observations.max(d.observations);
             k.first_seen_frame = k.first_seen_frame.min(d.first_seen_frame);
             k.last_seen_frame = k.last_seen_frame.max(d.last_seen_frame);
             if d.state.is_live() && k.state == InstanceState::Tentative {
                 k.state = d.state;
             }
-            k.update_geometry(&self.tree, class_id);
+            let ids = k.class_ids(&self.classes);
+            k.update_geometry(&self.tree, &ids);
             report.merged.push((k.id, d.id));
             self.instances.remove(drop);
         }
