@@ -123,14 +123,20 @@ pub fn cells_box(
     ))
 }
 
-/// Overlap of two masks as a fraction of the smaller (0 when either is empty).
-pub fn overlap(a: &Mask, b: &Mask) -> f64 {
+/// Pixels set in both masks, in `a`, in `b`.
+fn counts(a: &Mask, b: &Mask) -> (usize, usize, usize) {
     let (mut both, mut na, mut nb) = (0usize, 0usize, 0usize);
     for (&x, &y) in a.pixels().iter().zip(b.pixels()) {
         na += usize::from(x);
         nb += usize::from(y);
         both += usize::from(x && y);
     }
+    (both, na, nb)
+}
+
+/// Overlap of two masks as a fraction of the smaller (0 when either is empty).
+pub fn overlap(a: &Mask, b: &Mask) -> f64 {
+    let (both, na, nb) = counts(a, b);
     let smaller = na.min(nb);
     if smaller == 0 {
         0.0
@@ -142,12 +148,7 @@ pub fn overlap(a: &Mask, b: &Mask) -> f64 {
 /// Overlap of two masks as a fraction of the larger (0 when either is empty): high only
 /// when both cover about the same pixels.
 pub fn overlap_of_larger(a: &Mask, b: &Mask) -> f64 {
-    let (mut both, mut na, mut nb) = (0usize, 0usize, 0usize);
-    for (&x, &y) in a.pixels().iter().zip(b.pixels()) {
-        na += usize::from(x);
-        nb += usize::from(y);
-        both += usize::from(x && y);
-    }
+    let (both, na, nb) = counts(a, b);
     if na == 0 || nb == 0 {
         0.0
     } else {
