@@ -102,7 +102,9 @@ pub fn insert_point_cloud<P: Payload>(
         None,
         origin.as_vec3().to_array(),
         config,
+        |_| false,
     )
+    .0
 }
 
 /// Hits only (no ray casting): the cheaper insertion for a single view.
@@ -121,46 +123,47 @@ pub fn insert_hits<P: Payload>(
 }
 
 /// Inserts a cloud given in the camera frame, posed by `world_from_camera`: points are
-/// transformed in double precision, the sensor origin is the camera centre.
+/// transformed in double precision ([`posed_points`]), the sensor origin is the camera
+/// centre.
 pub fn insert_posed_cloud<P: Payload>(
     tree: &mut Octree<P>,
     cloud_camera: &PointCloud,
     world_from_camera: &Pose,
     config: &InsertConfig,
 ) -> InsertStats {
-    insert_posed(tree, cloud_camera, None, world_from_camera, config)
+    let points = posed_points(cloud_camera, world_from_camera);
+    let origin = world_from_camera.translation.as_vec3().to_array();
+    insert_f32(tree, &points, cloud_camera, None, origin, config, |_| false).0
 }
 
-/// [`insert_posed_cloud`] with a weight per point (the score of its label), handed to
-/// the hit cells' payloads through [`Hit::add_weighted_point`]; `weights` has one
-/// entry per point of `cloud_camera`.
-pub fn insert_posed_cloud_weighted<P: Payload>(
-    tree: &mut Octree<P>,
-    cloud_camera: &PointCloud,
-    weights: &[f32],
-    world_from_camera: &Pose,
-    config: &InsertConfig,
-) -> InsertStats {
-    let weights = (weights.len() == cloud_camera.positions.len()).then_some(weights);
-    insert_posed(tree, cloud_camera, weights, world_from_camera, config)
-}
-
-/// The points moved to the world frame in double precision, the camera centre as the
-/// sensor origin, then [`insert_f32`].
-fn insert_posed<P: Payload>(
-    tree: &mut Octree<P>,
-    cloud_camera: &PointCloud,
-    weights: Option<&[f32]>,
-    world_from_camera: &Pose,
-    config: &InsertConfig,
-) -> InsertStats {
-    let points: Vec<[f32; 3]> = cloud_camera
+/// The points of a camera-frame cloud in the world frame, as the posed insertions
+/// take them: transformed in double precision, then single precision (OctoMap's
+/// `point3d`).
+pub fn posed_points(cloud_camera: &PointCloud, world_from_camera: &Pose) -> Vec<[f32; 3]> {
+    cloud_camera
         .positions
         .iter()
         .map(|&p| (*world_from_camera * p).as_vec3().to_array())
-        .collect();
-    let origin = world_from_camera.translation.as_vec3().to_array();
-    insert_f32(tree, &points, cloud_camera, weights, origin, config)
+        .collect()
+}
+
+/// [`insert_posed_cloud`] on points already posed ([`posed_points`] of `attrs`, the
+/// sensor at `origin`), with a weight per point (the score of its label, handed to the
+/// hit cells' payloads through [`crate::octree::Hit::add_weighted_point`]; `weights` has one entry
+/// per point, or none), also returning the Morton codes, ascending, of
+/// the leaves this scan updated as free (not hit) for which `watch` holds after the
+/// update: the fused map's labelled leaves a frame passed through (Eq. F.5).
+pub fn insert_world_points_watched<P: Payload>(
+    tree: &mut Octree<P>,
+    points_world: &[[f32; 3]],
+    attrs: &PointCloud,
+    weights: &[f32],
+    origin: [f32; 3],
+    config: &InsertConfig,
+    watch: impl Fn(&P) -> bool,
+) -> (InsertStats, Vec<u64>) {
+    let weights = (weights.len() == points_world.len()).then_some(weights);
+    insert_f32(tree, points_world, attrs, weights, origin, config, watch)
 }
 
 /// Inserts one RGB-D frame (plus an optional label image): back-projects it with
@@ -189,7 +192,8 @@ pub fn insert_frame<P: Payload>(
     Ok(insert_posed_cloud(tree, &points, &pose, config))
 }
 
-/// The shared insertion on single-precision points (attributes from `attrs`).
+/// The shared insertion on single-precision points (attributes from `attrs`), with
+/// the missed leaves `watch` holds for ([`insert_world_points_watched`]).
 fn insert_f32<P: Payload>(
     tree: &mut Octree<P>,
     points: &[[f32; 3]],
@@ -197,7 +201,8 @@ fn insert_f32<P: Payload>(
     weights: Option<&[f32]>,
     origin: [f32; 3],
     config: &InsertConfig,
-) -> InsertStats {
+    watch: impl Fn(&P) -> bool,
+) -> (InsertStats, Vec<u64>) {
     let coder = *tree.coder();
     let colors = attrs.has_colors().then_some(&attrs.colors[..]);
     let labels = attrs.has_labels().then_some(&attrs.labels[..]);
@@ -274,7 +279,7 @@ fn insert_f32<P: Payload>(
     free.par_sort_unstable();
     free.dedup();
     let free_only = count_free_only(&free, &occ);
-    tree.apply_sorted(&free, &occ, &hits);
+    let watched = tree.apply_sorted_watched(&free, &occ, &hits, watch);
     let stats = InsertStats {
         points: points.len(),
         points_rejected: rejected,
@@ -282,5 +287,5 @@ fn insert_f32<P: Payload>(
         occupied_cells: occ.len(),
     };
     tracing::debug!(?stats, "inserted scan");
-    stats
+    (stats, watched)
 }

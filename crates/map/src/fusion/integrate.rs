@@ -1,5 +1,5 @@
 //! One posed, labelled frame into the fused map: OctoMap ray casting for occupancy
-//! ([`crate::integrate::insert_posed_cloud_weighted`]), the per-pixel class and score
+//! ([`crate::integrate::insert_world_points_watched`]), the per-pixel class and score
 //! as the hit cells' observation (Eq. F.1), and no pixel of an excluded class (people)
 //! integrated at all, within a margin around them.
 //!
@@ -10,10 +10,10 @@
 use semcell_core::{Image, LabelImage, PointCloud, RgbdFrame, LABEL_NONE};
 use serde::{Deserialize, Serialize};
 
-use super::see_through::see_through;
+use super::see_through::{may_be_seen_through, see_through, SeeThroughRays};
 use super::FusedOctree;
 use crate::cloud::{for_each_point, CloudConfig, CloudError};
-use crate::integrate::{insert_posed_cloud_weighted, InsertConfig, InsertStats};
+use crate::integrate::{insert_world_points_watched, posed_points, InsertConfig, InsertStats};
 
 /// How labelled frames are fused.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -146,23 +146,35 @@ pub fn integrate_labelled_frame(
 ) -> Result<InsertStats, CloudError> {
     let LabelledCloud { cloud, weights } = labelled_cloud(frame, labels, scores, config)?;
     let pose = frame.world_from_camera.unwrap_or_default();
-    let stats = insert_posed_cloud_weighted(tree, &cloud, &weights, &pose, &config.insert);
-    // Eq. F.5: the labelled leaves the perceived rays pass through.
-    if config.see_through_every > 0 && cloud.labels.iter().any(|&l| l != LABEL_NONE) {
-        let points: Vec<[f32; 3]> = cloud
-            .positions
-            .iter()
-            .map(|&p| (pose * p).as_vec3().to_array())
-            .collect();
-        let origin = pose.translation.as_vec3().to_array();
-        see_through(
-            tree,
+    let points = posed_points(&cloud, &pose);
+    let origin = pose.translation.as_vec3().to_array();
+    // Eq. F.5 looks at the labelled leaves the perceived rays pass through, among the
+    // leaves the scan misses.
+    let perceived = cloud.labels.iter().any(|&l| l != LABEL_NONE);
+    let see_through_on = config.see_through_every > 0 && perceived;
+    let params = *tree.params();
+    let (stats, missed) = insert_world_points_watched(
+        tree,
+        &points,
+        &cloud,
+        &weights,
+        origin,
+        &config.insert,
+        |leaf| see_through_on && may_be_seen_through(leaf, &params),
+    );
+    if !missed.is_empty() {
+        let rays = SeeThroughRays::new(
             &points,
+            &cloud.positions,
             &cloud.labels,
+            &frame.intrinsics,
+            frame.depth.size(),
+            &pose,
             origin,
             config.see_through_every as usize,
             config.see_through_margin_m,
         );
+        see_through(tree, &missed, &rays);
     }
     Ok(stats)
 }

@@ -40,7 +40,7 @@ pub use integrate::{
     exclusion_mask, integrate_labelled_frame, labelled_cloud, FusionConfig, LabelledCloud,
 };
 pub use render::{render_expected, ExpectedView};
-pub use see_through::see_through;
+pub use see_through::{may_be_seen_through, see_through, SeeThroughRays};
 pub use store::{decode, encode, load, save, FusionError, MAP_FORMAT_VERSION, MAP_MAGIC};
 
 use semcell_core::LABEL_NONE;

@@ -29,7 +29,7 @@ impl<P: Payload> Octree<P> {
 
     /// OctoMap `updateNode(key, log_odds_update)`: adds `delta` to one cell, clamped.
     pub fn update_key_log_odds(&mut self, key: OcTreeKey, delta: f32) {
-        self.walk(&[key.morton()], &[], &[], delta, 0.0);
+        self.walk(&[key.morton()], &[], &[], delta, 0.0, |_| false);
     }
 
     /// Applies one scan: a miss for every key in `free`, a hit plus its attributes for
@@ -53,11 +53,26 @@ impl<P: Payload> Octree<P> {
     /// repeats); `occupied` pairs a code with an index into `hits`.
     pub(crate) fn apply_sorted(&mut self, free: &[u64], occupied: &[(u64, u32)], hits: &[P::Hit]) {
         let (miss, hit) = (self.params().miss, self.params().hit);
-        self.walk(free, occupied, hits, miss, hit);
+        self.walk(free, occupied, hits, miss, hit, |_| false);
+    }
+
+    /// [`Octree::apply_sorted`], also returning the codes (ascending) of the leaves
+    /// that took a miss (free, not hit) and for which `watch` holds after it. Leaves
+    /// of a pruned node the walk left alone (OctoMap's early abort) are not visited.
+    pub(crate) fn apply_sorted_watched(
+        &mut self,
+        free: &[u64],
+        occupied: &[(u64, u32)],
+        hits: &[P::Hit],
+        watch: impl Fn(&P) -> bool,
+    ) -> Vec<u64> {
+        let (miss, hit) = (self.params().miss, self.params().hit);
+        self.walk(free, occupied, hits, miss, hit, watch)
     }
 
     /// The merged walk over free codes (update `miss_delta`) and occupied codes (update
-    /// `hit_delta` plus attributes), both sorted.
+    /// `hit_delta` plus attributes), both sorted; returns the missed leaves `watch`
+    /// holds for after their update, in ascending order.
     fn walk(
         &mut self,
         free: &[u64],
@@ -65,9 +80,11 @@ impl<P: Payload> Octree<P> {
         hits: &[P::Hit],
         miss_delta: f32,
         hit_delta: f32,
-    ) {
+        watch: impl Fn(&P) -> bool,
+    ) -> Vec<u64> {
+        let mut watched = Vec::new();
         if free.is_empty() && occupied.is_empty() {
-            return;
+            return watched;
         }
         let depth_max = TREE_DEPTH as usize;
         let (root, root_new) = self.ensure_root();
@@ -160,10 +177,13 @@ impl<P: Payload> Octree<P> {
             }
             if let Some(h) = hit {
                 leaf.integrate_hit(h);
+            } else if tag == MISS && watch(leaf) {
+                watched.push(m);
             }
         }
         for k in (0..valid).rev() {
             self.finish_node(path[k]);
         }
+        watched
     }
 }
