@@ -17,12 +17,14 @@ use semcell_recon::{ModelPerceiver, Perceiver};
 use semcell_synth::{Sequence, SequenceConfig};
 use semcell_testkit::require;
 
-/// The committed YOLOX-nano with DeepLabV3.
+/// The committed YOLOX-nano with DeepLabV3 (`SEMCELL_LIVE_DETECTOR=NAME` names another
+/// detector, e.g. yolov12n once fetched).
 fn perceiver() -> ModelPerceiver {
     let dirs = semcell_perception::ModelDirs::discover(&[]);
+    let detector = std::env::var("SEMCELL_LIVE_DETECTOR").unwrap_or_else(|_| "yolox-nano".into());
     ModelPerceiver::load(
         &dirs,
-        "yolox-nano",
+        &detector,
         Some("deeplabv3"),
         &Default::default(),
         Default::default(),

@@ -25,6 +25,12 @@ pub struct LiveConfig {
     pub static_classes: Vec<String>,
     /// Objects whose mask has fewer pixels with depth are ignored, pixels.
     pub min_mask_px: usize,
+    /// The largest object an instance is made of: an observation whose points span
+    /// more (the diagonal of their 5-95 % range per world axis) is a container, a group
+    /// or the furniture boxed by the detector as one object (apc_shelf, yolov12n: the
+    /// shelf bin as a "book", 0.6 m across), not a hand-held object; it makes no
+    /// observation and is painted under the others. Metres.
+    pub max_object_m: f64,
     /// An observation joins an instance when their projected masks overlap by at least
     /// this fraction of the smaller one.
     pub min_overlap: f64,
@@ -81,6 +87,7 @@ impl Default for LiveConfig {
             .map(String::from)
             .to_vec(),
             min_mask_px: 30,
+            max_object_m: 0.5,
             min_overlap: 0.3,
             confirm_frames: 3,
             confirm_hit_ratio: 0.5,
@@ -95,6 +102,12 @@ impl Default for LiveConfig {
 }
 
 impl LiveConfig {
+    /// True for the classes that make instances (neither people nor static objects).
+    pub fn is_instance_class(&self, class: &str) -> bool {
+        !(self.person_classes.iter().any(|c| c == class)
+            || self.static_classes.iter().any(|c| c == class))
+    }
+
     /// Checks the values; the message names the field.
     pub fn validate(&self) -> Result<(), String> {
         if !(self.resolution_m.is_finite() && self.resolution_m > 0.0) {
@@ -110,6 +123,12 @@ impl LiveConfig {
             return Err(format!(
                 "confirm_hit_ratio = {}: must be in [0, 1]",
                 self.confirm_hit_ratio
+            ));
+        }
+        if !(self.max_object_m.is_finite() && self.max_object_m > 0.0) {
+            return Err(format!(
+                "max_object_m = {}: must be positive",
+                self.max_object_m
             ));
         }
         if self.confirm_frames == 0 || self.absent_frames == 0 {

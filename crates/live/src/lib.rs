@@ -44,7 +44,8 @@ pub use gate::GateConfig;
 pub use instance::{Instance, InstanceState, OrientedBox};
 pub use live_map::{FrameReport, LiveMap};
 pub use observe::{
-    cut_to_depth, depth_inliers, fused_labels, paint_labels, paint_labels_under, Perceived,
+    containers, cut_to_depth, depth_inliers, fused_labels, paint_labels, paint_labels_under,
+    spread_m, Perceived, CONTAINER_MIN_OBJECTS, INSIDE_FRACTION,
 };
 pub use persist::{LIVE_FORMAT, LIVE_VERSION};
 pub use project::DepthVotes;

@@ -234,8 +234,7 @@ impl LiveMap {
 
     /// True for the classes that make instances (neither people nor static objects).
     pub(crate) fn is_instance_class(&self, class: &str) -> bool {
-        !(self.config.person_classes.iter().any(|c| c == class)
-            || self.config.static_classes.iter().any(|c| c == class))
+        self.config.is_instance_class(class)
     }
 
     /// `(observation, instance index)` pairs, greedily: first the pairs of one class

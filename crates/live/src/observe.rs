@@ -13,6 +13,10 @@ use semcell_map::fusion::{FusedOctree, LABEL_BACKGROUND};
 use super::gate::tolerance_m;
 use super::LiveConfig;
 
+mod contain;
+
+pub use contain::{containers, spread_m, CONTAINER_MIN_OBJECTS, INSIDE_FRACTION};
+
 /// One object of one frame, of a class that makes instances.
 #[derive(Debug, Clone)]
 pub struct Observation {
@@ -61,17 +65,33 @@ pub fn paint_labels_under(
     classes: &mut ClassTable,
     under: &[String],
 ) -> (LabelImage, Image<f32>) {
+    let below: Vec<bool> = objects
+        .iter()
+        .map(|o| under.contains(&o.detection.label))
+        .collect();
+    paint_with_below(frame, objects, classes, &below)
+}
+
+/// [`paint_labels_under`] with the objects flagged in `below` painted first.
+fn paint_with_below(
+    frame: &RgbdFrame,
+    objects: &[SegmentedObject],
+    classes: &mut ClassTable,
+    below: &[bool],
+) -> (LabelImage, Image<f32>) {
     let (w, h) = frame.depth.size();
     let mut labels = LabelImage::filled(w, h, LABEL_NONE);
     let mut scores = Image::filled(w, h, 0.0f32);
-    let mut order: Vec<&SegmentedObject> = objects.iter().collect();
-    let on_top = |o: &SegmentedObject| !under.contains(&o.detection.label);
+    let mut order: Vec<(bool, &SegmentedObject)> = objects
+        .iter()
+        .enumerate()
+        .map(|(i, o)| (!below.get(i).copied().unwrap_or(false), o))
+        .collect();
     order.sort_by(|a, b| {
-        on_top(a)
-            .cmp(&on_top(b))
-            .then(a.detection.score.total_cmp(&b.detection.score))
+        a.0.cmp(&b.0)
+            .then(a.1.detection.score.total_cmp(&b.1.detection.score))
     });
-    for o in &order {
+    for (_, o) in &order {
         if o.mask.size() != (w, h) {
             continue;
         }
@@ -193,10 +213,7 @@ pub fn cut_to_depth(
     objects
         .iter()
         .map(|o| {
-            let class = &o.detection.label;
-            let instance_class =
-                !(config.person_classes.contains(class) || config.static_classes.contains(class));
-            match (instance_class && o.mask.size() == (w, h))
+            match (config.is_instance_class(&o.detection.label) && o.mask.size() == (w, h))
                 .then(|| depth_inliers(frame, &o.mask, config))
                 .flatten()
             {
@@ -207,22 +224,49 @@ pub fn cut_to_depth(
         .collect()
 }
 
+/// The objects cut to their depth band ([`cut_to_depth`]) and, per object, whether it
+/// is painted under the others: the static classes, the [`containers`] and the objects
+/// of instance classes that span more than `max_object_m` ([`spread_m`]; neither of
+/// these two makes an observation).
+fn cut_and_layered(
+    frame: &RgbdFrame,
+    objects: &[SegmentedObject],
+    config: &LiveConfig,
+) -> (Vec<SegmentedObject>, Vec<bool>) {
+    let objects = cut_to_depth(frame, objects, config);
+    let inside = containers(&objects, frame.depth.size(), |c| {
+        config.is_instance_class(c)
+    });
+    let max_depth = config.fusion.cloud.max_depth_m;
+    let below = objects
+        .iter()
+        .zip(&inside)
+        .map(|(o, &c)| {
+            let class = &o.detection.label;
+            c || config.static_classes.contains(class)
+                || (config.is_instance_class(class)
+                    && spread_m(frame, &o.mask, max_depth).is_some_and(|s| s > config.max_object_m))
+        })
+        .collect();
+    (objects, below)
+}
+
 /// The class and score images the live map fuses for `frame`'s perceived `objects`:
-/// [`cut_to_depth`], then [`paint_labels_under`] the static classes.
+/// [`cut_to_depth`], then painted by score with the static classes and the
+/// [`containers`] under the others ([`paint_labels_under`]).
 pub fn fused_labels(
     frame: &RgbdFrame,
     objects: &[SegmentedObject],
     classes: &mut ClassTable,
     config: &LiveConfig,
 ) -> (LabelImage, Image<f32>) {
-    let objects = cut_to_depth(frame, objects, config);
-    paint_labels_under(frame, &objects, classes, &config.static_classes)
+    let (objects, below) = cut_and_layered(frame, objects, config);
+    paint_with_below(frame, &objects, classes, &below)
 }
 
-/// Paints the objects into label and score images ([`paint_labels_under`] the static
-/// classes) and
+/// Paints the objects into label and score images ([`fused_labels`]) and
 /// back-projects the instance-class ones, their masks cut to their depth band first
-/// ([`cut_to_depth`]).
+/// ([`cut_to_depth`]); containers ([`containers`]) make no observation.
 pub fn prepare(
     frame: &RgbdFrame,
     objects: &[SegmentedObject],
@@ -231,18 +275,15 @@ pub fn prepare(
     config: &LiveConfig,
 ) -> FramePerception {
     let (w, h) = frame.depth.size();
-    let objects = &cut_to_depth(frame, objects, config)[..];
-    let (labels, scores) = paint_labels_under(frame, objects, classes, &config.static_classes);
+    let (objects, below) = cut_and_layered(frame, objects, config);
+    let (labels, scores) = paint_with_below(frame, &objects, classes, &below);
     let pose = frame.world_from_camera.unwrap_or_default();
     let k = &frame.intrinsics;
     let coder = *tree.coder();
     let mut observations = Vec::new();
-    for o in objects {
+    for (o, &below) in objects.iter().zip(&below) {
         let class = &o.detection.label;
-        if o.mask.size() != (w, h)
-            || config.person_classes.contains(class)
-            || config.static_classes.contains(class)
-        {
+        if o.mask.size() != (w, h) || below || !config.is_instance_class(class) {
             continue;
         }
         let mut sum = DVec3::ZERO;

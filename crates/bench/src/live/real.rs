@@ -26,6 +26,9 @@ pub struct Jitter {
     pub frames: usize,
     /// RMS distance of its centroid from the mean centroid over those frames, metres.
     pub rms_m: f64,
+    /// `(frame, centroid)` of each of those frames (world frame, metres): where it
+    /// jumped.
+    pub centroids: Vec<(usize, [f64; 3])>,
 }
 
 /// One instance's life in a run: when it was first observed, the frames it was live.
@@ -119,7 +122,7 @@ pub fn stability(
     let mut previous: HashMap<(u64, u8), u16> = HashMap::new();
     let mut either_change = Vec::new();
     let mut previous_labels: HashMap<(u64, u8), Option<u16>> = HashMap::new();
-    let mut centroids: BTreeMap<u32, Vec<DVec3>> = BTreeMap::new();
+    let mut centroids: BTreeMap<u32, Vec<(usize, DVec3)>> = BTreeMap::new();
     let mut lifetimes: BTreeMap<u32, Lifetime> = BTreeMap::new();
     for (i, (frame, objects)) in frames.iter().enumerate() {
         map.process(frame, objects)?;
@@ -177,7 +180,10 @@ pub fn stability(
         previous_labels = labels;
         for t in map.instances().iter().filter(|t| t.state.is_live()) {
             if t.last_seen_frame == i {
-                centroids.entry(t.id).or_default().push(t.centroid_world);
+                centroids
+                    .entry(t.id)
+                    .or_default()
+                    .push((i, t.centroid_world));
             }
         }
     }
@@ -191,8 +197,12 @@ pub fn stability(
         .iter()
         .filter(|(_, cs)| cs.len() >= min_jitter_frames.max(1))
         .map(|(&id, cs)| {
-            let mean = cs.iter().copied().sum::<DVec3>() / cs.len() as f64;
-            let ms = cs.iter().map(|c| (*c - mean).length_squared()).sum::<f64>() / cs.len() as f64;
+            let mean = cs.iter().map(|c| c.1).sum::<DVec3>() / cs.len() as f64;
+            let ms = cs
+                .iter()
+                .map(|c| (c.1 - mean).length_squared())
+                .sum::<f64>()
+                / cs.len() as f64;
             Jitter {
                 id,
                 class: map
@@ -201,6 +211,7 @@ pub fn stability(
                     .unwrap_or_default(),
                 frames: cs.len(),
                 rms_m: ms.sqrt(),
+                centroids: cs.iter().map(|&(i, c)| (i, c.to_array())).collect(),
             }
         })
         .collect();

@@ -29,7 +29,66 @@ pub const CLAMP: f32 = 4.0;
 /// evidence).
 pub const BACKGROUND_LEAD: f32 = 0.804_719;
 
+use std::sync::OnceLock;
+
 use super::LABEL_BACKGROUND;
+
+/// The constants of Eq. F.2-F.4b together: `eps` ([`STEP`]), `C` ([`CLAMP`]) and `C_b`
+/// ([`BACKGROUND_LEAD`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EvidenceRule {
+    /// `eps` of Eq. F.2: a certain frame moves a gap by `ln(1 / eps)`.
+    pub step: f32,
+    /// `C` of Eq. F.4.
+    pub clamp: f32,
+    /// `C_b` of Eq. F.4b.
+    pub background_lead: f32,
+}
+
+/// The environment variable that overrides [`EvidenceRule::DEFAULT`] for a whole
+/// process, `STEP,CLAMP,LEAD` (e.g. `0.2,4,0.8047`): the sweep of ARCHITECTURE.md's
+/// "Per-leaf class fusion" is run with it. Read once; a malformed value is ignored
+/// with a warning.
+pub const EVIDENCE_RULE_ENV: &str = "SEMCELL_EVIDENCE_RULE";
+
+impl EvidenceRule {
+    /// The constants of this module.
+    pub const DEFAULT: Self = Self {
+        step: STEP,
+        clamp: CLAMP,
+        background_lead: BACKGROUND_LEAD,
+    };
+
+    /// Parses `STEP,CLAMP,LEAD` (`0 < STEP < 1`, `CLAMP > 0`, `LEAD >= 0`).
+    pub fn parse(text: &str) -> Option<Self> {
+        let v: Vec<f32> = text
+            .split(',')
+            .map(|t| t.trim().parse::<f32>())
+            .collect::<Result<_, _>>()
+            .ok()?;
+        let &[step, clamp, background_lead] = v.as_slice() else {
+            return None;
+        };
+        (step > 0.0 && step < 1.0 && clamp > 0.0 && background_lead >= 0.0).then_some(Self {
+            step,
+            clamp,
+            background_lead,
+        })
+    }
+
+    /// The rule in force: [`EvidenceRule::DEFAULT`] unless [`EVIDENCE_RULE_ENV`] gives
+    /// another.
+    pub fn current() -> Self {
+        static RULE: OnceLock<EvidenceRule> = OnceLock::new();
+        *RULE.get_or_init(|| match std::env::var(EVIDENCE_RULE_ENV) {
+            Ok(text) => Self::parse(&text).unwrap_or_else(|| {
+                tracing::warn!("{EVIDENCE_RULE_ENV}={text:?} is not STEP,CLAMP,LEAD; ignored");
+                Self::DEFAULT
+            }),
+            Err(_) => Self::DEFAULT,
+        })
+    }
+}
 
 /// Sparse top-k log-evidence with an "other" mass (see the module docs). The default
 /// is "no evidence": nothing tracked, `l_o = 0`.
@@ -125,8 +184,15 @@ impl ClassEvidence {
     /// "no object"; and "no object" leads the best class by at most
     /// [`BACKGROUND_LEAD`] (Eq. F.4b).
     pub fn update_with_other(&mut self, q: &[(u16, f32)], q_other: f32) {
+        self.update_with_rule(q, q_other, &EvidenceRule::current());
+    }
+
+    /// [`ClassEvidence::update_with_other`] with the constants `rule`. Only the ratios
+    /// `C / ln(1 / eps)` and `C_b / ln(1 / eps)` decide the labels: every term is a
+    /// multiple of `ln(1 / eps)` (unit test `only_the_ratios_to_one_frame_matter`).
+    pub fn update_with_rule(&mut self, q: &[(u16, f32)], q_other: f32, rule: &EvidenceRule) {
         // Eq. F.2: evidence relative to "other", positive for every labelled point.
-        let lambda = |v: f32| v.clamp(0.0, 1.0) * (1.0 / STEP).ln();
+        let lambda = |v: f32| v.clamp(0.0, 1.0) * (1.0 / rule.step).ln();
         // Start tracking observed classes at the "other" level, evicting the weakest
         // tracked class into "other" when full (the largest q first; background is
         // tracked like a class but never evicted).
@@ -177,9 +243,9 @@ impl ClassEvidence {
             .copied()
             .fold(self.other, f32::max);
         for l in &mut self.log_evidence[..n] {
-            *l = (*l - m).max(-CLAMP);
+            *l = (*l - m).max(-rule.clamp);
         }
-        self.other = (self.other - m).max(-CLAMP);
+        self.other = (self.other - m).max(-rule.clamp);
         // Eq. F.4b: "no object" leads every class by at most BACKGROUND_LEAD: when it
         // leads by more, the classes (tracked and untracked) are raised together.
         let best_class = (0..n)
@@ -187,7 +253,7 @@ impl ClassEvidence {
             .map(|i| self.log_evidence[i])
             .fold(self.other, f32::max);
         let background = self.log_evidence(LABEL_BACKGROUND);
-        let raise = background - BACKGROUND_LEAD - best_class;
+        let raise = background - rule.background_lead - best_class;
         if raise > 0.0 {
             for i in (0..n).filter(|&i| self.ids[i] != LABEL_BACKGROUND) {
                 self.log_evidence[i] += raise;

@@ -160,3 +160,52 @@ fn only_top_k_classes_are_tracked() {
     assert_eq!(e.label(), Some(6));
     assert!(e.entries().all(|(_, l)| (-CLAMP..=0.0).contains(&l)));
 }
+
+#[test]
+fn a_rule_is_parsed_from_three_numbers() {
+    let r = EvidenceRule::parse(" 0.1, 3 ,0.5").unwrap();
+    assert_eq!((r.step, r.clamp, r.background_lead), (0.1, 3.0, 0.5));
+    for bad in [
+        "",
+        "0.2,4",
+        "0.2,4,0.8,1",
+        "1.0,4,0.8",
+        "0.2,0,0.8",
+        "0.2,4,-1",
+        "a,b,c",
+    ] {
+        assert_eq!(EvidenceRule::parse(bad), None, "{bad:?}");
+    }
+    assert_eq!(EvidenceRule::DEFAULT.clamp, CLAMP);
+}
+
+/// Every term of Eq. F.2-F.4b is a multiple of `ln(1 / eps)`: doubling it (eps 0.2 ->
+/// 0.04) with `C` and `C_b` doubled gives the same labels and gaps times 2.
+#[test]
+fn only_the_ratios_to_one_frame_matter() {
+    let a = EvidenceRule::DEFAULT;
+    let b = EvidenceRule {
+        step: STEP * STEP,
+        clamp: 2.0 * CLAMP,
+        background_lead: 2.0 * BACKGROUND_LEAD,
+    };
+    let frames: [(&[(u16, f32)], f32); 6] = [
+        (&[(1, 0.9)], 0.0),
+        (&[(2, 0.4)], 0.6),
+        (&[], 1.0),
+        (&[(2, 0.7), (3, 0.2)], 0.1),
+        (&[], 1.0),
+        (&[(1, 0.35)], 0.0),
+    ];
+    let (mut ea, mut eb) = (ClassEvidence::default(), ClassEvidence::default());
+    for (k, (q, q_o)) in frames.iter().cycle().take(40).enumerate() {
+        ea.update_with_rule(q, *q_o, &a);
+        eb.update_with_rule(q, *q_o, &b);
+        assert_eq!(ea.label(), eb.label(), "frame {k}");
+        for c in [1, 2, 3, LABEL_BACKGROUND] {
+            // f32 rounding of sums of logarithms over 40 frames.
+            let d = (2.0 * ea.log_evidence(c) - eb.log_evidence(c)).abs();
+            assert!(d < 1e-4, "frame {k}, class {c}: {ea:?} {eb:?}");
+        }
+    }
+}

@@ -1,0 +1,141 @@
+//! Containers: an object of an instance class whose mask holds two or more other
+//! objects is a container or a group the detector boxed as one (apc_shelf, yolov12n:
+//! the whole shelf bin, its contents included, as a "book" over 55-75 % of the view
+//! in 7 of 50 frames), not one object. Left as it is, it joins the instance of any
+//! object of its class inside it (mask overlap is measured on the smaller mask), that
+//! instance takes the bin's leaves and its centroid jumps by 15 cm (jitter 3.4 leaves
+//! RMS), and painted by score it covers its higher-or-lower-scored contents.
+//!
+//! # Units
+//! Pixel counts; fractions in `[0, 1]`.
+
+use semcell_core::{Mask, RgbdFrame, SegmentedObject};
+
+/// The span of the points under `mask` (world frame, measured depth below
+/// `max_depth_m`): the diagonal of their 5-95 % range along each world axis (a few
+/// stray pixels across a depth edge do not count), metres; `None` without points or
+/// pose.
+pub fn spread_m(frame: &RgbdFrame, mask: &Mask, max_depth_m: f64) -> Option<f64> {
+    let pose = frame.world_from_camera?;
+    let k = &frame.intrinsics;
+    let (w, h) = frame.depth.size();
+    let mut axes: [Vec<f64>; 3] = Default::default();
+    for y in 0..h {
+        for x in 0..w {
+            if !mask.get(x, y) {
+                continue;
+            }
+            let Some(z) = frame
+                .depth_m(x, y)
+                .map(f64::from)
+                .filter(|&z| z < max_depth_m)
+            else {
+                continue;
+            };
+            let p = pose * k.unproject(f64::from(x), f64::from(y), z);
+            for (a, v) in axes.iter_mut().zip(p.to_array()) {
+                a.push(v);
+            }
+        }
+    }
+    if axes[0].is_empty() {
+        return None;
+    }
+    let mut sum = 0.0;
+    for a in &mut axes {
+        a.sort_unstable_by(f64::total_cmp);
+        let at = |q: f64| a[((a.len() - 1) as f64 * q).round() as usize];
+        sum += (at(0.95) - at(0.05)).powi(2);
+    }
+    Some(sum.sqrt())
+}
+
+/// Share of an object's mask that must lie inside another's for it to be inside.
+pub const INSIDE_FRACTION: f64 = 0.8;
+/// Objects a mask must hold to be a container.
+pub const CONTAINER_MIN_OBJECTS: usize = 2;
+
+/// Per object, true when it is a container: its class is an instance class
+/// (`is_instance_class`) and its mask holds at least [`CONTAINER_MIN_OBJECTS`] other
+/// objects of instance classes, each at most half its size with at least
+/// [`INSIDE_FRACTION`] of its pixels inside it. Masks not of `size` are never
+/// containers nor contents.
+pub fn containers(
+    objects: &[SegmentedObject],
+    size: (u32, u32),
+    is_instance_class: impl Fn(&str) -> bool,
+) -> Vec<bool> {
+    let usable: Vec<bool> = objects
+        .iter()
+        .map(|o| o.mask.size() == size && is_instance_class(&o.detection.label))
+        .collect();
+    let counts: Vec<usize> = objects
+        .iter()
+        .zip(&usable)
+        .map(|(o, &u)| if u { o.mask.count() } else { 0 })
+        .collect();
+    (0..objects.len())
+        .map(|a| {
+            usable[a]
+                && (0..objects.len())
+                    .filter(|&b| b != a && usable[b] && counts[b] > 0)
+                    .filter(|&b| 2 * counts[b] <= counts[a])
+                    .filter(|&b| {
+                        let both = objects[a]
+                            .mask
+                            .pixels()
+                            .iter()
+                            .zip(objects[b].mask.pixels())
+                            .filter(|(&x, &y)| x && y)
+                            .count();
+                        both as f64 >= INSIDE_FRACTION * counts[b] as f64
+                    })
+                    .count()
+                    >= CONTAINER_MIN_OBJECTS
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use semcell_core::{BBox, Detection, Mask};
+
+    fn object(label: &str, x0: u32, x1: u32) -> SegmentedObject {
+        let mut mask = Mask::filled(20, 20, false);
+        for y in x0..x1 {
+            for x in x0..x1 {
+                mask.set(x, y, true);
+            }
+        }
+        let b = BBox::new(x0 as f32, x0 as f32, x1 as f32, x1 as f32);
+        SegmentedObject::new(
+            Detection {
+                class_index: 0,
+                label: label.into(),
+                score: 0.5,
+                bbox: b,
+            },
+            mask,
+        )
+    }
+
+    /// By hand: a 16x16 "book" (256 px) holding a 4x4 bottle (16 px, all inside) and a
+    /// 6x6 book at (12..18): 36 px, 16 of them (12..16)^2 inside = 0.44 < 0.8, so one
+    /// object only; a second 4x4 inside makes it a container. People never count.
+    #[test]
+    fn a_mask_holding_two_objects_is_a_container() {
+        let instance = |c: &str| c != "person";
+        let bin = object("book", 0, 16);
+        let one = [bin.clone(), object("bottle", 2, 6), object("book", 12, 18)];
+        assert_eq!(containers(&one, (20, 20), instance), [false; 3]);
+        let two = [bin.clone(), object("bottle", 2, 6), object("cup", 8, 12)];
+        assert_eq!(containers(&two, (20, 20), instance), [true, false, false]);
+        let people = [
+            object("person", 0, 16),
+            object("bottle", 2, 6),
+            object("cup", 8, 12),
+        ];
+        assert_eq!(containers(&people, (20, 20), instance), [false; 3]);
+    }
+}
