@@ -368,6 +368,61 @@ mod tests {
         assert!(!cut.get(4, 4), "outside the mask stays out");
     }
 
+    /// Regression (apc_shelf, yolov12n: the shelf bin detected as a "book" joined the
+    /// book's instance, jitter 3.44 leaves): a 20x20 camera with f = 10 px (a pixel is
+    /// 0.1 m at 1 m); a "book" over the whole view spans 1.7 m along x and y
+    /// (5-95 %), a 3x3 px "cup" 0.2 m. The book makes no observation and is painted
+    /// under the cup, whatever the scores; with `max_object_m` at 10 m it is observed
+    /// and on top (the check without the rule).
+    #[test]
+    fn an_object_wider_than_max_object_m_is_not_observed() {
+        use semcell_core::{BBox, Detection};
+        let k = Intrinsics::new(10.0, 10.0, 10.0, 10.0, 20, 20);
+        let frame = RgbdFrame::new(
+            Image::filled(20, 20, [0u8; 3]),
+            Image::filled(20, 20, 1000u16),
+            1000.0,
+            k,
+            "f",
+        )
+        .unwrap()
+        .with_pose(Pose::IDENTITY);
+        let object = |label: &str, score: f32, x0: u32, x1: u32| {
+            let mut mask = Mask::filled(20, 20, false);
+            for y in x0..x1 {
+                for x in x0..x1 {
+                    mask.set(x, y, true);
+                }
+            }
+            let b = BBox::new(x0 as f32, x0 as f32, x1 as f32, x1 as f32);
+            let detection = Detection {
+                class_index: 0,
+                label: label.into(),
+                score,
+                bbox: b,
+            };
+            SegmentedObject::new(detection, mask)
+        };
+        let objects = [object("book", 0.6, 0, 20), object("cup", 0.4, 9, 12)];
+        let tree = FusedOctree::new(0.02).unwrap();
+        let mut config = LiveConfig {
+            min_mask_px: 1,
+            ..LiveConfig::default()
+        };
+        let run = |config: &LiveConfig| {
+            let mut classes = ClassTable::default();
+            let p = prepare(&frame, &objects, &mut classes, &tree, config);
+            let observed: Vec<String> = p.observations.iter().map(|o| o.class.clone()).collect();
+            let on_top = classes.name(p.labels.get(10, 10)).unwrap_or("").to_string();
+            (observed, on_top)
+        };
+        assert_eq!(run(&config), (vec!["cup".to_string()], "cup".to_string()));
+        config.max_object_m = 10.0;
+        let (observed, on_top) = run(&config);
+        assert_eq!(observed, ["book", "cup"]);
+        assert_eq!(on_top, "book");
+    }
+
     /// Regression: a depth-based "dining table" mask is its whole box, scored above
     /// the book lying on it; painted by score alone it covered the book, no leaf of the
     /// book took its class and its instance was never confirmed (synthetic seed 22,

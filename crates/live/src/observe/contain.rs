@@ -120,6 +120,29 @@ mod tests {
         )
     }
 
+    /// By hand: a 20x20 camera (f = 100 px, centre 10) at the origin; two pixels,
+    /// (0, 10) at 1 m and (19, 10) at 2 m: x = -0.1 and 0.18, y = 0, z = 1 and 2. With
+    /// two points the 5 and 95 % ranks are the two ends: sqrt(0.28^2 + 1^2) = 1.0385 m.
+    #[test]
+    fn the_spread_worked_by_hand() {
+        use semcell_core::{Image, Intrinsics, Pose};
+        let k = Intrinsics::new(100.0, 100.0, 10.0, 10.0, 20, 20);
+        let mut depth = Image::filled(20, 20, 1000u16);
+        depth.set(19, 10, 2000);
+        let frame = RgbdFrame::new(Image::filled(20, 20, [0u8; 3]), depth, 1000.0, k, "f")
+            .unwrap()
+            .with_pose(Pose::IDENTITY);
+        let mut mask = Mask::filled(20, 20, false);
+        mask.set(0, 10, true);
+        mask.set(19, 10, true);
+        // Tolerance: f64 sums of a few products.
+        let s = spread_m(&frame, &mask, 4.0).unwrap();
+        assert!((s - (0.28f64.powi(2) + 1.0).sqrt()).abs() < 1e-9, "{s}");
+        // Beyond the range: one point left, no spread.
+        assert_eq!(spread_m(&frame, &mask, 1.5), Some(0.0));
+        assert_eq!(spread_m(&frame, &Mask::filled(20, 20, false), 4.0), None);
+    }
+
     /// By hand: a 16x16 "book" (256 px) holding a 4x4 bottle (16 px, all inside) and a
     /// 6x6 book at (12..18): 36 px, 16 of them (12..16)^2 inside = 0.44 < 0.8, so one
     /// object only; a second 4x4 inside makes it a container. People never count.
