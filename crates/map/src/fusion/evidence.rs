@@ -29,8 +29,6 @@ pub const CLAMP: f32 = 4.0;
 /// evidence).
 pub const BACKGROUND_LEAD: f32 = 0.804_719;
 
-use std::sync::OnceLock;
-
 use super::LABEL_BACKGROUND;
 
 /// The constants of Eq. F.2-F.4b together: `eps` ([`STEP`]), `C` ([`CLAMP`]) and `C_b`
@@ -45,12 +43,6 @@ pub struct EvidenceRule {
     pub background_lead: f32,
 }
 
-/// The environment variable that overrides [`EvidenceRule::DEFAULT`] for a whole
-/// process, `STEP,CLAMP,LEAD` (e.g. `0.2,4,0.8047`): the sweep of ARCHITECTURE.md's
-/// "Per-leaf class fusion" is run with it. Read once; a malformed value is ignored
-/// with a warning.
-pub const EVIDENCE_RULE_ENV: &str = "SEMCELL_EVIDENCE_RULE";
-
 impl EvidenceRule {
     /// The constants of this module.
     pub const DEFAULT: Self = Self {
@@ -58,36 +50,6 @@ impl EvidenceRule {
         clamp: CLAMP,
         background_lead: BACKGROUND_LEAD,
     };
-
-    /// Parses `STEP,CLAMP,LEAD` (`0 < STEP < 1`, `CLAMP > 0`, `LEAD >= 0`).
-    pub fn parse(text: &str) -> Option<Self> {
-        let v: Vec<f32> = text
-            .split(',')
-            .map(|t| t.trim().parse::<f32>())
-            .collect::<Result<_, _>>()
-            .ok()?;
-        let &[step, clamp, background_lead] = v.as_slice() else {
-            return None;
-        };
-        (step > 0.0 && step < 1.0 && clamp > 0.0 && background_lead >= 0.0).then_some(Self {
-            step,
-            clamp,
-            background_lead,
-        })
-    }
-
-    /// The rule in force: [`EvidenceRule::DEFAULT`] unless [`EVIDENCE_RULE_ENV`] gives
-    /// another.
-    pub fn current() -> Self {
-        static RULE: OnceLock<EvidenceRule> = OnceLock::new();
-        *RULE.get_or_init(|| match std::env::var(EVIDENCE_RULE_ENV) {
-            Ok(text) => Self::parse(&text).unwrap_or_else(|| {
-                tracing::warn!("{EVIDENCE_RULE_ENV}={text:?} is not STEP,CLAMP,LEAD; ignored");
-                Self::DEFAULT
-            }),
-            Err(_) => Self::DEFAULT,
-        })
-    }
 }
 
 /// Sparse top-k log-evidence with an "other" mass (see the module docs). The default
@@ -184,7 +146,7 @@ impl ClassEvidence {
     /// "no object"; and "no object" leads the best class by at most
     /// [`BACKGROUND_LEAD`] (Eq. F.4b).
     pub fn update_with_other(&mut self, q: &[(u16, f32)], q_other: f32) {
-        self.update_with_rule(q, q_other, &EvidenceRule::current());
+        self.update_with_rule(q, q_other, &EvidenceRule::DEFAULT);
     }
 
     /// [`ClassEvidence::update_with_other`] with the constants `rule`. Only the ratios

@@ -35,9 +35,7 @@ mod render;
 mod see_through;
 mod store;
 
-pub use evidence::{
-    ClassEvidence, EvidenceRule, BACKGROUND_LEAD, CLAMP, EVIDENCE_RULE_ENV, STEP, TOP_K,
-};
+pub use evidence::{ClassEvidence, EvidenceRule, BACKGROUND_LEAD, CLAMP, STEP, TOP_K};
 pub use integrate::{
     exclusion_mask, integrate_labelled_frame, labelled_cloud, FusionConfig, LabelledCloud,
 };

@@ -161,24 +161,6 @@ fn only_top_k_classes_are_tracked() {
     assert!(e.entries().all(|(_, l)| (-CLAMP..=0.0).contains(&l)));
 }
 
-#[test]
-fn a_rule_is_parsed_from_three_numbers() {
-    let r = EvidenceRule::parse(" 0.1, 3 ,0.5").unwrap();
-    assert_eq!((r.step, r.clamp, r.background_lead), (0.1, 3.0, 0.5));
-    for bad in [
-        "",
-        "0.2,4",
-        "0.2,4,0.8,1",
-        "1.0,4,0.8",
-        "0.2,0,0.8",
-        "0.2,4,-1",
-        "a,b,c",
-    ] {
-        assert_eq!(EvidenceRule::parse(bad), None, "{bad:?}");
-    }
-    assert_eq!(EvidenceRule::DEFAULT.clamp, CLAMP);
-}
-
 /// Every term of Eq. F.2-F.4b is a multiple of `ln(1 / eps)`: doubling it (eps 0.2 ->
 /// 0.04) with `C` and `C_b` doubled gives the same labels and gaps times 2.
 #[test]
