@@ -33,7 +33,9 @@ Examples:
   # apc_shelf alone, every 10th frame held back
   semcell bench live --seeds none --hold-every 10
   # the issue's bounds as the exit code (1 when one breaks), one oracle sequence
-  semcell bench live --real none --seeds 1 --oracle --check";
+  semcell bench live --real none --seeds 1 --oracle --check
+  # the same with perception gated (keyframes, changed regions, tentative instances)
+  semcell bench live --real none --seeds 1 --oracle --gated --check";
 
 /// Arguments of `semcell bench live`.
 #[derive(Debug, clap::Args)]
@@ -64,6 +66,11 @@ pub struct Args {
     /// change mean < 1 %, people never mapped, the synthetic change figures).
     #[arg(long)]
     check: bool,
+    /// Run the synthetic sequences with gated perception (`LiveMap::step`: perception
+    /// on keyframes, changed regions and tentative instances only) instead of on every
+    /// whole frame.
+    #[arg(long)]
+    gated: bool,
     /// Print JSON instead of lines.
     #[arg(long)]
     json: bool,
@@ -199,7 +206,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             None => perceiver_for(&args, Some(&seq))?,
         };
         described_synthetic = perceiver.describe();
-        let fig = sequence::run_sequence(&seq, perceiver.as_ref());
+        let fig = if args.gated {
+            sequence::run_sequence_gated(&seq, perceiver.as_ref()).0
+        } else {
+            sequence::run_sequence(&seq, perceiver.as_ref())
+        };
         failures.extend(
             sequence::failures(&fig, 1.0)
                 .into_iter()
