@@ -342,8 +342,9 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
             });
         }
     }
-    if let Some(id) = moved_id {
-        let i = map.instance(id).unwrap();
+    // The moved tool's instance may be gone (merged into another, dropped): not
+    // reported moved.
+    if let Some(i) = moved_id.and_then(|id| map.instance(id)) {
         fig.moved_reported = i.state == InstanceState::Moved;
         fig.moved_error_m = (i.centroid_world - moved.to_centroid_world.unwrap()).length();
     }
