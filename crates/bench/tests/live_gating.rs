@@ -12,11 +12,10 @@ fn check(seed: u64) {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
     let (fig, costs) = run_sequence_gated(&seq, &OraclePerceiver::from_cell(&seq.cell));
     eprintln!("seed {seed}, oracle, gated: {fig:?}");
-    // The checks of live_sequence.rs, tolerances and reasons there, but the centroid:
-    // gated, a tool's leaves get their class only in the frames that perceive them
-    // (keyframes, changes), so fewer of its cells are labelled and the column-filled
-    // centroid moves more: seed 1's screwdriver is at 1.35 voxels gated, 1.22 not.
-    assert_figures(&fig, &format!("seed {seed}, gated"), 1.4);
+    // The checks of live_sequence.rs, tolerances and reasons there, the centroid
+    // within the 1 voxel too: measured 0.51 (seed 1) and 0.34 (seed 2) gated
+    // with Eq. L.4; 1.35 for seed 1 before it, when every column touched counted full.
+    assert_figures(&fig, &format!("seed {seed}, gated"), 1.0);
 
     // The static frames: from frame 10 (the map has seen most of the cell), none
     // within 10 frames of an event's start or, for the box and the person, of its

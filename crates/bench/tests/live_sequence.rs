@@ -14,10 +14,10 @@ fn run_seed(seed: u64) -> Figures {
 fn check(seed: u64) {
     let fig = run_seed(seed);
     eprintln!("seed {seed}, oracle: {fig:?}");
-    // The issue asks 1 voxel; the leaves see a tool's top and sides only and the
-    // column fill over-weighs thin parts (seed 1's screwdriver blade: 1.2 voxels), so
-    // this holds at 1.25 voxels and the report gives each seed's figure.
-    assert_figures(&fig, &format!("seed {seed}"), 1.25);
+    // The issue's 1 voxel. Measured worst with Eq. L.4 (the solid the points shadow
+    // down to the support): 0.56 voxel (seed 1's screwdriver; 1.22 before it, when
+    // every column touched counted full).
+    assert_figures(&fig, &format!("seed {seed}"), 1.0);
 }
 
 #[test]

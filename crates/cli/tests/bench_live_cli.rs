@@ -1,10 +1,9 @@
 //! `semcell bench live --check` on one synthetic sequence with oracle perception: the
-//! figures come out as JSON and the exit code follows the issue's bounds. Seed 1 breaks
-//! exactly one of them today, the 1-leaf centroid bound (its screwdriver's thin blade
-//! pulls the column-filled centroid along the tool, 1.2 leaves; see ARCHITECTURE's
-//! live-map section), so the check must fail with that one line and no other: a rule
-//! that breaks adds a line and fails this test, a fix of the centroid makes it pass
-//! and fails this test too (then expect success here).
+//! figures come out as JSON and the exit code follows the issue's bounds. Seed 1 holds
+//! every one of them since the instance centroid fills each column by what its points
+//! cover (Eq. L.4; before, the screwdriver's thin blade pulled the centroid 1.2 leaves
+//! along the tool and this check failed with that one line): a rule that breaks adds a
+//! failure line and fails this test.
 
 mod common;
 
@@ -26,8 +25,8 @@ fn bench_live_checks_the_issue_bounds() {
         .iter()
         .map(|f| f.as_str().unwrap())
         .collect();
-    assert_eq!(failures, ["seed 1: centroid within the bound"], "{report}");
-    assert_eq!(out.status.code(), Some(1));
+    assert!(failures.is_empty(), "{failures:?}: {report}");
+    assert_eq!(out.status.code(), Some(0));
     let fig = &report["synthetic"][0][1];
     assert_eq!(fig["steady_one_instance"], 5, "{fig}");
     assert_eq!(fig["person_leaves"], 0, "{fig}");

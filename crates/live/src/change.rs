@@ -93,11 +93,7 @@ impl LiveMap {
                 continue;
             }
             let class_ids = self.instances[k].class_ids(&self.classes);
-            let cells: Vec<OcTreeKey> = self.instances[k]
-                .leaves
-                .iter()
-                .map(|&(m, _)| OcTreeKey::from_morton(m))
-                .collect();
+            let cells: Vec<OcTreeKey> = self.instances[k].leaf_keys().collect();
             let votes = depth_votes(frame, labels, &coder, &cells, &class_ids, excluded, tol);
             if votes.verdict(MIN_TEST_CELLS).is_some() {
                 self.instances[k].misses += 1;
@@ -288,7 +284,7 @@ impl LiveMap {
                     let occupied: Vec<u64> = t
                         .leaves
                         .iter()
-                        .map(|&(m, _)| m)
+                        .map(|l| l.code)
                         .filter(|&m| {
                             self.tree
                                 .search_key(OcTreeKey::from_morton(m))

@@ -14,6 +14,9 @@ use semcell_map::fusion::FusedOctree;
 use semcell_map::octree::OcTreeKey;
 use serde::{Deserialize, Serialize};
 
+mod centroid;
+pub use centroid::{column_centroid, merge_cells, support_z, LeafPoints};
+
 /// Where an instance is in its life.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -59,9 +62,9 @@ pub struct Instance {
     pub class: String,
     /// Observations per class name.
     pub class_histogram: BTreeMap<String, u32>,
-    /// The map cells observed as this object: `(Morton code, points that fell into
-    /// it over all observations)`, sorted by code.
-    pub leaves: Vec<(u64, u32)>,
+    /// The map cells observed as this object with the points that fell into each over
+    /// all observations (count and extent), sorted by code.
+    pub leaves: Vec<LeafPoints>,
     /// Morton codes of its core cells (occupied with its class) when it was last
     /// observed, sorted: what change detection tests and clears.
     pub core_leaves: Vec<u64>,
@@ -124,24 +127,23 @@ impl Instance {
     }
 
     /// Adds the cells of one observation.
-    pub fn add_leaves(&mut self, cells: &[(u64, u32)]) {
-        self.leaves.extend_from_slice(cells);
-        self.leaves.sort_unstable_by_key(|c| c.0);
-        let mut merged: Vec<(u64, u32)> = Vec::with_capacity(self.leaves.len());
-        for &(m, n) in &self.leaves {
-            match merged.last_mut() {
-                Some(last) if last.0 == m => last.1 = last.1.saturating_add(n),
-                _ => merged.push((m, n)),
-            }
-        }
-        self.leaves = merged;
+    pub fn add_leaves(&mut self, cells: &[LeafPoints]) {
+        let mut all = std::mem::take(&mut self.leaves);
+        all.extend_from_slice(cells);
+        self.leaves = merge_cells(all);
     }
 
-    /// Points observed in cell `code` (0 for a cell not of this instance).
-    pub fn points_in(&self, code: u64) -> u32 {
+    /// The keys of its cells, in code order.
+    pub fn leaf_keys(&self) -> impl Iterator<Item = OcTreeKey> + '_ {
+        self.leaves.iter().map(|l| OcTreeKey::from_morton(l.code))
+    }
+
+    /// The points observed in cell `code` (`None` for a cell not of this instance).
+    pub fn points_in(&self, code: u64) -> Option<&LeafPoints> {
         self.leaves
-            .binary_search_by_key(&code, |c| c.0)
-            .map_or(0, |i| self.leaves[i].1)
+            .binary_search_by_key(&code, |c| c.code)
+            .ok()
+            .map(|i| &self.leaves[i])
     }
 
     /// Counts one more observation of class `class` and re-derives the class.
@@ -175,9 +177,7 @@ impl Instance {
     /// hold more of the background drop out).
     pub fn core_keys(&self, tree: &FusedOctree, class_ids: &[u16]) -> Vec<OcTreeKey> {
         let params = *tree.params();
-        self.leaves
-            .iter()
-            .map(|&(m, _)| OcTreeKey::from_morton(m))
+        self.leaf_keys()
             .filter(|&k| {
                 tree.search_key(k).is_some_and(|(p, _)| {
                     params.is_occupied(p.log_odds)
@@ -187,22 +187,36 @@ impl Instance {
             .collect()
     }
 
-    /// Re-derives centroid, extent and oriented box from the core cells' centres (of
-    /// the classes `class_ids`, [`Instance::core_keys`]);
-    /// keeps the old values when there are none.
+    /// Re-derives the centroid from the core cells (of the classes `class_ids`,
+    /// [`Instance::core_keys`]) and the points in them ([`column_centroid`], Eq. L.4),
+    /// extent and oriented box from the core cells' centres; keeps the old values when
+    /// there are none.
     pub fn update_geometry(&mut self, tree: &FusedOctree, class_ids: &[u16]) {
         let coder = tree.coder();
         let core = self.core_keys(tree, class_ids);
-        if core.is_empty() {
+        let cells: Vec<(DVec3, LeafPoints)> = core
+            .iter()
+            .filter_map(|&k| {
+                let points = self.points_in(k.morton())?;
+                Some((DVec3::from_array(coder.center(k)), *points))
+            })
+            .collect();
+        if cells.is_empty() {
             return;
         }
         self.core_leaves = core.iter().map(|k| k.morton()).collect();
-        let centers: Vec<DVec3> = core
-            .into_iter()
-            .map(|k| DVec3::from_array(coder.center(k)))
-            .collect();
+        let centers: Vec<DVec3> = cells.iter().map(|c| c.0).collect();
         let res = coder.resolution();
-        let mean = column_centroid(&centers, res);
+        let leaves: Vec<(DVec3, LeafPoints)> = self
+            .leaves
+            .iter()
+            .map(|l| {
+                let k = OcTreeKey::from_morton(l.code);
+                (DVec3::from_array(coder.center(k)), *l)
+            })
+            .collect();
+        // Eq. L.4: the solid under the core cells, on the support below them.
+        let mean = column_centroid(&cells, support_z(&cells, &leaves, res), res);
         // Yaw: principal axis of the centres in xy (2x2 covariance).
         let (mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0);
         for c in &centers {
@@ -231,29 +245,4 @@ impl Instance {
             half_extent: half,
         };
     }
-}
-
-/// The centroid of the solid under the cells (leaf centres, edge `res`): the objects rest on a support and the map sees their top
-/// and sides, not their bottom, so each column of cells is taken as filled from the
-/// support up to its highest cell. The support is taken three quarters of a leaf below
-/// the lowest cell centre: the leaf that straddles the support holds more of the
-/// support's points and carries its class. A column weighs its height (weighing it by
-/// the points observed in it too was tried: points come mostly from the sides the
-/// cameras face, which pulled centroids towards the cameras by up to 2 cm). The
-/// centroid is the weighted mean of the columns' mid-points.
-fn column_centroid(centers: &[DVec3], res: f64) -> DVec3 {
-    let bottom = centers.iter().map(|c| c.z).fold(f64::MAX, f64::min) - 0.75 * res;
-    let mut columns: BTreeMap<(i64, i64), (DVec2, f64)> = BTreeMap::new();
-    for c in centers {
-        let key = ((c.x / res).floor() as i64, (c.y / res).floor() as i64);
-        let e = columns.entry(key).or_insert((c.truncate(), c.z));
-        e.1 = e.1.max(c.z);
-    }
-    let (mut sum, mut weight) = (DVec3::ZERO, 0.0);
-    for (xy, top) in columns.values() {
-        let w = top - bottom;
-        sum += xy.extend((top + bottom) * 0.5) * w;
-        weight += w;
-    }
-    sum / weight
 }

@@ -41,7 +41,7 @@ mod view;
 
 pub use config::LiveConfig;
 pub use gate::GateConfig;
-pub use instance::{Instance, InstanceState, OrientedBox};
+pub use instance::{Instance, InstanceState, LeafPoints, OrientedBox};
 pub use live_map::{FrameReport, LiveMap};
 pub use observe::{
     cut_to_depth, depth_inliers, fused_labels, paint_labels, paint_labels_under, Perceived,

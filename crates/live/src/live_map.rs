@@ -259,11 +259,7 @@ impl LiveMap {
             }
             let mut cells = inst.core_keys(&self.tree, &inst.class_ids(&self.classes));
             if cells.is_empty() {
-                cells = inst
-                    .leaves
-                    .iter()
-                    .map(|&(m, _)| semcell_map::octree::OcTreeKey::from_morton(m))
-                    .collect();
+                cells = inst.leaf_keys().collect();
             }
             let projected = projected_mask(frame, &coder, &cells, tol);
             let reach = 0.5 * inst.extent_m.max_element() + 0.15;

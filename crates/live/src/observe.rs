@@ -11,6 +11,7 @@ use semcell_core::{ClassTable, Image, LabelImage, Mask, RgbdFrame, SegmentedObje
 use semcell_map::fusion::{FusedOctree, LABEL_BACKGROUND};
 
 use super::gate::tolerance_m;
+use super::instance::{merge_cells, LeafPoints};
 use super::LiveConfig;
 
 /// One object of one frame, of a class that makes instances.
@@ -22,8 +23,8 @@ pub struct Observation {
     pub mask: Mask,
     /// Mean of the back-projected mask pixels, world frame.
     pub centroid_world: DVec3,
-    /// The cells those points fall into: `(Morton code, points)`, sorted by code.
-    pub cells: Vec<(u64, u32)>,
+    /// The cells those points fall into, with their count and extent, sorted by code.
+    pub cells: Vec<LeafPoints>,
 }
 
 /// The frame's perception prepared for fusion and association.
@@ -261,7 +262,7 @@ pub fn prepare(
                 }
                 let p = pose * k.unproject(x as f64, y as f64, z as f64);
                 if let Some(key) = coder.key_checked(p.to_array()) {
-                    cells.push(key.morton());
+                    cells.push(LeafPoints::from_point(key.morton(), p));
                 }
                 sum += p;
                 n += 1;
@@ -270,15 +271,7 @@ pub fn prepare(
         if n < config.min_mask_px {
             continue;
         }
-        cells.sort_unstable();
-        let mut counted: Vec<(u64, u32)> = Vec::new();
-        for m in cells {
-            match counted.last_mut() {
-                Some(last) if last.0 == m => last.1 += 1,
-                _ => counted.push((m, 1)),
-            }
-        }
-        let cells = counted;
+        let cells = merge_cells(cells);
         observations.push(Observation {
             class: class.clone(),
             mask: o.mask.clone(),

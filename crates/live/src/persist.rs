@@ -27,8 +27,10 @@ use super::{LiveConfig, LiveError, LiveMap};
 
 /// `instances.json`'s `format` field.
 pub const LIVE_FORMAT: &str = "semcell-live";
-/// `instances.json`'s `version` field.
-pub const LIVE_VERSION: u32 = 2;
+/// `instances.json`'s `version` field. Version 3: each instance cell holds its points'
+/// count and extent ([`super::LeafPoints`], for Eq. L.4); version 2 held the count
+/// alone, and its files are refused (their centroids cannot be re-derived).
+pub const LIVE_VERSION: u32 = 3;
 
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

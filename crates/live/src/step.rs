@@ -120,11 +120,7 @@ impl LiveMap {
             .iter()
             .filter(|i| i.state == InstanceState::Tentative)
         {
-            let cells: Vec<OcTreeKey> = inst
-                .leaves
-                .iter()
-                .map(|&(m, _)| OcTreeKey::from_morton(m))
-                .collect();
+            let cells: Vec<OcTreeKey> = inst.leaf_keys().collect();
             if let Some(b) = cells_box(frame, &coder, &cells, gate.margin_px) {
                 boxes.push(b);
             }
