@@ -4,6 +4,7 @@
 //! covers it. The live map must keep one instance per object, with one id.
 
 use semcell_core::glam::DVec3;
+use semcell_core::SegmentedObject;
 use semcell_live::{LiveConfig, LiveMap};
 use semcell_recon::{OraclePerceiver, Perceiver};
 use semcell_synth::{Sequence, SequenceConfig};
@@ -48,14 +49,48 @@ fn lone_tool(seq: &Sequence) -> (u16, String) {
     (tool, seq.truth[0].get(tool).unwrap().class.clone())
 }
 
+/// Runs the live map over `seq` on the oracle's objects of each frame, handed to `edit`
+/// first (frame index, objects: the fault played). Returns the ids of the live
+/// instance nearest `tool`'s truth, each change once, and the live instances near it
+/// at the end: of `class`, or of any instance class with `None`.
+fn run_edited(
+    seq: &Sequence,
+    tool: u16,
+    class: Option<&str>,
+    mut edit: impl FnMut(usize, &mut Vec<SegmentedObject>),
+) -> (Vec<u32>, Vec<(u32, String)>) {
+    let oracle = OraclePerceiver::from_cell(&seq.cell);
+    let labels = oracle.labels();
+    let mut map = LiveMap::new(LiveConfig::default()).unwrap();
+    let mut ids: Vec<u32> = Vec::new();
+    for (f, sf) in seq.cell.frames.iter().enumerate() {
+        let mut objects = oracle.perceive(&sf.frame, &labels, None).unwrap().objects;
+        edit(f, &mut objects);
+        map.process(&sf.frame, &objects).unwrap();
+        let at = seq.truth[f].get(tool).unwrap().centroid_world;
+        if let Some(&(id, _)) = live_near(&map, at, 0.15, class).first() {
+            if ids.last() != Some(&id) {
+                ids.push(id);
+            }
+        }
+    }
+    let last = &seq.truth[seq.truth.len() - 1];
+    let at = last.get(tool).unwrap().centroid_world;
+    (ids, live_near(&map, at, 0.15, class))
+}
+
+/// One live instance at the tool at the end, and its id never changed.
+fn assert_one_id(ids: &[u32], near: &[(u32, String)]) {
+    assert_eq!(near.len(), 1, "one live instance at the tool: {near:?}");
+    assert_eq!(ids.len(), 1, "no id switch: {ids:?}");
+}
+
 /// The oracle's objects of one steady tool are given another instance class in every
 /// other frame; the tool must end as one live instance (no second one of the other
 /// class at its place) whose id never changed.
 #[test]
 fn a_flipped_class_keeps_one_instance() {
     let seq = sequence();
-    let oracle = OraclePerceiver::from_cell(&seq.cell);
-    let labels = oracle.labels();
     let classes: Vec<String> = seq.truth[0]
         .present
         .iter()
@@ -73,34 +108,18 @@ fn a_flipped_class_keeps_one_instance() {
     .into_iter()
     .find(|c| !classes.iter().any(|k| k == c))
     .unwrap();
-    let mut map = LiveMap::new(LiveConfig::default()).unwrap();
-    let mut ids: Vec<u32> = Vec::new();
     let mut flips = 0;
-    for (f, sf) in seq.cell.frames.iter().enumerate() {
-        let mut objects = oracle.perceive(&sf.frame, &labels, None).unwrap().objects;
+    let (ids, near) = run_edited(&seq, tool, None, |f, objects| {
         if f % 2 == 1 {
             for o in objects.iter_mut().filter(|o| o.detection.label == class) {
                 o.detection.label = flipped.to_string();
                 flips += 1;
             }
         }
-        map.process(&sf.frame, &objects).unwrap();
-        let at = seq.truth[f].get(tool).unwrap().centroid_world;
-        if let Some(&(id, _)) = live_near(&map, at, 0.15, None).first() {
-            if ids.last() != Some(&id) {
-                ids.push(id);
-            }
-        }
-    }
-    let at = seq.truth[seq.truth.len() - 1]
-        .get(tool)
-        .unwrap()
-        .centroid_world;
-    let near = live_near(&map, at, 0.15, None);
+    });
     eprintln!("{class} flipped to {flipped} {flips} times: live near it {near:?}, ids {ids:?}");
     assert!(flips > 5, "the tool was flipped ({flips})");
-    assert_eq!(near.len(), 1, "one live instance at the tool: {near:?}");
-    assert_eq!(ids.len(), 1, "no id switch: {ids:?}");
+    assert_one_id(&ids, &near);
 }
 
 /// The tool's detection is missed for 4 frames in a row after it was confirmed, its
@@ -110,15 +129,10 @@ fn a_flipped_class_keeps_one_instance() {
 #[test]
 fn a_missed_tool_seen_again_keeps_its_id() {
     let seq = sequence();
-    let oracle = OraclePerceiver::from_cell(&seq.cell);
-    let labels = oracle.labels();
     let (tool, class) = lone_tool(&seq);
     let statics = LiveConfig::default().static_classes;
-    let mut map = LiveMap::new(LiveConfig::default()).unwrap();
-    let mut ids: Vec<u32> = Vec::new();
     let (mut detected, mut missed) = (0, 0);
-    for (f, sf) in seq.cell.frames.iter().enumerate() {
-        let mut objects = oracle.perceive(&sf.frame, &labels, None).unwrap().objects;
+    let (ids, near) = run_edited(&seq, tool, Some(&class), |_, objects| {
         if let Some(k) = objects.iter().position(|o| o.detection.label == class) {
             detected += 1;
             if (4..8).contains(&detected) {
@@ -135,23 +149,10 @@ fn a_missed_tool_seen_again_keeps_its_id() {
                 }
             }
         }
-        map.process(&sf.frame, &objects).unwrap();
-        let at = seq.truth[f].get(tool).unwrap().centroid_world;
-        if let Some(&(id, _)) = live_near(&map, at, 0.15, Some(&class)).first() {
-            if ids.last() != Some(&id) {
-                ids.push(id);
-            }
-        }
-    }
-    let at = seq.truth[seq.truth.len() - 1]
-        .get(tool)
-        .unwrap()
-        .centroid_world;
-    let near = live_near(&map, at, 0.15, Some(&class));
+    });
     eprintln!("{class} missed in {missed} frames under its support's mask: live near it {near:?}, ids {ids:?}");
     assert!(missed >= 4, "the tool was missed ({missed})");
-    assert_eq!(near.len(), 1, "one live instance at the tool: {near:?}");
-    assert_eq!(ids.len(), 1, "no id switch: {ids:?}");
+    assert_one_id(&ids, &near);
 }
 
 /// The tool's detection is missed for 6 frames in a row after it was confirmed, its
@@ -160,14 +161,9 @@ fn a_missed_tool_seen_again_keeps_its_id() {
 #[test]
 fn a_tool_missed_on_background_keeps_its_id() {
     let seq = sequence();
-    let oracle = OraclePerceiver::from_cell(&seq.cell);
-    let labels = oracle.labels();
     let (tool, class) = lone_tool(&seq);
-    let mut map = LiveMap::new(LiveConfig::default()).unwrap();
-    let mut ids: Vec<u32> = Vec::new();
     let (mut detected, mut missed) = (0, 0);
-    for (f, sf) in seq.cell.frames.iter().enumerate() {
-        let mut objects = oracle.perceive(&sf.frame, &labels, None).unwrap().objects;
+    let (ids, near) = run_edited(&seq, tool, Some(&class), |_, objects| {
         if let Some(k) = objects.iter().position(|o| o.detection.label == class) {
             detected += 1;
             if (4..10).contains(&detected) {
@@ -175,23 +171,10 @@ fn a_tool_missed_on_background_keeps_its_id() {
                 missed += 1;
             }
         }
-        map.process(&sf.frame, &objects).unwrap();
-        let at = seq.truth[f].get(tool).unwrap().centroid_world;
-        if let Some(&(id, _)) = live_near(&map, at, 0.15, Some(&class)).first() {
-            if ids.last() != Some(&id) {
-                ids.push(id);
-            }
-        }
-    }
-    let at = seq.truth[seq.truth.len() - 1]
-        .get(tool)
-        .unwrap()
-        .centroid_world;
-    let near = live_near(&map, at, 0.15, Some(&class));
+    });
     eprintln!(
         "{class} missed in {missed} frames on background: live near it {near:?}, ids {ids:?}"
     );
     assert!(missed >= 5, "the tool was missed ({missed})");
-    assert_eq!(near.len(), 1, "one live instance at the tool: {near:?}");
-    assert_eq!(ids.len(), 1, "no id switch: {ids:?}");
+    assert_one_id(&ids, &near);
 }
