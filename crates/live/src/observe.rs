@@ -330,7 +330,26 @@ pub fn prepare(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use semcell_core::{Intrinsics, Pose};
+    use semcell_core::{BBox, Detection, Intrinsics, Pose};
+
+    /// A detection of `label` scored `score` whose mask and box are the square of
+    /// pixels `x0..x1` on both axes of a 20x20 image.
+    pub(super) fn square_object(label: &str, score: f32, x0: u32, x1: u32) -> SegmentedObject {
+        let mut mask = Mask::filled(20, 20, false);
+        for y in x0..x1 {
+            for x in x0..x1 {
+                mask.set(x, y, true);
+            }
+        }
+        let bbox = BBox::new(x0 as f32, x0 as f32, x1 as f32, x1 as f32);
+        let detection = Detection {
+            class_index: 0,
+            label: label.into(),
+            score,
+            bbox,
+        };
+        SegmentedObject::new(detection, mask)
+    }
 
     /// Eq. L.2 by hand: a 20x20 camera (f = 100 px); a 10x10 px mask whose pixels
     /// measure 1.0 m but for a column at 1.5 m (the background) and one pixel at
@@ -369,7 +388,6 @@ mod tests {
     /// and on top (the check without the rule).
     #[test]
     fn an_object_wider_than_max_object_m_is_not_observed() {
-        use semcell_core::{BBox, Detection};
         let k = Intrinsics::new(10.0, 10.0, 10.0, 10.0, 20, 20);
         let frame = RgbdFrame::new(
             Image::filled(20, 20, [0u8; 3]),
@@ -380,22 +398,7 @@ mod tests {
         )
         .unwrap()
         .with_pose(Pose::IDENTITY);
-        let object = |label: &str, score: f32, x0: u32, x1: u32| {
-            let mut mask = Mask::filled(20, 20, false);
-            for y in x0..x1 {
-                for x in x0..x1 {
-                    mask.set(x, y, true);
-                }
-            }
-            let b = BBox::new(x0 as f32, x0 as f32, x1 as f32, x1 as f32);
-            let detection = Detection {
-                class_index: 0,
-                label: label.into(),
-                score,
-                bbox: b,
-            };
-            SegmentedObject::new(detection, mask)
-        };
+        let object = square_object;
         let objects = [object("book", 0.6, 0, 20), object("cup", 0.4, 9, 12)];
         let tree = FusedOctree::new(0.02).unwrap();
         let mut config = LiveConfig {
@@ -422,7 +425,6 @@ mod tests {
     /// taught detector: 78 observations, tentative to the end).
     #[test]
     fn a_tool_is_painted_over_its_support() {
-        use semcell_core::{BBox, Detection};
         let k = Intrinsics::new(100.0, 100.0, 10.0, 10.0, 20, 20);
         let frame = RgbdFrame::new(
             Image::filled(20, 20, [0u8; 3]),
@@ -432,24 +434,7 @@ mod tests {
             "f",
         )
         .unwrap();
-        let object = |label: &str, score: f32, x0: u32, x1: u32| {
-            let mut mask = Mask::filled(20, 20, false);
-            for y in x0..x1 {
-                for x in x0..x1 {
-                    mask.set(x, y, true);
-                }
-            }
-            let b = BBox::new(x0 as f32, x0 as f32, x1 as f32, x1 as f32);
-            SegmentedObject::new(
-                Detection {
-                    class_index: 0,
-                    label: label.into(),
-                    score,
-                    bbox: b,
-                },
-                mask,
-            )
-        };
+        let object = square_object;
         let objects = [
             object("dining table", 0.9, 0, 20),
             object("book", 0.5, 8, 12),

@@ -11,6 +11,8 @@
 
 use semcell_core::{Mask, RgbdFrame, SegmentedObject};
 
+use crate::project::overlap;
+
 /// The span of the points under `mask` (world frame, measured depth below
 /// `max_depth_m`): the diagonal of their 5-95 % range along each world axis (a few
 /// stray pixels across a depth edge do not count), metres; `None` without points or
@@ -80,16 +82,8 @@ pub fn containers(
                 && (0..objects.len())
                     .filter(|&b| b != a && usable[b] && counts[b] > 0)
                     .filter(|&b| 2 * counts[b] <= counts[a])
-                    .filter(|&b| {
-                        let both = objects[a]
-                            .mask
-                            .pixels()
-                            .iter()
-                            .zip(objects[b].mask.pixels())
-                            .filter(|(&x, &y)| x && y)
-                            .count();
-                        both as f64 >= INSIDE_FRACTION * counts[b] as f64
-                    })
+                    // b is the smaller: its share inside a.
+                    .filter(|&b| overlap(&objects[a].mask, &objects[b].mask) >= INSIDE_FRACTION)
                     .count()
                     >= CONTAINER_MIN_OBJECTS
         })
@@ -99,25 +93,11 @@ pub fn containers(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use semcell_core::{BBox, Detection, Mask};
+    use semcell_core::Mask;
 
+    /// A square detection scored 0.5 (`observe`'s test helper).
     fn object(label: &str, x0: u32, x1: u32) -> SegmentedObject {
-        let mut mask = Mask::filled(20, 20, false);
-        for y in x0..x1 {
-            for x in x0..x1 {
-                mask.set(x, y, true);
-            }
-        }
-        let b = BBox::new(x0 as f32, x0 as f32, x1 as f32, x1 as f32);
-        SegmentedObject::new(
-            Detection {
-                class_index: 0,
-                label: label.into(),
-                score: 0.5,
-                bbox: b,
-            },
-            mask,
-        )
+        crate::observe::tests::square_object(label, 0.5, x0, x1)
     }
 
     /// By hand: a 20x20 camera (f = 100 px, centre 10) at the origin; two pixels,
