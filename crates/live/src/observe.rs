@@ -16,7 +16,9 @@ use super::LiveConfig;
 
 mod contain;
 
-pub use contain::{containers, spread_m, CONTAINER_MIN_OBJECTS, INSIDE_FRACTION};
+pub use contain::{
+    containers, mask_points_world, spread_m, spread_of, CONTAINER_MIN_OBJECTS, INSIDE_FRACTION,
+};
 
 /// One object of one frame, of a class that makes instances.
 #[derive(Debug, Clone)]
@@ -227,29 +229,41 @@ pub fn cut_to_depth(
 
 /// The objects cut to their depth band ([`cut_to_depth`]) and, per object, whether it
 /// is painted under the others: the static classes, the [`containers`] and the objects
-/// of instance classes that span more than `max_object_m` ([`spread_m`]; neither of
-/// these two makes an observation).
+/// of instance classes that span more than `max_object_m` ([`spread_of`]; neither of
+/// these two makes an observation); and the world points of each object of an
+/// instance class ([`mask_points_world`], empty for the others), back-projected once
+/// for the span and the observation.
 fn cut_and_layered(
     frame: &RgbdFrame,
     objects: &[SegmentedObject],
     config: &LiveConfig,
-) -> (Vec<SegmentedObject>, Vec<bool>) {
+) -> (Vec<SegmentedObject>, Vec<bool>, Vec<Vec<DVec3>>) {
     let objects = cut_to_depth(frame, objects, config);
-    let inside = containers(&objects, frame.depth.size(), |c| {
-        config.is_instance_class(c)
-    });
+    let size = frame.depth.size();
+    let inside = containers(&objects, size, |c| config.is_instance_class(c));
     let max_depth = config.fusion.cloud.max_depth_m;
+    let points: Vec<Vec<DVec3>> = objects
+        .iter()
+        .map(|o| {
+            if o.mask.size() == size && config.is_instance_class(&o.detection.label) {
+                mask_points_world(frame, &o.mask, max_depth)
+            } else {
+                Vec::new()
+            }
+        })
+        .collect();
+    // The span needs a pose (without one the points are in the camera frame).
+    let posed = frame.world_from_camera.is_some();
     let below = objects
         .iter()
         .zip(&inside)
-        .map(|(o, &c)| {
-            let class = &o.detection.label;
-            c || config.static_classes.contains(class)
-                || (config.is_instance_class(class)
-                    && spread_m(frame, &o.mask, max_depth).is_some_and(|s| s > config.max_object_m))
+        .zip(&points)
+        .map(|((o, &c), p)| {
+            c || config.static_classes.contains(&o.detection.label)
+                || (posed && spread_of(p).is_some_and(|s| s > config.max_object_m))
         })
         .collect();
-    (objects, below)
+    (objects, below, points)
 }
 
 /// The class and score images the live map fuses for `frame`'s perceived `objects`:
@@ -261,7 +275,7 @@ pub fn fused_labels(
     classes: &mut ClassTable,
     config: &LiveConfig,
 ) -> (LabelImage, Image<f32>) {
-    let (objects, below) = cut_and_layered(frame, objects, config);
+    let (objects, below, _) = cut_and_layered(frame, objects, config);
     paint_with_below(frame, &objects, classes, &below)
 }
 
@@ -276,39 +290,24 @@ pub fn prepare(
     config: &LiveConfig,
 ) -> FramePerception {
     let (w, h) = frame.depth.size();
-    let (objects, below) = cut_and_layered(frame, objects, config);
+    let (objects, below, points) = cut_and_layered(frame, objects, config);
     let (labels, scores) = paint_with_below(frame, &objects, classes, &below);
-    let pose = frame.world_from_camera.unwrap_or_default();
-    let k = &frame.intrinsics;
     let coder = *tree.coder();
     let mut observations = Vec::new();
-    for (o, &below) in objects.iter().zip(&below) {
+    for ((o, &below), points) in objects.iter().zip(&below).zip(&points) {
         let class = &o.detection.label;
         if o.mask.size() != (w, h) || below || !config.is_instance_class(class) {
             continue;
         }
         let mut sum = DVec3::ZERO;
         let mut cells = Vec::new();
-        let mut n = 0usize;
-        for y in 0..h {
-            for x in 0..w {
-                if !o.mask.get(x, y) {
-                    continue;
-                }
-                let Some(z) = frame.depth_m(x, y) else {
-                    continue;
-                };
-                if z as f64 >= config.fusion.cloud.max_depth_m {
-                    continue;
-                }
-                let p = pose * k.unproject(x as f64, y as f64, z as f64);
-                if let Some(key) = coder.key_checked(p.to_array()) {
-                    cells.push(LeafPoints::from_point(key.morton(), p));
-                }
-                sum += p;
-                n += 1;
+        for &p in points {
+            if let Some(key) = coder.key_checked(p.to_array()) {
+                cells.push(LeafPoints::from_point(key.morton(), p));
             }
+            sum += p;
         }
+        let n = points.len();
         if n < config.min_mask_px {
             continue;
         }

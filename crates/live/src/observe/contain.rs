@@ -9,19 +9,27 @@
 //! # Units
 //! Pixel counts; fractions in `[0, 1]`.
 
+use semcell_core::glam::DVec3;
 use semcell_core::{Mask, RgbdFrame, SegmentedObject};
 
 use crate::project::overlap;
 
 /// The span of the points under `mask` (world frame, measured depth below
-/// `max_depth_m`): the diagonal of their 5-95 % range along each world axis (a few
-/// stray pixels across a depth edge do not count), metres; `None` without points or
+/// `max_depth_m`, [`mask_points_world`]): [`spread_of`] them; `None` without points or
 /// pose.
 pub fn spread_m(frame: &RgbdFrame, mask: &Mask, max_depth_m: f64) -> Option<f64> {
-    let pose = frame.world_from_camera?;
+    frame.world_from_camera?;
+    spread_of(&mask_points_world(frame, mask, max_depth_m))
+}
+
+/// The points under `mask` with a measured depth below `max_depth_m`, back-projected
+/// and posed by the frame's `world_from_camera` (the identity without one), in pixel
+/// order.
+pub fn mask_points_world(frame: &RgbdFrame, mask: &Mask, max_depth_m: f64) -> Vec<DVec3> {
+    let pose = frame.world_from_camera.unwrap_or_default();
     let k = &frame.intrinsics;
     let (w, h) = frame.depth.size();
-    let mut axes: [Vec<f64>; 3] = Default::default();
+    let mut points = Vec::new();
     for y in 0..h {
         for x in 0..w {
             if !mask.get(x, y) {
@@ -34,17 +42,21 @@ pub fn spread_m(frame: &RgbdFrame, mask: &Mask, max_depth_m: f64) -> Option<f64>
             else {
                 continue;
             };
-            let p = pose * k.unproject(f64::from(x), f64::from(y), z);
-            for (a, v) in axes.iter_mut().zip(p.to_array()) {
-                a.push(v);
-            }
+            points.push(pose * k.unproject(f64::from(x), f64::from(y), z));
         }
     }
-    if axes[0].is_empty() {
+    points
+}
+
+/// The span of `points`: the diagonal of their 5-95 % range along each world axis (a
+/// few stray pixels across a depth edge do not count), metres; `None` without points.
+pub fn spread_of(points: &[DVec3]) -> Option<f64> {
+    if points.is_empty() {
         return None;
     }
     let mut sum = 0.0;
-    for a in &mut axes {
+    for axis in 0..3 {
+        let mut a: Vec<f64> = points.iter().map(|p| p[axis]).collect();
         a.sort_unstable_by(f64::total_cmp);
         let at = |q: f64| a[((a.len() - 1) as f64 * q).round() as usize];
         sum += (at(0.95) - at(0.05)).powi(2);
