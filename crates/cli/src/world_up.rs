@@ -71,6 +71,15 @@ pub fn resolve(
     )))
 }
 
+/// Up in `dataset`'s world as `arg` says (`auto` or `X,Y,Z`, as [`resolve`] with no
+/// stage config), with the line saying what was chosen: z when nothing tells.
+pub fn up_of(arg: &str, dataset: Option<&Dataset>) -> anyhow::Result<(DVec3, String)> {
+    let mut config = StageConfig::default();
+    let line = resolve(arg, &mut config, false, dataset)?;
+    let up = config.online.world_up.vector().unwrap_or(DVec3::Z);
+    Ok((up, line.unwrap_or_else(|| "up: z (the default)".into())))
+}
+
 /// True when a stage config file's JSON sets `offline.world_up` or `online.world_up`.
 pub fn config_sets_up(text: &str) -> bool {
     let Ok(v) = serde_json::from_str::<serde_json::Value>(text) else {

@@ -1,6 +1,7 @@
 //! The live map's settings; the `Default` works for the synthetic cell and for
 //! Kinect-like frames at 2 cm.
 
+use semcell_core::glam::DVec3;
 use semcell_map::cloud::CloudConfig;
 use semcell_map::fusion::FusionConfig;
 use serde::{Deserialize, Serialize};
@@ -16,6 +17,14 @@ use crate::gate::GateConfig;
 pub struct LiveConfig {
     /// Leaf size of the map, metres.
     pub resolution_m: f64,
+    /// Up in the frame of the input poses (`world_from_camera`), any length. The map's
+    /// world frame is the poses' frame turned about its origin by the shortest rotation
+    /// that takes this to +z ([`crate::LiveMap::world_from_poses`], Eq. L.0): the
+    /// octree's columns, the supports, centroids and oriented boxes are along the map's
+    /// z. `[0, 0, 1]` (the default) keeps the poses' frame: TUM, the synthetic cell, a
+    /// z-up ROS map. 7-Scenes, 3DMatch and apc_shelf pose their frames in the first
+    /// camera's, whose up `semcell live --world-up auto` estimates.
+    pub poses_up: [f64; 3],
     /// Occupancy and class fusion (its `excluded_classes` is filled from
     /// `person_classes`).
     pub fusion: FusionConfig,
@@ -63,6 +72,7 @@ impl Default for LiveConfig {
     fn default() -> Self {
         Self {
             resolution_m: 0.02,
+            poses_up: [0.0, 0.0, 1.0],
             fusion: FusionConfig {
                 cloud: CloudConfig {
                     max_depth_m: 4.0,
@@ -114,6 +124,13 @@ impl LiveConfig {
             return Err(format!(
                 "resolution_m = {}: must be positive",
                 self.resolution_m
+            ));
+        }
+        let up = DVec3::from_array(self.poses_up);
+        if !(up.is_finite() && up.length() > 1e-9) {
+            return Err(format!(
+                "poses_up = {:?}: must be a direction (finite, not zero)",
+                self.poses_up
             ));
         }
         if !(0.0..=1.0).contains(&self.min_overlap) || !(0.0..=1.0).contains(&self.merge_overlap) {

@@ -18,7 +18,11 @@
 //!   operator page's "Live map" tab).
 //!
 //! # Coordinate system
-//! World frame of the posed frames (`world_from_camera`), z up for the oriented boxes.
+//! The map's world frame: the frame of the input poses (`world_from_camera`) turned
+//! about its origin so that up is +z ([`LiveConfig::poses_up`],
+//! [`LiveMap::world_from_poses`], Eq. L.0); the same frame when the poses are z-up.
+//! Frames are taken to it as they enter ([`LiveMap::in_world`]); cells, centroids,
+//! oriented boxes (yaw about z) and every export are in it. Metres.
 //!
 //! ```
 //! use semcell_live::{LiveConfig, LiveMap};

@@ -10,7 +10,10 @@
 //! frames = absent, their cells cleared; occluded = ignored); confirmations and
 //! absences are paired into moves; duplicates are merged.
 
-use semcell_core::{ClassTable, RgbdFrame, SegmentedObject};
+use std::borrow::Cow;
+
+use semcell_core::glam::{DQuat, DVec3};
+use semcell_core::{ClassTable, Pose, RgbdFrame, SegmentedObject};
 use semcell_map::fusion::{integrate_labelled_frame, FusedOctree, FusionConfig};
 use semcell_map::integrate::InsertStats;
 use serde::Serialize;
@@ -129,6 +132,28 @@ impl LiveMap {
         v
     }
 
+    /// The rotation from the input poses' frame to the map's world frame (Eq. L.0): the
+    /// shortest one that takes `config.poses_up` to +z; the identity for z-up poses.
+    /// Everything the map holds and reports (cells, centroids, boxes) is in its world
+    /// frame; a point `p` of the poses' frame is `world_from_poses() * p` there.
+    pub fn world_from_poses(&self) -> Pose {
+        world_from_poses(self.config.poses_up)
+    }
+
+    /// `frame` with its pose taken to the map's world frame (`world_from_poses *
+    /// world_from_camera`); `frame` itself when the two frames are one.
+    pub fn in_world<'a>(&self, frame: &'a RgbdFrame) -> Cow<'a, RgbdFrame> {
+        let turn = self.world_from_poses();
+        match frame.world_from_camera {
+            Some(pose) if !turn.is_identity() => {
+                let mut f = frame.clone();
+                f.world_from_camera = Some(turn * pose);
+                Cow::Owned(f)
+            }
+            _ => Cow::Borrowed(frame),
+        }
+    }
+
     fn excluded(&mut self) -> Vec<u16> {
         let names = self.config.person_classes.clone();
         names.iter().map(|c| self.classes.intern(c)).collect()
@@ -147,6 +172,18 @@ impl LiveMap {
     /// [`LiveMap::process`] for a frame perceived where `perceived` says only: the
     /// unlabelled pixels outside add occupancy and no class evidence.
     pub fn process_perceived(
+        &mut self,
+        frame: &RgbdFrame,
+        objects: &[SegmentedObject],
+        perceived: Perceived<'_>,
+    ) -> Result<FrameReport, LiveError> {
+        let frame = self.in_world(frame);
+        self.fuse(&frame, objects, perceived)
+    }
+
+    /// [`LiveMap::process_perceived`] of a frame posed in the map's world frame
+    /// ([`LiveMap::in_world`]).
+    pub(crate) fn fuse(
         &mut self,
         frame: &RgbdFrame,
         objects: &[SegmentedObject],
@@ -293,4 +330,13 @@ impl LiveMap {
         }
         out
     }
+}
+
+/// Eq. L.0: the shortest rotation taking `up` (the poses' frame) to +z, as a pose.
+fn world_from_poses(up: [f64; 3]) -> Pose {
+    let up = DVec3::from_array(up).normalize();
+    if up == DVec3::Z {
+        return Pose::IDENTITY;
+    }
+    Pose::from_quat_translation(DQuat::from_rotation_arc(up, DVec3::Z), DVec3::ZERO)
 }

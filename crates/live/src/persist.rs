@@ -4,9 +4,9 @@
 //! |---|---|
 //! | `map.semcell` | the exact fused map ([`semcell_map::fusion::save`]) |
 //! | `instances.json` | format, version, frames, class names by id, next id, config, instances |
-//! | `summary.json` | counts and the live instances (class, state, centroid, last seen) |
+//! | `summary.json` | counts, the map's world frame (`poses_up`, `world_from_poses` as 4x4 rows) and the live instances (class, state, centroid, last seen) |
 //! | `map.bt`, `map.ot`, `map.ot.labels.json` | OctoMap-readable exports (labels as colours) |
-//! | `instances/<id>.ply`, `instances/<id>.json` | per live instance: its core cell centres (world frame, labelled with its class id), its oriented box, centroid, extent, state and times |
+//! | `instances/<id>.ply`, `instances/<id>.json` | per live instance: its core cell centres (the map's world frame, labelled with its class id), its oriented box, centroid, extent, state and times |
 //!
 //! [`LiveMap::load`] reads `map.semcell` and `instances.json` back into the same map,
 //! bit for bit; a file of another format or version is refused with one line naming it.
@@ -203,6 +203,8 @@ impl LiveMap {
             "version": LIVE_VERSION,
             "frames": self.frames,
             "resolution_m": self.tree.resolution(),
+            "poses_up": self.config.poses_up,
+            "world_from_poses": self.world_from_poses().to_rows(),
             "leaves": self.tree.leaf_count(),
             "occupied_leaves": self.tree.occupied_leaf_count(),
             "instances": {

@@ -75,6 +75,11 @@ impl LiveMap {
     /// objects and the static objects they live on), and the tentative instances in
     /// view; nothing when all three are empty.
     pub fn plan(&self, frame: &RgbdFrame, requested: &[String]) -> GatePlan {
+        self.plan_in_world(&self.in_world(frame), requested)
+    }
+
+    /// [`LiveMap::plan`] of a frame posed in the map's world frame.
+    fn plan_in_world(&self, frame: &RgbdFrame, requested: &[String]) -> GatePlan {
         let gate = &self.config.gate;
         let full = GatePlan {
             path: PerceptionPath::Whole,
@@ -147,7 +152,8 @@ impl LiveMap {
     }
 
     /// One frame with gated perception: [`LiveMap::plan`], `perceiver` on the plan's
-    /// regions (all of `classes`), then [`LiveMap::process`].
+    /// regions (all of `classes`; it gets `frame` as it came, posed in the poses'
+    /// frame), then [`LiveMap::process`].
     pub fn step(
         &mut self,
         frame: &RgbdFrame,
@@ -157,7 +163,8 @@ impl LiveMap {
     ) -> Result<(FrameReport, FrameCost), LiveError> {
         let t0 = Instant::now();
         let index = self.frames;
-        let plan = self.plan(frame, requested);
+        let posed = self.in_world(frame);
+        let plan = self.plan_in_world(&posed, requested);
         let gate_ms = t0.elapsed().as_secs_f64() * 1e3;
         let (w, h) = frame.depth.size();
         let t1 = Instant::now();
@@ -183,7 +190,7 @@ impl LiveMap {
             PerceptionPath::Regions => Perceived::Pixels(&covered),
             PerceptionPath::GeometryOnly => Perceived::Nowhere,
         };
-        let report = self.process_perceived(frame, &objects, perceived)?;
+        let report = self.fuse(&posed, &objects, perceived)?;
         let fusion_ms = t2.elapsed().as_secs_f64() * 1e3;
         let cost = FrameCost {
             frame: index,

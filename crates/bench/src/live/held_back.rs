@@ -158,6 +158,7 @@ pub fn held_back(
         let Some(pose) = frame.world_from_camera else {
             continue;
         };
+        let pose = map.world_from_poses() * pose;
         let mut classes: ClassTable = map.classes().clone();
         let people: Vec<u16> = config
             .person_classes

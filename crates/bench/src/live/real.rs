@@ -48,7 +48,8 @@ pub struct Lifetime {
     /// hidden: the measured depth there at most [`IN_VIEW_TOLERANCE_M`] in front of
     /// the centroid's depth): when it could first have been seen.
     pub in_view_from: Option<usize>,
-    /// Its centroid when last live, world frame, metres.
+    /// Its centroid when last live, the map's world frame
+    /// ([`LiveMap::world_from_poses`]), metres.
     pub centroid_world: [f64; 3],
 }
 
@@ -56,7 +57,8 @@ pub struct Lifetime {
 /// in view ([`Lifetime::in_view_from`]), metres: about half an object's depth.
 pub const IN_VIEW_TOLERANCE_M: f64 = 0.1;
 
-/// True when `p` (world frame) projects into `frame` and is not hidden there.
+/// True when `p` (the frame of `frame`'s pose) projects into `frame` and is not
+/// hidden there.
 fn in_view(frame: &RgbdFrame, p: DVec3) -> bool {
     let Some(pose) = frame.world_from_camera else {
         return false;
@@ -187,6 +189,7 @@ pub fn stability(
             }
         }
     }
+    let poses_from_world = map.world_from_poses().inverse();
     let stable_from = frames.len() / 5;
     let after = live_counts.get(stable_from..).unwrap_or(&[]);
     let count_range = (
@@ -237,7 +240,7 @@ pub fn stability(
         lifetimes: lifetimes
             .into_values()
             .map(|mut l| {
-                let c = DVec3::from_array(l.centroid_world);
+                let c = poses_from_world * DVec3::from_array(l.centroid_world);
                 l.in_view_from = frames.iter().position(|(f, _)| in_view(f, c));
                 l
             })

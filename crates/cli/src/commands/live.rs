@@ -86,6 +86,12 @@ pub struct Args {
     /// appears when the run ends.
     #[arg(long, value_name = "OUT.mcap")]
     record: Option<PathBuf>,
+    /// Up in the poses' frame: the map's world frame is that frame turned so that up
+    /// is +z. `auto`: z for TUM and synthetic cells, else estimated from the
+    /// sequence's horizontal planes; or `X,Y,Z`. A --live-config that sets poses_up is
+    /// kept under `auto`; a resumed map keeps its own.
+    #[arg(long, value_name = "auto|X,Y,Z", default_value = "auto")]
+    world_up: String,
     /// Answer "where is NAME" from the saved live map (no frames, no perception):
     /// its live instances, most recently seen first, and the query's time.
     #[arg(long = "where", value_name = "NAME")]
@@ -106,23 +112,34 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         image: None,
         perception: args.perception.clone(),
         config: None,
-        world_up: "auto".into(),
+        world_up: args.world_up.clone(),
     };
     let perceiver = cell_args.perceiver()?;
+    let mut up_line = String::from("up: the resumed map's");
     let mut map = if args.resume {
         LiveMap::load(&out).bad_input()?
     } else {
-        let mut config = match &args.live_config {
-            None => LiveConfig::default(),
+        let (mut config, sets_up) = match &args.live_config {
+            None => (LiveConfig::default(), false),
             Some(p) => {
                 let text = std::fs::read_to_string(p)
                     .map_err(|e| anyhow::anyhow!("reading live config {p:?}: {e}"))
                     .bad_input()?;
-                serde_json::from_str(&text)
+                let config: LiveConfig = serde_json::from_str(&text)
                     .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
-                    .bad_input()?
+                    .bad_input()?;
+                let sets_up = serde_json::from_str::<serde_json::Value>(&text)
+                    .is_ok_and(|v| v.get("poses_up").is_some());
+                (config, sets_up)
             }
         };
+        if sets_up && args.world_up == "auto" {
+            up_line = "up: the live config's poses_up".into();
+        } else {
+            let (up, line) = crate::world_up::up_of(&args.world_up, source.dataset())?;
+            config.poses_up = up.to_array();
+            up_line = line;
+        }
         if let Some(r) = args.resolution {
             config.resolution_m = r;
         }
@@ -195,6 +212,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         map.tree().resolution(),
         out.display()
     );
+    println!("  {}", map_frame_line(&map, &up_line));
     let mut live: Vec<_> = map
         .instances()
         .iter()
@@ -269,8 +287,22 @@ fn where_is(dir: &std::path::Path, name: &str) -> anyhow::Result<ExitCode> {
             i.id, i.class, c.x, c.y, c.z, i.state, i.last_seen_frame
         );
     }
+    println!("{}", map_frame_line(&map, "as saved"));
     println!("answered from the map in {ms:.3} ms");
     Ok(ExitCode::SUCCESS)
+}
+
+/// The map's world frame against the poses' frame, and where its up came from.
+fn map_frame_line(map: &LiveMap, up_line: &str) -> String {
+    use semcell_core::glam::DVec3;
+    let up = DVec3::from_array(map.config().poses_up).normalize();
+    format!(
+        "map frame: the poses' frame turned {:.1} deg so that up ({:.3}, {:.3}, {:.3}) is +z; {up_line}",
+        up.angle_between(DVec3::Z).to_degrees(),
+        up.x,
+        up.y,
+        up.z
+    )
 }
 
 /// A bar on a terminal; hidden when piped.

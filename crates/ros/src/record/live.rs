@@ -121,11 +121,13 @@ impl LiveRecorder {
         self.last_ns = self.time_ns(done.frame, index);
         let (t, h) = (self.last_ns, self.header());
         if let Some(pose) = &done.frame.world_from_camera {
+            // The camera in the map's world frame, where the instances and the map are.
+            let pose = done.map.world_from_poses() * *pose;
             let tf = TFMessage {
                 transforms: vec![TransformStamped {
                     header: h.clone(),
                     child_frame_id: self.topics.camera_frame.clone(),
-                    transform: transform_from_pose(pose),
+                    transform: transform_from_pose(&pose),
                 }],
             };
             self.bag.write(&self.topics.tf, t, &tf);

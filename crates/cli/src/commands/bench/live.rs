@@ -71,6 +71,11 @@ pub struct Args {
     /// whole frame.
     #[arg(long)]
     gated: bool,
+    /// Up in the real sequence's poses: `auto` (z for TUM, else estimated from its
+    /// horizontal planes) or `X,Y,Z`; the live map is built in that frame turned so
+    /// that up is +z (`LiveConfig::poses_up`).
+    #[arg(long, value_name = "auto|X,Y,Z", default_value = "auto")]
+    world_up: String,
     /// Print JSON instead of lines.
     #[arg(long)]
     json: bool,
@@ -166,10 +171,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             perceiver.as_ref(),
         )
         .bad_input()?;
-        let config = RealFiguresConfig {
+        let (up, up_line) = crate::world_up::up_of(&args.world_up, source.dataset())?;
+        let mut config = RealFiguresConfig {
             hold_every: args.hold_every,
             ..RealFiguresConfig::default()
         };
+        config.live.poses_up = up.to_array();
         let fig = real_figures(&frames, &config).bad_input()?;
         let s = &fig.stability;
         if s.worst_jitter_voxels.is_some_and(|j| j > 1.0) {
@@ -184,7 +191,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         if fig.held_back.map_agreement < fig.held_back.warp_agreement {
             failures.push("real: held-back map agreement below the warped frame's".into());
         }
-        real = Some((source.describe(), fig));
+        real = Some((format!("{} ({up_line})", source.describe()), fig));
     }
     let mut synthetic = Vec::new();
     let mut described_synthetic = String::new();
