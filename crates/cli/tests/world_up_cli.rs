@@ -85,3 +85,55 @@ fn three_d_match_up_is_estimated_and_its_surfaces_found() {
     );
     assert_bad_input(&o, &["--world-up", "three numbers"]);
 }
+
+/// `semcell live` on the same sequence builds its map in the 3DMatch frame turned so
+/// that the estimated up is +z, says so, and records it in summary.json; up given as
+/// z keeps the poses' frame; a zero up is refused with one line.
+#[test]
+fn live_maps_3dmatch_in_a_frame_turned_to_its_up() {
+    let test = "live_maps_3dmatch_in_a_frame_turned_to_its_up";
+    let Some(data) = require("data/rgbd/nvblox_3dmatch_replica", test) else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let data = data.to_str().unwrap();
+    let live = |cell: &str, extra: &[&str]| {
+        let mut args = vec![
+            "live",
+            "--cell",
+            cell,
+            "--dataset",
+            data,
+            "--frames",
+            "0..3",
+            "--detector",
+            "yolox-nano",
+            "--backend",
+            "tract",
+        ];
+        args.extend_from_slice(extra);
+        semcell(&args, dir.path())
+    };
+    let o = live("auto", &[]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(
+        text(&o).contains("map frame: the poses' frame turned")
+            && text(&o).contains("estimated from horizontal planes of the depth"),
+        "{}",
+        text(&o)
+    );
+    let summary = read_json(&dir.path().join("auto/live/summary.json"));
+    let up = summary["poses_up"][1].as_f64().unwrap();
+    assert!(up > 0.99, "the estimate is y up: {summary}");
+    let rows = &summary["world_from_poses"];
+    // The map's z axis is the poses' up: the third row of the rotation is `up`.
+    let third: Vec<f64> = (0..3).map(|c| rows[2][c].as_f64().unwrap()).collect();
+    assert!((third[1] - up).abs() < 1e-9, "{summary}");
+
+    let o = live("z", &["--world-up", "0,0,1"]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(text(&o).contains("turned 0.0 deg"), "{}", text(&o));
+
+    let o = live("bad", &["--world-up", "0,0,0"]);
+    assert_bad_input(&o, &["--world-up", "not a direction"]);
+}
