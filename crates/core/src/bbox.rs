@@ -71,6 +71,16 @@ impl BBox {
         )
     }
 
+    /// The smallest box holding both.
+    pub fn union(&self, other: &BBox) -> BBox {
+        BBox::new(
+            self.x0.min(other.x0),
+            self.y0.min(other.y0),
+            self.x1.max(other.x1),
+            self.y1.max(other.y1),
+        )
+    }
+
     /// Intersection over union; 0 when both are empty.
     pub fn iou(&self, other: &BBox) -> f32 {
         let inter = self.intersection(other).area();

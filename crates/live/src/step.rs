@@ -130,7 +130,10 @@ impl LiveMap {
                 boxes.push(b);
             }
         }
-        let boxes = merge_boxes(boxes);
+        let mut boxes = merge_boxes(boxes);
+        if boxes.len() > gate.max_regions {
+            boxes = vec![boxes.iter().skip(1).fold(boxes[0], |a, b| a.union(b))];
+        }
         let covered = covered_px(&boxes, w, h) as f64 / (w as f64 * h as f64).max(1.0);
         if covered > gate.max_region_fraction {
             return GatePlan {
@@ -207,5 +210,58 @@ impl LiveMap {
         };
         tracing::debug!(?cost, "live frame cost");
         Ok((report, cost))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use semcell_core::{Image, Intrinsics, Pose};
+
+    use super::*;
+    use crate::LiveConfig;
+
+    /// A 160x120 view of a wall 1.5 m away, with `patches` (x0, y0, side) 0.5 m nearer.
+    fn wall(patches: &[(u32, u32, u32)]) -> RgbdFrame {
+        let mut depth = Image::filled(160, 120, 1500u16);
+        for &(x0, y0, side) in patches {
+            for y in y0..y0 + side {
+                for x in x0..x0 + side {
+                    depth.set(x, y, 1000);
+                }
+            }
+        }
+        let k = Intrinsics::new(120.0, 120.0, 79.5, 59.5, 160, 120);
+        RgbdFrame::new(Image::filled(160, 120, [90u8; 3]), depth, 1000.0, k, "wall")
+            .unwrap()
+            .with_pose(Pose::IDENTITY)
+    }
+
+    /// Two changed patches far apart are two regions, and two detector runs; with
+    /// `max_regions` 1 (the default) they are one region, their bounding box, which
+    /// holds both; still the regions path (the box is under half the frame).
+    #[test]
+    fn more_regions_than_max_regions_become_their_bounding_box() {
+        let plan = |max_regions: usize| {
+            let mut config = LiveConfig::default();
+            config.gate.keyframe_every = 100;
+            config.gate.max_regions = max_regions;
+            let mut map = LiveMap::new(config).unwrap();
+            map.process(&wall(&[]), &[]).unwrap();
+            map.plan(&wall(&[(20, 20, 16), (120, 30, 16)]), &[])
+        };
+        let two = plan(2);
+        assert_eq!(two.path, PerceptionPath::Regions);
+        assert_eq!(two.regions.len(), 2, "{:?}", two.regions);
+        let one = plan(1);
+        assert_eq!(one.path, PerceptionPath::Regions);
+        assert_eq!(one.regions.len(), 1, "{:?}", one.regions);
+        let b = one.regions[0];
+        for r in &two.regions {
+            assert!(b.x0 <= r.x0 && b.y0 <= r.y0 && b.x1 >= r.x1 && b.y1 >= r.y1);
+        }
+        assert!(
+            b.x0 < 20.0 && b.x1 > 136.0 && b.y0 < 20.0 && b.y1 > 46.0,
+            "{b:?}"
+        );
     }
 }

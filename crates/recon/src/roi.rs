@@ -98,7 +98,7 @@ pub fn region(
         View::Same { up } => {
             let lifted = s.geometry.and_then(|g| projected(&g.aabb_m, *up, &|p| p));
             match lifted {
-                Some(l) => union(&s.bbox, &l),
+                Some(l) => s.bbox.union(&l),
                 None => s.bbox,
             }
         }
@@ -118,15 +118,6 @@ pub fn region(
     )
     .clamped(w, h);
     (grown.area() > 0.0).then_some(grown)
-}
-
-fn union(a: &BBox, b: &BBox) -> BBox {
-    BBox::new(
-        a.x0.min(b.x0),
-        a.y0.min(b.y0),
-        a.x1.max(b.x1),
-        a.y1.max(b.y1),
-    )
 }
 
 #[cfg(test)]

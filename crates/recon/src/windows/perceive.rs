@@ -127,12 +127,7 @@ fn merge_into(found: &mut Vec<Found>, o: SegmentedObject, key: Option<u64>, wind
     }
     let (a, b) = (f.detection.bbox, o.detection.bbox);
     let detection = Detection {
-        bbox: BBox::new(
-            a.x0.min(b.x0),
-            a.y0.min(b.y0),
-            a.x1.max(b.x1),
-            a.y1.max(b.y1),
-        ),
+        bbox: a.union(&b),
         score: f.detection.score.max(o.detection.score),
         ..f.detection.clone()
     };
