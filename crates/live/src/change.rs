@@ -18,11 +18,37 @@ const MIN_TEST_CELLS: usize = 4;
 /// again); farther, a new one of its class and size is it moved, metres.
 const SAME_PLACE_M: f64 = 0.1;
 
-/// True when two extents describe objects of about one size: the largest dimensions
-/// within a factor of 2 (shells seen from different sides differ that much).
+/// How far apart two sizes of one object may be: a factor of 2 (one view of a tool
+/// seen end on against one seen side on, or cut by the image border).
+const SIZE_FACTOR: f64 = 2.0;
+
+/// True when two instances describe objects of about one size: the most cells one
+/// observation gave each ([`Instance::most_cells_per_view`], one view's share of the
+/// surface) within [`SIZE_FACTOR`]. Not their extents: those are taken over the cells
+/// of every observation and grow with the sides an object was seen from, so a tool
+/// seen all round at its old place and from one side at its new one differs by more
+/// than the factor (synthetic seed 9's screwdriver, its largest side 0.224 against
+/// 0.109 m: a move not reported), while one view gives about as many cells at either
+/// place. A view never sees more of an object than it holds, so a genuinely larger or
+/// smaller object still differs in its best view. Instances loaded from a file
+/// written before the counts were kept (0) compare by their largest extents.
 fn similar_size(a: &Instance, b: &Instance) -> bool {
-    let (x, y) = (a.extent_m.max_element(), b.extent_m.max_element());
-    x > 0.0 && y > 0.0 && x.max(y) <= 2.0 * x.min(y)
+    let within = |x: f64, y: f64| x > 0.0 && y > 0.0 && x.max(y) <= SIZE_FACTOR * x.min(y);
+    let (x, y) = (a.most_cells_per_view, b.most_cells_per_view);
+    let similar = if x > 0 && y > 0 {
+        within(x as f64, y as f64)
+    } else {
+        within(a.extent_m.max_element(), b.extent_m.max_element())
+    };
+    tracing::debug!(
+        a = a.id,
+        b = b.id,
+        cells_per_view = ?(x, y),
+        largest_extent_m = ?(a.extent_m.max_element(), b.extent_m.max_element()),
+        similar,
+        "size test"
+    );
+    similar
 }
 
 impl LiveMap {
@@ -201,6 +227,7 @@ impl LiveMap {
                 a.moved_from_world = Some(a.centroid_world);
             }
             a.leaves = n.leaves;
+            a.most_cells_per_view = a.most_cells_per_view.max(n.most_cells_per_view);
             for (c, k) in n.class_histogram {
                 *a.class_histogram.entry(c).or_insert(0) += k;
             }
@@ -332,7 +359,8 @@ impl LiveMap {
                 };
             let d = self.instances[drop].clone();
             let k = &mut self.instances[keep];
-            k.add_leaves(&d.leaves);
+            k.merge_leaves(&d.leaves);
+            k.most_cells_per_view = k.most_cells_per_view.max(d.most_cells_per_view);
             for (c, n) in d.class_histogram {
                 *k.class_histogram.entry(c).or_insert(0) += n;
             }
@@ -348,5 +376,43 @@ impl LiveMap {
             report.merged.push((k.id, d.id));
             self.instances.remove(drop);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use semcell_core::glam::DVec3;
+
+    fn instance(id: u32, largest_side_m: f64, most_cells_per_view: usize) -> Instance {
+        let mut t = Instance::new(id, "screwdriver", 0, None);
+        t.extent_m = DVec3::new(largest_side_m, 0.04, 0.02);
+        t.most_cells_per_view = most_cells_per_view;
+        t
+    }
+
+    /// Regression, synthetic seed 9's move not reported: the screwdriver seen all
+    /// round at its old place (largest side 0.224 m, at most 34 cells in one view) and
+    /// from one side at its new one (0.109 m, 29 cells; the figures of the gated run).
+    /// By the largest extents (factor 2.06) they were two sizes.
+    #[test]
+    fn a_place_seen_from_one_side_is_the_same_size() {
+        let (old, new) = (instance(1, 0.224, 34), instance(2, 0.109, 29));
+        assert!(similar_size(&old, &new));
+        assert!(similar_size(&new, &old));
+    }
+
+    /// One view of a genuinely smaller (or larger) object holds fewer (more) cells
+    /// than a factor 2 allows, whatever the extents say; without counts (a file
+    /// written before they were kept) the extents decide.
+    #[test]
+    fn another_size_differs_in_its_best_view() {
+        assert!(!similar_size(&instance(1, 0.2, 34), &instance(2, 0.2, 16)));
+        assert!(!similar_size(&instance(1, 0.2, 8), &instance(2, 0.2, 17)));
+        assert!(similar_size(&instance(1, 0.2, 0), &instance(2, 0.11, 30)));
+        assert!(!similar_size(
+            &instance(1, 0.224, 0),
+            &instance(2, 0.109, 30)
+        ));
     }
 }

@@ -95,6 +95,13 @@ pub struct Instance {
     pub misses: u32,
     /// For a moved instance: its centroid before the move.
     pub moved_from_world: Option<DVec3>,
+    /// The most cells one observation gave it: the share of its surface one view
+    /// sees at best. Unlike the extent of its cells over all observations, this does
+    /// not grow with the number of sides it was seen from, so a place seen from one
+    /// side and one seen all round compare (the move test, `change::similar_size`).
+    /// 0 in files written before it was kept.
+    #[serde(default)]
+    pub most_cells_per_view: usize,
 }
 
 impl Instance {
@@ -123,11 +130,20 @@ impl Instance {
             absent_votes: 0,
             misses: 0,
             moved_from_world: None,
+            most_cells_per_view: 0,
         }
     }
 
-    /// Adds the cells of one observation.
+    /// Adds the cells of one observation (one view: counted in
+    /// [`Instance::most_cells_per_view`]).
     pub fn add_leaves(&mut self, cells: &[LeafPoints]) {
+        self.most_cells_per_view = self.most_cells_per_view.max(cells.len());
+        self.merge_leaves(cells);
+    }
+
+    /// Adds cells gathered over several views (another instance's, when two merge): no
+    /// view of their own.
+    pub fn merge_leaves(&mut self, cells: &[LeafPoints]) {
         let mut all = std::mem::take(&mut self.leaves);
         all.extend_from_slice(cells);
         self.leaves = merge_cells(all);
