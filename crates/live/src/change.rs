@@ -78,6 +78,9 @@ impl LiveMap {
                 .collect();
             let votes = depth_votes(frame, labels, &coder, &cells, &class_ids, excluded, tol);
             let inst = &mut self.instances[k];
+            if votes.total() > 0 {
+                inst.in_view_frame = i;
+            }
             match votes.verdict(MIN_TEST_CELLS) {
                 Some(true) => inst.absent_votes += 1,
                 Some(false) => inst.absent_votes = 0,

@@ -102,6 +102,11 @@ pub struct Instance {
     /// 0 in files written before it was kept.
     #[serde(default)]
     pub most_cells_per_view: usize,
+    /// The last frame whose depth met its cells (its change test counted some, in
+    /// front included); with `last_seen_frame`, when its place was last in view. 0 in
+    /// files written before it was kept.
+    #[serde(default)]
+    pub in_view_frame: usize,
 }
 
 impl Instance {
@@ -131,6 +136,25 @@ impl Instance {
             misses: 0,
             moved_from_world: None,
             most_cells_per_view: 0,
+            in_view_frame: frame,
+        }
+    }
+
+    /// True when the gate ([`crate::LiveMap::plan`]) is to perceive it in frame
+    /// `frame` (where its cells project into the view): a tentative one until it is
+    /// confirmed; a live one whose place comes into view (not met by the previous
+    /// frame's depth: [`Instance::in_view_frame`]), and one whose change test found its
+    /// place empty and has not yet decided (fewer than `absent_frames` such frames in a
+    /// row). Without perception the change test has the depth alone, which cannot tell a
+    /// flat tool (within the surface tolerance of its support) from the support it lay
+    /// on: the frames that did not perceive it say "present" and start the count again.
+    pub fn needs_perception(&self, frame: usize) -> bool {
+        match self.state {
+            InstanceState::Tentative => true,
+            InstanceState::Confirmed | InstanceState::Moved => {
+                self.absent_votes > 0 || self.in_view_frame.max(self.last_seen_frame) + 1 < frame
+            }
+            InstanceState::Absent => false,
         }
     }
 

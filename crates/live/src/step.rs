@@ -10,7 +10,6 @@ use semcell_recon::Perceiver;
 use serde::Serialize;
 
 use super::gate::{changes, covered_mask, covered_px, grid_box, merge_boxes, regions};
-use super::instance::InstanceState;
 use super::live_map::{FrameReport, LiveMap};
 use super::observe::Perceived;
 use super::project::cells_box;
@@ -113,12 +112,13 @@ impl LiveMap {
                 boxes.push(grid_box(i0, j0, i1, j1, gate.stride, gate.margin_px, w, h));
             }
         }
-        // Tentative instances, until they are confirmed.
+        // Tentative instances, until they are confirmed; live ones coming into view
+        // or under a change test (`Instance::needs_perception`).
         let coder = *self.tree.coder();
         for inst in self
             .instances
             .iter()
-            .filter(|i| i.state == InstanceState::Tentative)
+            .filter(|i| i.needs_perception(self.frames))
         {
             let cells: Vec<OcTreeKey> = inst.leaf_keys().collect();
             if let Some(b) = cells_box(frame, &coder, &cells, gate.margin_px) {
