@@ -95,6 +95,18 @@ pub struct Instance {
     pub misses: u32,
     /// For a moved instance: its centroid before the move.
     pub moved_from_world: Option<DVec3>,
+    /// The most cells one observation gave it: the share of its surface one view
+    /// sees at best. Unlike the extent of its cells over all observations, this does
+    /// not grow with the number of sides it was seen from, so a place seen from one
+    /// side and one seen all round compare (the move test, `change::similar_size`).
+    /// 0 in files written before it was kept.
+    #[serde(default)]
+    pub most_cells_per_view: usize,
+    /// The last frame whose depth met its cells (its change test counted some, in
+    /// front included); with `last_seen_frame`, when its place was last in view. 0 in
+    /// files written before it was kept.
+    #[serde(default)]
+    pub in_view_frame: usize,
 }
 
 impl Instance {
@@ -123,11 +135,39 @@ impl Instance {
             absent_votes: 0,
             misses: 0,
             moved_from_world: None,
+            most_cells_per_view: 0,
+            in_view_frame: frame,
         }
     }
 
-    /// Adds the cells of one observation.
+    /// True when the gate ([`crate::LiveMap::plan`]) is to perceive it in frame
+    /// `frame` (where its cells project into the view): a tentative one until it is
+    /// confirmed; a live one whose place comes into view (not met by the previous
+    /// frame's depth: [`Instance::in_view_frame`]), and one whose change test found its
+    /// place empty and has not yet decided (fewer than `absent_frames` such frames in a
+    /// row). Without perception the change test has the depth alone, which cannot tell a
+    /// flat tool (within the surface tolerance of its support) from the support it lay
+    /// on: the frames that did not perceive it say "present" and start the count again.
+    pub fn needs_perception(&self, frame: usize) -> bool {
+        match self.state {
+            InstanceState::Tentative => true,
+            InstanceState::Confirmed | InstanceState::Moved => {
+                self.absent_votes > 0 || self.in_view_frame.max(self.last_seen_frame) + 1 < frame
+            }
+            InstanceState::Absent => false,
+        }
+    }
+
+    /// Adds the cells of one observation (one view: counted in
+    /// [`Instance::most_cells_per_view`]).
     pub fn add_leaves(&mut self, cells: &[LeafPoints]) {
+        self.most_cells_per_view = self.most_cells_per_view.max(cells.len());
+        self.merge_leaves(cells);
+    }
+
+    /// Adds cells gathered over several views (another instance's, when two merge): no
+    /// view of their own.
+    pub fn merge_leaves(&mut self, cells: &[LeafPoints]) {
         let mut all = std::mem::take(&mut self.leaves);
         all.extend_from_slice(cells);
         self.leaves = merge_cells(all);
