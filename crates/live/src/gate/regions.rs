@@ -125,13 +125,7 @@ pub fn merge_boxes(mut boxes: Vec<BBox>) -> Vec<BBox> {
         let Some((a, b)) = merged else {
             return boxes;
         };
-        let (x, y) = (boxes[a], boxes[b]);
-        boxes[a] = BBox::new(
-            x.x0.min(y.x0),
-            x.y0.min(y.y0),
-            x.x1.max(y.x1),
-            x.y1.max(y.y1),
-        );
+        boxes[a] = boxes[a].union(&boxes[b]);
         boxes.remove(b);
     }
 }
