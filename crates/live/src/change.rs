@@ -15,8 +15,20 @@ use super::project::depth_votes;
 const MIN_TEST_CELLS: usize = 4;
 
 /// Centroids nearer than this are one place (a new instance there is the absent one
-/// again); farther, a new one of its class and size is it moved, metres.
+/// again); farther, a new one of its class and size is it moved, metres. Larger objects
+/// get half their largest side ([`same_place`]).
 const SAME_PLACE_M: f64 = 0.1;
+
+/// True when two instances stand at one place: their centroids within [`SAME_PLACE_M`]
+/// or within half the larger's largest side, whichever is more. A partial view of a
+/// large object (part of it out of the image, or hidden) has its centroid up to half
+/// its length from the whole's: synthetic seed 21's keyboard (0.45 m long, taught
+/// detector), missed for a few frames and found again from a view that cut it, was a
+/// new instance 0.14 m from the absent one, and reported as that one moved.
+fn same_place(a: &Instance, b: &Instance) -> bool {
+    let reach = SAME_PLACE_M.max(0.5 * a.extent_m.max_element().max(b.extent_m.max_element()));
+    (a.centroid_world - b.centroid_world).length() <= reach
+}
 
 /// How far apart two sizes of one object may be: a factor of 2 (one view of a tool
 /// seen end on against one seen side on, or cut by the image border).
@@ -165,7 +177,7 @@ impl LiveMap {
                 .filter(|a| a.state == InstanceState::Absent)
                 .filter(|a| a.class_histogram.contains_key(&new.class))
                 .filter(|a| i - a.state_frame <= window)
-                .filter(|a| (a.centroid_world - new.centroid_world).length() <= SAME_PLACE_M)
+                .filter(|a| same_place(a, &new))
                 .max_by_key(|a| a.state_frame)
                 .map(|a| a.id);
             if let Some(old) = again {
@@ -177,7 +189,7 @@ impl LiveMap {
                 .iter()
                 .filter(|a| a.state == InstanceState::Absent && a.class == new.class)
                 .filter(|a| i - a.state_frame <= window && similar_size(a, &new))
-                .filter(|a| (a.centroid_world - new.centroid_world).length() > SAME_PLACE_M)
+                .filter(|a| !same_place(a, &new))
                 .max_by_key(|a| a.state_frame)
                 .map(|a| a.id);
             match old {
@@ -208,7 +220,7 @@ impl LiveMap {
             })
             .filter(|n| n.first_seen_frame > old.last_seen_frame)
             .filter(|n| self.frames - n.first_seen_frame <= window && similar_size(&old, n))
-            .filter(|n| (n.centroid_world - old.centroid_world).length() > SAME_PLACE_M)
+            .filter(|n| !same_place(&old, n))
             .min_by_key(|n| n.first_seen_frame)
             .map(|n| n.id);
         if let Some(new) = new {
@@ -392,6 +404,23 @@ mod tests {
         t.extent_m = DVec3::new(largest_side_m, 0.04, 0.02);
         t.most_cells_per_view = most_cells_per_view;
         t
+    }
+
+    /// A keyboard's partial view 0.14 m from its whole is one place; a screwdriver's
+    /// 0.14 m away is another (seed 21's false move, `same_place`).
+    #[test]
+    fn a_large_object_s_place_reaches_half_its_length() {
+        let at = |t: &mut Instance, x: f64| t.centroid_world = DVec3::new(x, 0.0, 0.0);
+        let (mut a, mut b) = (instance(1, 0.45, 40), instance(2, 0.30, 30));
+        at(&mut a, 0.0);
+        at(&mut b, 0.14);
+        assert!(same_place(&a, &b) && same_place(&b, &a));
+        let (mut c, mut d) = (instance(3, 0.2, 30), instance(4, 0.12, 20));
+        at(&mut c, 0.0);
+        at(&mut d, 0.14);
+        assert!(!same_place(&c, &d));
+        at(&mut d, 0.09);
+        assert!(same_place(&c, &d));
     }
 
     /// Regression, synthetic seed 9's move not reported: the screwdriver seen all

@@ -111,6 +111,8 @@ pub struct Figures {
     pub moved_reported: bool,
     /// Its centroid's distance from the tool's new place.
     pub moved_error_m: f64,
+    /// Moves reported of any other instance, `(frame, instance id)`: none moved.
+    pub false_moves: Vec<(usize, u32)>,
     /// Frames from the added tool's place coming into view to a live instance there.
     pub added_confirmed_after: Option<usize>,
     /// The occluded tool's instance is live at the end.
@@ -169,9 +171,12 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
             ..ToolSeen::default()
         })
         .collect();
+    let mut moves: Vec<(usize, u32)> = Vec::new();
     for (f, sf) in seq.cell.frames.iter().enumerate() {
-        if gated {
-            costs.push(map.step(&sf.frame, perceiver, &labels, &[]).unwrap().1);
+        let report = if gated {
+            let (report, cost) = map.step(&sf.frame, perceiver, &labels, &[]).unwrap();
+            costs.push(cost);
+            report
         } else {
             let objects = perceiver
                 .perceive(&sf.frame, &labels, None)
@@ -204,8 +209,9 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
                     None => {}
                 }
             }
-            map.process(&sf.frame, &objects).unwrap();
-        }
+            map.process(&sf.frame, &objects).unwrap()
+        };
+        moves.extend(report.moved.iter().map(|&id| (f, id)));
         let truth = &seq.truth[f];
         for (k, &id) in steady.iter().enumerate() {
             let t = truth.get(id).unwrap();
@@ -348,6 +354,10 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
         fig.moved_reported = i.state == InstanceState::Moved;
         fig.moved_error_m = (i.centroid_world - moved.to_centroid_world.unwrap()).length();
     }
+    fig.false_moves = moves
+        .into_iter()
+        .filter(|&(_, id)| Some(id) != moved_id)
+        .collect();
     fig.events = seq.events.clone();
     fig.event_instances = vec![
         ("removed".into(), removed_id),

@@ -6,7 +6,8 @@ use super::{Figures, RES};
 /// centroid bound `centroid_voxels` leaves of [`RES`]: most steady tools seen (4 of
 /// 5), one instance each, no id switch, the centroid bound, the removed tool absent
 /// within 5 frames and 95 % of its leaves gone (and free) within 10, the moved tool
-/// reported moved within 1.25 leaves of its new place, the added one confirmed within
+/// reported moved within 1.25 leaves of its new place and no other instance reported
+/// moved, the added one confirmed within
 /// 8 frames, the occluded one kept over 60 frames or more, no person instance or leaf.
 pub fn failures(fig: &Figures, centroid_voxels: f64) -> Vec<String> {
     let mut out = Vec::new();
@@ -41,6 +42,7 @@ pub fn failures(fig: &Figures, centroid_voxels: f64) -> Vec<String> {
         fig.moved_reported && fig.moved_error_m <= 1.25 * RES,
         "moved tool reported at its new place",
     );
+    check(fig.false_moves.is_empty(), "no false move");
     check(
         fig.added_confirmed_after.is_some_and(|n| n <= 8),
         "added tool confirmed within 8 frames",

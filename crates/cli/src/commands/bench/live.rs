@@ -303,12 +303,13 @@ fn print_lines(r: &Report) {
             1000.0 * f.worst_centroid_error_m
         );
         println!(
-            "    removed: absent after {:?} frames, leaves gone {:.2} free {:?} | moved: reported {} at {:.1} mm | added: confirmed after {:?} | occluded {} frames: kept {} | person: {} instances, {} leaves",
+            "    removed: absent after {:?} frames, leaves gone {:.2} free {:?} | moved: reported {} at {:.1} mm, false moves {:?} | added: confirmed after {:?} | occluded {} frames: kept {} | person: {} instances, {} leaves",
             f.removed_absent_after,
             f.removed_gone_fraction,
             f.removed_free_fraction,
             f.moved_reported,
             1000.0 * f.moved_error_m,
+            f.false_moves,
             f.added_confirmed_after,
             f.occluded_frames,
             f.occluded_kept,
