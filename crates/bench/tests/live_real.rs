@@ -51,6 +51,17 @@ fn apc_shelf_with_the_default_detector() {
     )
     .unwrap();
     let mut config = RealFiguresConfig::default();
+    // The map's frame turned to the sequence's up, as `semcell bench live` and
+    // `semcell live` estimate it (12 frames spread over the sequence): apc_shelf's
+    // poses are in its first camera's frame, about 120 degrees from z-up.
+    let sample: Vec<_> = (0..12)
+        .map(|k| frames[k * frames.len() / 12].0.clone())
+        .collect();
+    let up = semcell_recon::gravity::estimate_up(&sample, &Default::default())
+        .expect("an up estimate")
+        .up;
+    assert!(up.z < 0.0, "apc_shelf's up is not near z: {up}");
+    config.live.poses_up = up.to_array();
     // SEMCELL_SEE_THROUGH_EVERY=N overrides Eq. F.5's ray subsampling (0 = off), for ablations.
     if let Some(v) = std::env::var_os("SEMCELL_SEE_THROUGH_EVERY") {
         config.live.fusion.see_through_every = v.to_str().unwrap().parse().unwrap();
