@@ -56,10 +56,13 @@ pub struct GateConfig {
     /// When the regions cover more than this fraction of the frame, the whole frame is
     /// perceived instead (the perceiver runs once per region).
     pub max_region_fraction: f64,
-    /// At most this many regions per frame: more are replaced by their bounding box.
-    /// A detector runs once per region window, each crop resized to its network input
-    /// whatever its size (`semcell_recon::windows::SearchWindows`), so with 1 (the
-    /// default) a frame's perception never costs more than one whole-frame run.
+    /// At most this many regions per frame (0: no limit, the default): more are
+    /// replaced by their bounding box. A detector runs once per region window, each
+    /// crop resized to its network input whatever its size
+    /// (`semcell_recon::windows::SearchWindows`), so with 1 a frame's perception never
+    /// costs more than one whole-frame run; but the bounding boxes perceive more of the
+    /// frame (the synthetic static frames of `live_gating`: 30.8 and 48.9 % of the
+    /// pixels against 6.7 and 12.6 %), so it is not the default.
     pub max_regions: usize,
 }
 
@@ -72,7 +75,7 @@ impl Default for GateConfig {
             min_region_samples: 6,
             margin_px: 12,
             max_region_fraction: 0.5,
-            max_regions: 1,
+            max_regions: 0,
         }
     }
 }
@@ -80,10 +83,8 @@ impl Default for GateConfig {
 impl GateConfig {
     /// Checks the values; the message names the field.
     pub fn validate(&self) -> Result<(), String> {
-        if self.keyframe_every == 0 || self.stride == 0 || self.max_regions == 0 {
-            return Err(
-                "gate.keyframe_every, gate.stride and gate.max_regions must be at least 1".into(),
-            );
+        if self.keyframe_every == 0 || self.stride == 0 {
+            return Err("gate.keyframe_every and gate.stride must be at least 1".into());
         }
         if !(self.tolerance_m.is_finite() && self.tolerance_m >= 0.0) {
             return Err(format!(

@@ -131,7 +131,7 @@ impl LiveMap {
             }
         }
         let mut boxes = merge_boxes(boxes);
-        if boxes.len() > gate.max_regions {
+        if gate.max_regions > 0 && boxes.len() > gate.max_regions {
             boxes = vec![boxes.iter().skip(1).fold(boxes[0], |a, b| a.union(b))];
         }
         let covered = covered_px(&boxes, w, h) as f64 / (w as f64 * h as f64).max(1.0);
@@ -236,9 +236,10 @@ mod tests {
             .with_pose(Pose::IDENTITY)
     }
 
-    /// Two changed patches far apart are two regions, and two detector runs; with
-    /// `max_regions` 1 (the default) they are one region, their bounding box, which
-    /// holds both; still the regions path (the box is under half the frame).
+    /// Two changed patches far apart are two regions, and two detector runs (with
+    /// `max_regions` 0, no limit, the default, and with 2); with 1 they are one region,
+    /// their bounding box, which holds both; still the regions path (the box is under
+    /// half the frame).
     #[test]
     fn more_regions_than_max_regions_become_their_bounding_box() {
         let plan = |max_regions: usize| {
@@ -249,6 +250,7 @@ mod tests {
             map.process(&wall(&[]), &[]).unwrap();
             map.plan(&wall(&[(20, 20, 16), (120, 30, 16)]), &[])
         };
+        assert_eq!(plan(0).regions.len(), 2);
         let two = plan(2);
         assert_eq!(two.path, PerceptionPath::Regions);
         assert_eq!(two.regions.len(), 2, "{:?}", two.regions);
