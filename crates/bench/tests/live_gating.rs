@@ -13,7 +13,7 @@ fn check(seed: u64) {
     let (fig, costs) = run_sequence_gated(&seq, &OraclePerceiver::from_cell(&seq.cell));
     eprintln!("seed {seed}, oracle, gated: {fig:?}");
     // The checks of live_sequence.rs, tolerances and reasons there, the centroid
-    // within the 1 voxel too: measured 0.51 (seed 1) and 0.34 (seed 2) gated
+    // within the 1 voxel too: measured 0.58 (seed 1) and 0.24 (seed 5) gated
     // with Eq. L.4; 1.35 for seed 1 before it, when every column touched counted full.
     assert_figures(&fig, &format!("seed {seed}, gated"), 1.0);
 
@@ -77,7 +77,11 @@ fn seed_1_gated() {
     check(1);
 }
 
+/// Seed 5's person enters at the image border, a strip too small for a region, and
+/// the next frames' regions cut off its head and feet: with that depth integrated as
+/// geometry it left 8 occupied leaves; what changed and was not perceived now waits
+/// for perception (`semcell_live::gate::unexplained_mask`).
 #[test]
-fn seed_2_gated() {
-    check(2);
+fn seed_5_gated() {
+    check(5);
 }

@@ -136,6 +136,8 @@ pub struct Changes {
     pub grid: (u32, u32),
     /// Per grid sample: changed after the cleanup.
     pub changed: Vec<bool>,
+    /// Per grid sample: changed before the cleanup (Eq. L.1 alone).
+    pub changed_before_cleanup: Vec<bool>,
     /// Samples with a measured depth.
     pub measured: usize,
     /// Changed samples before the cleanup.
@@ -183,10 +185,45 @@ pub fn changes(
     Changes {
         grid: (gw as u32, gh as u32),
         changed,
+        changed_before_cleanup: raw,
         measured,
         changed_raw,
         boxes,
     }
+}
+
+/// The pixels whose depth a frame does not integrate yet: those within one sample
+/// spacing (Chebyshev, `stride` pixels) of a sample that disagrees with the map (Eq.
+/// L.1, before the cleanup: `changed`, `grid` columns and rows) and that perception did
+/// not cover (`perceived`, row-major of the frame's size; `None` = nowhere). What
+/// changed and was not perceived may be a person entering at the border or the part of
+/// one a region cut off; it is integrated once perceived (a later region or keyframe),
+/// so that nothing unexplained becomes occupied leaves. Row-major, `w` by `h`.
+pub fn unexplained_mask(
+    changed: &[bool],
+    grid: (u32, u32),
+    stride: u32,
+    perceived: Option<&[bool]>,
+    w: u32,
+    h: u32,
+) -> Vec<bool> {
+    let mut out = vec![false; (w * h) as usize];
+    let (gw, gh) = (grid.0 as usize, grid.1 as usize);
+    for j in 0..gh {
+        for i in 0..gw {
+            if !changed[j * gw + i] {
+                continue;
+            }
+            let (u, v) = (i as u32 * stride, j as u32 * stride);
+            for y in v.saturating_sub(stride)..(v + stride + 1).min(h) {
+                for x in u.saturating_sub(stride)..(u + stride + 1).min(w) {
+                    let k = (y * w + x) as usize;
+                    out[k] = !perceived.is_some_and(|p| p[k]);
+                }
+            }
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -198,5 +235,37 @@ mod tests {
         let c = GateConfig::default();
         // d = 1 m: 0.02 + 3 * (0.0012 + 0.0019 * 0.36) = 0.02 + 0.005652.
         assert!((tolerance_m(&c, 1.0) - 0.025652).abs() < 1e-9);
+    }
+
+    #[test]
+    fn unexplained_pixels_are_those_near_a_changed_sample_not_perceived() {
+        // A 3 x 2 grid of samples 4 pixels apart over a 12 x 8 frame; sample (1, 0), at
+        // pixel (4, 0), disagrees with the map.
+        let changed = [false, true, false, false, false, false];
+        let (w, h) = (12, 8);
+        let set = |m: &[bool]| -> Vec<(u32, u32)> {
+            (0..w * h)
+                .filter(|&k| m[k as usize])
+                .map(|k| (k % w, k / w))
+                .collect()
+        };
+        // Nothing perceived: the pixels within 4 (Chebyshev) of (4, 0), x 0..=8, y 0..=4.
+        let all = unexplained_mask(&changed, (3, 2), 4, None, w, h);
+        let expected: Vec<(u32, u32)> =
+            (0..=4).flat_map(|y| (0..=8).map(move |x| (x, y))).collect();
+        assert_eq!(set(&all), expected);
+        // Perceived: the pixels with x < 6; what is left is x 6..=8.
+        let perceived: Vec<bool> = (0..w * h).map(|k| k % w < 6).collect();
+        let left = unexplained_mask(&changed, (3, 2), 4, Some(&perceived), w, h);
+        assert_eq!(
+            set(&left),
+            expected
+                .into_iter()
+                .filter(|&(x, _)| x >= 6)
+                .collect::<Vec<_>>()
+        );
+        // No changed sample: nothing.
+        let none = unexplained_mask(&[false; 6], (3, 2), 4, None, w, h);
+        assert!(!none.contains(&true));
     }
 }

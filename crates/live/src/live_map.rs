@@ -178,16 +178,19 @@ impl LiveMap {
         perceived: Perceived<'_>,
     ) -> Result<FrameReport, LiveError> {
         let frame = self.in_world(frame);
-        self.fuse(&frame, objects, perceived)
+        self.fuse(&frame, objects, perceived, &[])
     }
 
     /// [`LiveMap::process_perceived`] of a frame posed in the map's world frame
-    /// ([`LiveMap::in_world`]).
+    /// ([`LiveMap::in_world`]); the pixels set in `deferred` (row-major, empty = none;
+    /// [`crate::gate::unexplained_mask`]) add nothing to the occupancy this frame, as if
+    /// their depth were missing, while the change tests still see their depth.
     pub(crate) fn fuse(
         &mut self,
         frame: &RgbdFrame,
         objects: &[SegmentedObject],
         perceived: Perceived<'_>,
+        deferred: &[bool],
     ) -> Result<FrameReport, LiveError> {
         if frame.world_from_camera.is_none() {
             return Err(LiveError::MissingPose {
@@ -209,8 +212,9 @@ impl LiveMap {
             ..self.config.fusion.clone()
         };
         let (labels, scores) = with_background(&perception.labels, &perception.scores, perceived);
+        let integrated = without_deferred(frame, deferred);
         report.insert =
-            integrate_labelled_frame(&mut self.tree, frame, &labels, Some(&scores), &fusion)
+            integrate_labelled_frame(&mut self.tree, &integrated, &labels, Some(&scores), &fusion)
                 .map_err(|e| LiveError::Frame {
                     frame: frame.name.clone(),
                     message: e.to_string(),
@@ -339,4 +343,19 @@ fn world_from_poses(up: [f64; 3]) -> Pose {
         return Pose::IDENTITY;
     }
     Pose::from_quat_translation(DQuat::from_rotation_arc(up, DVec3::Z), DVec3::ZERO)
+}
+
+/// `frame` with the depth of the `deferred` pixels (row-major; empty or none set:
+/// `frame` itself) missing.
+fn without_deferred<'a>(frame: &'a RgbdFrame, deferred: &[bool]) -> Cow<'a, RgbdFrame> {
+    if !deferred.contains(&true) {
+        return Cow::Borrowed(frame);
+    }
+    let mut f = frame.clone();
+    for (d, &skip) in f.depth.pixels_mut().iter_mut().zip(deferred) {
+        if skip {
+            *d = 0;
+        }
+    }
+    Cow::Owned(f)
 }

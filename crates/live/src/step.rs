@@ -9,7 +9,9 @@ use semcell_map::octree::OcTreeKey;
 use semcell_recon::Perceiver;
 use serde::Serialize;
 
-use super::gate::{changes, covered_mask, covered_px, grid_box, merge_boxes, regions};
+use super::gate::{
+    changes, covered_mask, covered_px, grid_box, merge_boxes, regions, unexplained_mask,
+};
 use super::live_map::{FrameReport, LiveMap};
 use super::observe::Perceived;
 use super::project::cells_box;
@@ -66,6 +68,10 @@ pub struct GatePlan {
     pub changed_samples: usize,
     /// Samples with a measured depth.
     pub measured_samples: usize,
+    /// Grid columns and rows of [`GatePlan::changed_before_cleanup`].
+    pub grid: (u32, u32),
+    /// Per grid sample, changed before the cleanup (empty on keyframes).
+    pub changed_before_cleanup: Vec<bool>,
 }
 
 impl LiveMap {
@@ -85,6 +91,8 @@ impl LiveMap {
             regions: Vec::new(),
             changed_samples: 0,
             measured_samples: 0,
+            grid: (0, 0),
+            changed_before_cleanup: Vec::new(),
         };
         if self.frames.is_multiple_of(gate.keyframe_every as usize) || self.tree.is_empty() {
             return full;
@@ -139,6 +147,8 @@ impl LiveMap {
             return GatePlan {
                 changed_samples: c.changed_raw,
                 measured_samples: c.measured,
+                grid: c.grid,
+                changed_before_cleanup: c.changed_before_cleanup,
                 ..full
             };
         }
@@ -151,6 +161,8 @@ impl LiveMap {
             regions: boxes,
             changed_samples: c.changed_raw,
             measured_samples: c.measured,
+            grid: c.grid,
+            changed_before_cleanup: c.changed_before_cleanup,
         }
     }
 
@@ -193,7 +205,19 @@ impl LiveMap {
             PerceptionPath::Regions => Perceived::Pixels(&covered),
             PerceptionPath::GeometryOnly => Perceived::Nowhere,
         };
-        let report = self.fuse(&posed, &objects, perceived)?;
+        // What changed outside the perceived pixels waits to be perceived.
+        let deferred = match plan.path {
+            PerceptionPath::Whole => Vec::new(),
+            PerceptionPath::Regions | PerceptionPath::GeometryOnly => unexplained_mask(
+                &plan.changed_before_cleanup,
+                plan.grid,
+                self.config.gate.stride,
+                (!covered.is_empty()).then_some(covered.as_slice()),
+                w,
+                h,
+            ),
+        };
+        let report = self.fuse(&posed, &objects, perceived, &deferred)?;
         let fusion_ms = t2.elapsed().as_secs_f64() * 1e3;
         let cost = FrameCost {
             frame: index,

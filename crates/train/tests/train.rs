@@ -118,11 +118,13 @@ fn trained() -> Option<&'static Trained> {
         subset(&rokey, &data);
         let out = tmp.path().join("out");
         let config = TrainConfig {
-            epochs: 12,
+            // 6 epochs: loss 5.93 -> 2.67 and mAP@0.5 0.265 -> 0.937 (measured
+            // 2026-12-18; 12 gave 1.60 and 0.992), far inside the bounds below.
+            epochs: 6,
             batch: 8,
             copies: 1,
             lr: 4e-3,
-            patience: 12,
+            patience: 6,
             min_instances: 1,
             branches: true,
             stems: true,

@@ -274,4 +274,24 @@ mod tests {
             .to_string();
         assert!(msg.contains("[decoder]"), "{msg}");
     }
+
+    /// The fuzz target `model_spec`'s committed corpus, replayed through what it calls
+    /// (`.ci/run` fuzzes the light targets only: this target's instrumented build of the
+    /// ONNX stack took 271 of the fuzz build's 441 s). Every input parses or is refused;
+    /// none panics.
+    #[test]
+    fn the_fuzz_corpus_parses_or_is_refused() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus/model_spec");
+        let mut inputs = 0;
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let data = std::fs::read(entry.unwrap().path()).unwrap();
+            if let Ok(text) = std::str::from_utf8(&data) {
+                if let Ok(spec) = ModelSpec::from_toml_str(text, Path::new("fuzz.toml")) {
+                    let _ = spec.segmenter_or_default();
+                }
+            }
+            inputs += 1;
+        }
+        assert!(inputs >= 100, "{inputs} inputs in {}", dir.display());
+    }
 }
