@@ -39,6 +39,11 @@ fn apc_shelf_with_the_default_detector() {
         return;
     };
     let perceiver = perceiver();
+    // The gate grows smaller regions to half the network input's side (416 for
+    // YOLOX-nano): no crop is enlarged more than 2x.
+    if std::env::var_os("SEMCELL_LIVE_DETECTOR").is_none() {
+        assert_eq!(perceiver.min_window_side(), 208);
+    }
     let ds = Dataset::open(&data).unwrap();
     let frames = perceive_all(
         (0..ds.len()).map(|i| {

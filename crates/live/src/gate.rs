@@ -33,7 +33,7 @@
 use semcell_core::{BBox, RgbdFrame};
 
 mod regions;
-pub use regions::{covered_mask, covered_px, grid_box, merge_boxes, regions};
+pub use regions::{covered_mask, covered_px, grid_box, grow_to, merge_boxes, regions};
 use regions::{dilate, erode};
 use semcell_map::fusion::FusedOctree;
 use serde::{Deserialize, Serialize};

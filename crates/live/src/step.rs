@@ -10,7 +10,7 @@ use semcell_recon::Perceiver;
 use serde::Serialize;
 
 use super::gate::{
-    changes, covered_mask, covered_px, grid_box, merge_boxes, regions, unexplained_mask,
+    changes, covered_mask, covered_px, grid_box, grow_to, merge_boxes, regions, unexplained_mask,
 };
 use super::live_map::{FrameReport, LiveMap};
 use super::observe::Perceived;
@@ -78,13 +78,19 @@ impl LiveMap {
     /// Where to perceive `frame`: the whole frame on keyframes; else the changed
     /// regions, the regions where the map shows a class of `requested` (the requested
     /// objects and the static objects they live on), and the tentative instances in
-    /// view; nothing when all three are empty.
-    pub fn plan(&self, frame: &RgbdFrame, requested: &[String]) -> GatePlan {
-        self.plan_in_world(&self.in_world(frame), requested)
+    /// view; nothing when all three are empty. Each region is grown to at least
+    /// `min_window_side` pixels a side ([`Perceiver::min_window_side`]; 0 = as found).
+    pub fn plan(&self, frame: &RgbdFrame, requested: &[String], min_window_side: u32) -> GatePlan {
+        self.plan_in_world(&self.in_world(frame), requested, min_window_side)
     }
 
     /// [`LiveMap::plan`] of a frame posed in the map's world frame.
-    fn plan_in_world(&self, frame: &RgbdFrame, requested: &[String]) -> GatePlan {
+    fn plan_in_world(
+        &self,
+        frame: &RgbdFrame,
+        requested: &[String],
+        min_window_side: u32,
+    ) -> GatePlan {
         let gate = &self.config.gate;
         let full = GatePlan {
             path: PerceptionPath::Whole,
@@ -138,7 +144,12 @@ impl LiveMap {
                 boxes.push(b);
             }
         }
-        let mut boxes = merge_boxes(boxes);
+        let mut boxes = merge_boxes(
+            boxes
+                .iter()
+                .map(|b| grow_to(b, min_window_side, w, h))
+                .collect(),
+        );
         if gate.max_regions > 0 && boxes.len() > gate.max_regions {
             boxes = vec![boxes.iter().skip(1).fold(boxes[0], |a, b| a.union(b))];
         }
@@ -179,7 +190,7 @@ impl LiveMap {
         let t0 = Instant::now();
         let index = self.frames;
         let posed = self.in_world(frame);
-        let plan = self.plan_in_world(&posed, requested);
+        let plan = self.plan_in_world(&posed, requested, perceiver.min_window_side());
         let gate_ms = t0.elapsed().as_secs_f64() * 1e3;
         let (w, h) = frame.depth.size();
         let t1 = Instant::now();
@@ -272,7 +283,7 @@ mod tests {
             config.gate.max_regions = max_regions;
             let mut map = LiveMap::new(config).unwrap();
             map.process(&wall(&[]), &[]).unwrap();
-            map.plan(&wall(&[(20, 20, 16), (120, 30, 16)]), &[])
+            map.plan(&wall(&[(20, 20, 16), (120, 30, 16)]), &[], 0)
         };
         assert_eq!(plan(0).regions.len(), 2);
         let two = plan(2);
@@ -289,5 +300,33 @@ mod tests {
             b.x0 < 20.0 && b.x1 > 136.0 && b.y0 < 20.0 && b.y1 > 46.0,
             "{b:?}"
         );
+    }
+
+    /// A perceiver's smallest window grows each region to it: the two patches' regions
+    /// (16 pixels and the 12-pixel margins: 40-44 a side) become 64 a side; with 90
+    /// they would cover more than half the 160x120 frame together, so the frame is
+    /// perceived whole.
+    #[test]
+    fn regions_grow_to_the_perceiver_s_smallest_window() {
+        let plan = |min_side: u32| {
+            let mut config = LiveConfig::default();
+            config.gate.keyframe_every = 100;
+            let mut map = LiveMap::new(config).unwrap();
+            map.process(&wall(&[]), &[]).unwrap();
+            map.plan(&wall(&[(20, 20, 16), (120, 30, 16)]), &[], min_side)
+        };
+        let small = plan(0);
+        assert!(small
+            .regions
+            .iter()
+            .all(|r| r.width() < 50.0 && r.height() < 50.0));
+        let grown = plan(64);
+        assert_eq!(grown.path, PerceptionPath::Regions);
+        assert_eq!(grown.regions.len(), 2, "{:?}", grown.regions);
+        for (g, s) in grown.regions.iter().zip(&small.regions) {
+            assert!(g.width() >= 64.0 && g.height() >= 64.0, "{g:?}");
+            assert!(g.x0 <= s.x0 && g.y0 <= s.y0 && g.x1 >= s.x1 && g.y1 >= s.y1);
+        }
+        assert_eq!(plan(90).path, PerceptionPath::Whole);
     }
 }

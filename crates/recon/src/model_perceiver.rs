@@ -166,6 +166,12 @@ impl Perceiver for ModelPerceiver {
         self.detector.labels().to_vec()
     }
 
+    /// Half the detector input's shorter side: no crop is enlarged more than 2x.
+    fn min_window_side(&self) -> u32 {
+        let input = self.detector.input();
+        input.width.min(input.height) / 2
+    }
+
     fn perceive(
         &self,
         frame: &RgbdFrame,

@@ -48,4 +48,13 @@ pub trait Perceiver: Send + Sync {
         classes: &[String],
         regions: Option<&[BBox]>,
     ) -> Result<Perception>;
+
+    /// The smallest side, pixels, of a region window worth a run, for callers that
+    /// choose their own regions (the live map's gate grows smaller ones to it): a
+    /// network resizes every crop to its input whatever the crop's size, so a small
+    /// crop shows its objects enlarged beyond what the network was taught on. 0 (the
+    /// default): any size.
+    fn min_window_side(&self) -> u32 {
+        0
+    }
 }

@@ -25,6 +25,22 @@ pub fn grid_box(
     )
 }
 
+/// `b` grown around its centre, on each axis shorter than `min_side` pixels, to
+/// `min_side` (the image's size at most), shifted to stay inside the `w x h` image.
+pub fn grow_to(b: &BBox, min_side: u32, w: u32, h: u32) -> BBox {
+    let axis = |lo: f32, hi: f32, size: u32| -> (f32, f32) {
+        let (side, size) = ((min_side.min(size)) as f32, size as f32);
+        if hi - lo >= side {
+            return (lo, hi);
+        }
+        let lo = (0.5 * (lo + hi) - 0.5 * side).clamp(0.0, size - side);
+        (lo, lo + side)
+    };
+    let (x0, x1) = axis(b.x0, b.x1, w);
+    let (y0, y1) = axis(b.y0, b.y1, h);
+    BBox::new(x0, y0, x1, y1)
+}
+
 /// 3x3 erosion (a sample stays when it and its 8 neighbours inside the grid are set).
 pub(super) fn erode(m: &[bool], w: usize, h: usize) -> Vec<bool> {
     morph(m, w, h, true)
@@ -187,5 +203,35 @@ mod tests {
         assert_eq!(b.len(), 1);
         assert_eq!((b[0].x0, b[0].x1), (0.0, 30.0));
         assert_eq!(covered_px(&b, 40, 40), 300);
+    }
+
+    #[test]
+    fn a_small_box_grows_around_its_centre_and_stays_in_the_image() {
+        let b = |x0, y0, x1, y1| BBox::new(x0, y0, x1, y1);
+        // 20 x 10 at (100, 100) in a 320 x 240 image, to 64 a side around its centre.
+        assert_eq!(
+            grow_to(&b(100.0, 100.0, 120.0, 110.0), 64, 320, 240),
+            b(78.0, 73.0, 142.0, 137.0)
+        );
+        // A side already long enough is kept.
+        assert_eq!(
+            grow_to(&b(10.0, 100.0, 210.0, 110.0), 64, 320, 240),
+            b(10.0, 73.0, 210.0, 137.0)
+        );
+        // At the border: shifted inside.
+        assert_eq!(
+            grow_to(&b(0.0, 230.0, 10.0, 240.0), 64, 320, 240),
+            b(0.0, 176.0, 64.0, 240.0)
+        );
+        // Larger than the image: the image's side.
+        assert_eq!(
+            grow_to(&b(5.0, 5.0, 10.0, 10.0), 400, 320, 240),
+            b(0.0, 0.0, 320.0, 240.0)
+        );
+        // 0: unchanged.
+        assert_eq!(
+            grow_to(&b(5.0, 5.0, 10.0, 10.0), 0, 320, 240),
+            b(5.0, 5.0, 10.0, 10.0)
+        );
     }
 }
