@@ -219,3 +219,77 @@ fn hostile_requests_are_refused_and_nothing_is_written() {
         "no job was started"
     );
 }
+
+/// The fuzz target `server_body`'s committed corpus (`fuzz/corpus/server_body`), which
+/// `.ci/run` no longer fuzzes (its instrumented build of the HTTP and ONNX stacks was
+/// 271 of the fuzz build's 441 s): every input, as a JSON body and as a multipart body
+/// (the target's boundary), with and without `object` allowed, is read or refused by
+/// `read_job`, and none panics.
+#[test]
+fn the_server_body_fuzz_corpus_is_read_or_refused() {
+    use axum::body::Body;
+    use axum::http::header::CONTENT_TYPE;
+    use semcell_server::{App, ServerConfig};
+
+    let tmp = tempfile::tempdir().unwrap();
+    let service = std::sync::Arc::new(common::service::TestService::new(
+        tmp.path(),
+        std::time::Duration::ZERO,
+    ));
+    let config = ServerConfig {
+        cell_dir: tmp.path().to_path_buf(),
+        body_limit_bytes: 1 << 16,
+        ..ServerConfig::default()
+    };
+    let app = App::new(service, config).unwrap();
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_time()
+        .build()
+        .unwrap();
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus/server_body");
+    let (mut inputs, mut read, mut refused) = (0, 0, 0);
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let data = std::fs::read(entry.unwrap().path()).unwrap();
+        // The target's input: one byte (bits 0-1 the content type, bit 2 `object`
+        // allowed), then the body; with bits 0-1 = 3 the body starts with a content
+        // type ended by a NUL. Each body is replayed as the target sent it and as the
+        // other two content types.
+        let Some((&mode, rest)) = data.split_first() else {
+            continue;
+        };
+        let (own_type, body) = match rest.iter().position(|&b| b == 0) {
+            Some(nul) if mode & 3 == 3 => (
+                String::from_utf8_lossy(&rest[..nul]).into_owned(),
+                &rest[nul + 1..],
+            ),
+            _ => (String::new(), rest),
+        };
+        let types = [
+            own_type.as_str(),
+            "application/json",
+            "multipart/form-data; boundary=semcellfuzz",
+        ];
+        for content_type in types {
+            let Ok(value) = axum::http::HeaderValue::from_str(content_type) else {
+                continue;
+            };
+            let req = axum::http::Request::builder()
+                .method("POST")
+                .uri("/api/survey")
+                .header(CONTENT_TYPE, value)
+                .body(Body::from(body.to_vec()))
+                .unwrap();
+            let job = semcell_server::api::body::read_job(&app, req, mode & 4 != 0);
+            match runtime.block_on(job) {
+                Ok(_) => read += 1,
+                Err(_) => refused += 1,
+            }
+        }
+        inputs += 1;
+    }
+    assert!(inputs >= 100, "{inputs} inputs in {}", dir.display());
+    // Both outcomes occur: the corpus reaches the readers past the first checks.
+    eprintln!("{inputs} inputs: {read} bodies read, {refused} refused");
+    assert!(read > 0 && refused > 0, "{read} read, {refused} refused");
+}
