@@ -207,31 +207,26 @@ mod tests {
 
     #[test]
     fn a_small_box_grows_around_its_centre_and_stays_in_the_image() {
-        let b = |x0, y0, x1, y1| BBox::new(x0, y0, x1, y1);
-        // 20 x 10 at (100, 100) in a 320 x 240 image, to 64 a side around its centre.
-        assert_eq!(
-            grow_to(&b(100.0, 100.0, 120.0, 110.0), 64, 320, 240),
-            b(78.0, 73.0, 142.0, 137.0)
-        );
-        // A side already long enough is kept.
-        assert_eq!(
-            grow_to(&b(10.0, 100.0, 210.0, 110.0), 64, 320, 240),
-            b(10.0, 73.0, 210.0, 137.0)
-        );
-        // At the border: shifted inside.
-        assert_eq!(
-            grow_to(&b(0.0, 230.0, 10.0, 240.0), 64, 320, 240),
-            b(0.0, 176.0, 64.0, 240.0)
-        );
-        // Larger than the image: the image's side.
-        assert_eq!(
-            grow_to(&b(5.0, 5.0, 10.0, 10.0), 400, 320, 240),
-            b(0.0, 0.0, 320.0, 240.0)
-        );
-        // 0: unchanged.
-        assert_eq!(
-            grow_to(&b(5.0, 5.0, 10.0, 10.0), 0, 320, 240),
-            b(5.0, 5.0, 10.0, 10.0)
-        );
+        // (box, min side, grown) in a 320 x 240 image.
+        let cases = [
+            // 20 x 10 at (100, 100), to 64 a side around its centre.
+            ([100.0, 100.0, 120.0, 110.0], 64, [78.0, 73.0, 142.0, 137.0]),
+            // A side already long enough is kept.
+            ([10.0, 100.0, 210.0, 110.0], 64, [10.0, 73.0, 210.0, 137.0]),
+            // At the border: shifted inside.
+            ([0.0, 230.0, 10.0, 240.0], 64, [0.0, 176.0, 64.0, 240.0]),
+            // Larger than the image: the image's side.
+            ([5.0, 5.0, 10.0, 10.0], 400, [0.0, 0.0, 320.0, 240.0]),
+            // 0: unchanged.
+            ([5.0, 5.0, 10.0, 10.0], 0, [5.0, 5.0, 10.0, 10.0]),
+        ];
+        let b = |[x0, y0, x1, y1]: [f32; 4]| BBox::new(x0, y0, x1, y1);
+        for (from, side, to) in cases {
+            assert_eq!(
+                grow_to(&b(from), side, 320, 240),
+                b(to),
+                "{from:?} to {side}"
+            );
+        }
     }
 }
