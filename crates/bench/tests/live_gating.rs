@@ -10,7 +10,12 @@ use semcell_synth::{EventKind, Sequence, SequenceConfig};
 
 fn check(seed: u64) {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
-    let (fig, costs) = run_sequence_gated(&seq, &OraclePerceiver::from_cell(&seq.cell));
+    let (fig, costs) = run_sequence_gated(
+        &seq,
+        &OraclePerceiver::from_cell(&seq.cell),
+        &semcell_live::LiveConfig::default(),
+    )
+    .unwrap();
     eprintln!("seed {seed}, oracle, gated: {fig:?}");
     // The checks of live_sequence.rs, tolerances and reasons there, the centroid
     // within the 1 voxel too: measured 0.58 (seed 1) and 0.24 (seed 5) gated

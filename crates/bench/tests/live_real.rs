@@ -100,7 +100,8 @@ fn apc_shelf_with_the_default_detector() {
          leaves changing label per frame: mean {:.4}, max {:.4}; leaves labelled in either frame \
          changing label (unlabelled included): mean {:.4}, max {:.4}; centroid RMS jitter {:?}; \
          held back every {}: map agreement {:.3} (recall {:.3}), ray cast {:.3} (recall {:.3}), \
-         previous frame warped {:.3} (recall {:.3}), per frame {}",
+         at the measured surface {:.3} (recall {:.3}), previous frame warped {:.3} (recall {:.3}), \
+         per frame {}",
         s.frames,
         perceiver.describe(),
         s.stable_from,
@@ -117,6 +118,8 @@ fn apc_shelf_with_the_default_detector() {
         h.map_recall,
         h.cast_agreement,
         h.cast_recall,
+        h.surface_agreement,
+        h.surface_recall,
         h.warp_agreement,
         h.warp_recall,
         serde_json::to_string(&h.frames).unwrap(),
@@ -147,6 +150,17 @@ fn apc_shelf_with_the_default_detector() {
         .expect("an instance seen in 20+ frames");
     assert!(worst <= 1.0, "{:?}", s.jitter);
     assert_eq!(h.frames.len(), (ds.len() - 1) / config.hold_every);
+    // The issue: the map's labels, at the held-back frames' measured surfaces (Eq.
+    // H.4), agree with their own perception at least as well as the previous frame
+    // warped in (YOLOX-nano: 0.645 against 0.642 at stop 24).
+    if std::env::var_os("SEMCELL_LIVE_DETECTOR").is_none() {
+        assert!(
+            h.surface_agreement >= h.warp_agreement,
+            "map at the measured surface {:.3} < warped {:.3}",
+            h.surface_agreement,
+            h.warp_agreement
+        );
+    }
 }
 
 /// The own, map and warp grids of `f` side by side, each cell 2x2 pixels, a white
@@ -188,7 +202,7 @@ fn synthetic_sequence_with_the_default_detector() {
     config.visit_frames = 8;
     config.occlusion_frames = 16;
     let seq = Sequence::generate(&config).unwrap();
-    let fig = sequence::run_sequence(&seq, &perceiver);
+    let fig = sequence::run_sequence(&seq, &perceiver, &Default::default()).unwrap();
     eprintln!(
         "synthetic seed 1, 640x480, {}: {fig:?}",
         perceiver.describe()

@@ -7,7 +7,12 @@ use semcell_synth::{Sequence, SequenceConfig};
 
 fn run_seed(seed: u64) -> Figures {
     let seq = Sequence::generate(&SequenceConfig::with_seed(seed)).unwrap();
-    run_sequence(&seq, &OraclePerceiver::from_cell(&seq.cell))
+    run_sequence(
+        &seq,
+        &OraclePerceiver::from_cell(&seq.cell),
+        &semcell_live::LiveConfig::default(),
+    )
+    .unwrap()
 }
 
 /// The figures for one seed (tolerances and why in each message).

@@ -51,3 +51,33 @@ fn bench_live_refuses_bad_settings() {
     );
     assert_bad_input(&out, &["--hold-every"]);
 }
+
+#[test]
+fn bench_live_runs_the_live_config_it_is_given_and_refuses_a_bad_one() {
+    let tmp = tempfile::tempdir().unwrap();
+    // An instance confirmed only after 1000 observations: no tool of the 160-frame
+    // sequence becomes a live instance.
+    std::fs::write(tmp.path().join("late.json"), r#"{"confirm_frames": 1000}"#).unwrap();
+    let args = [
+        "bench",
+        "live",
+        "--real",
+        "none",
+        "--seeds",
+        "1",
+        "--oracle",
+        "--json",
+        "--live-config",
+    ];
+    let out = semcell(&[&args[..], &["late.json"]].concat(), tmp.path());
+    let report: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let fig = &report["synthetic"][0][1];
+    assert_eq!(fig["steady_one_instance"], 0, "{fig}");
+    // A key LiveConfig does not have, and a value it refuses: one line naming the file.
+    std::fs::write(tmp.path().join("typo.json"), r#"{"confirm_frame": 3}"#).unwrap();
+    let out = semcell(&[&args[..], &["typo.json"]].concat(), tmp.path());
+    assert_bad_input(&out, &["typo.json", "confirm_frame"]);
+    std::fs::write(tmp.path().join("zero.json"), r#"{"resolution_m": 0}"#).unwrap();
+    let out = semcell(&[&args[..], &["zero.json"]].concat(), tmp.path());
+    assert_bad_input(&out, &["zero.json", "resolution_m"]);
+}

@@ -54,8 +54,8 @@ pub fn export(
             }
         }
         write(dir, &format!("frame_{i:03}.points.f64"), &points)?;
-        // The depth as fused: excluded pixels (and their margin) have no point, so
-        // they have no depth either.
+        // The depth as fused: dropped pixels (people, their margin, veils) have no
+        // point, so they have no depth either.
         let kept = kept_depth(f, &fusion);
         let depth: Vec<u8> = kept.iter().flat_map(|d| d.to_le_bytes()).collect();
         write(dir, &format!("frame_{i:03}.depth.u16"), &depth)?;
@@ -91,18 +91,15 @@ pub fn export(
     write(dir, "meta.json", text.as_bytes())
 }
 
-/// The frame's depth with the pixels the fusion drops for people set to 0.
+/// The frame's depth with the pixels the fusion drops (people and their margin, veil
+/// pixels: [`semcell_map::fusion::dropped_pixels`]) set to 0.
 fn kept_depth(f: &BenchFrame, fusion: &FusionConfig) -> Vec<u16> {
-    let excluded = semcell_map::fusion::exclusion_mask(
-        &f.labels,
-        &fusion.excluded_classes,
-        fusion.exclusion_margin_px,
-    );
+    let dropped = semcell_map::fusion::dropped_pixels(&f.frame, &f.labels, fusion);
     f.frame
         .depth
         .pixels()
         .iter()
-        .zip(excluded.pixels())
+        .zip(dropped.pixels())
         .map(|(&d, &x)| if x { 0 } else { d })
         .collect()
 }

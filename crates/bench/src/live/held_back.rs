@@ -23,6 +23,14 @@
 //!   ([`semcell_map::fusion::render_expected`], each leaf a square of its projected
 //!   size at its centre's depth) lets a leaf near the camera cover its neighbours'
 //!   pixels on grazing surfaces. Both are reported.
+//! - Map at the measured surface (Eq. H.4): the cell's measured point, `pose * K^-1
+//!   (x, y, z)` with the held-back frame's own depth `z`, takes the winning class of
+//!   the leaf holding it when that leaf is occupied, else of the occupied neighbour
+//!   (26-neighbourhood) whose centre lies nearest the point, else none. It asks only
+//!   whether the map's labels are right where the frame sees a surface (as the live
+//!   map labels a frame it does not perceive, whose depth it has); Eq. H.3 also asks
+//!   whether the map's first surface is the frame's, which 2 cm leaves of surfaces
+//!   0.2-0.4 m from the camera (a leaf 30-60 pixels wide) often are not.
 //! - Agreement (Eq. H.2): with `o` the frame's own label and `q` the prediction at a
 //!   cell, `A = |{o = q != none}| / |{o != none or q != none}|` (an IoU of the labelled
 //!   cells: a wrong label, a missing one and a spurious one all count against it);
@@ -36,7 +44,7 @@ use semcell_live::{fused_labels, LiveConfig, LiveError, LiveMap};
 use semcell_map::fusion::render_expected;
 use serde::Serialize;
 
-use predict::{ray_cast, warp};
+use predict::{at_surface, ray_cast, warp};
 use split::HeldBackSplit;
 
 /// One held-back frame's figures.
@@ -60,6 +68,10 @@ pub struct HeldBackFrame {
     pub cast_recall: f64,
     /// Recall of the warped labels.
     pub warp_recall: f64,
+    /// Eq. H.2 for the map's labels at the frame's measured surface (Eq. H.4).
+    pub surface_agreement: f64,
+    /// Recall of the map's labels at the measured surface.
+    pub surface_recall: f64,
     /// The ray-cast map's disagreements with the frame, by kind ([`split`]).
     pub split: HeldBackSplit,
     /// The compared grids (row-major, [`HeldBack::stride`] pixels apart, `LABEL_NONE`
@@ -106,6 +118,10 @@ pub struct HeldBack {
     pub cast_recall: f64,
     /// Mean warp recall.
     pub warp_recall: f64,
+    /// Mean agreement of the map at the measured surface (Eq. H.4).
+    pub surface_agreement: f64,
+    /// Mean recall of the map at the measured surface.
+    pub surface_recall: f64,
 }
 
 /// Labels at or above the fusion's `min_score`, people and unscored pixels unlabelled.
@@ -218,6 +234,11 @@ pub fn held_back(
             .collect();
         let (cast_agreement, cast_recall) = agreement(&own, &cast, &cells);
         let (warp_agreement, warp_recall) = agreement(&own, &warped, &cells);
+        let surface: Vec<u16> = at_surface(map.tree(), frame, &pose, &cells, view.width, stride)
+            .into_iter()
+            .map(|l| if people.contains(&l) { LABEL_NONE } else { l })
+            .collect();
+        let (surface_agreement, surface_recall) = agreement(&own, &surface, &cells);
         let mut split = HeldBackSplit::default();
         for &c in &cells {
             split.add(
@@ -253,6 +274,8 @@ pub fn held_back(
             warp_recall,
             cast_agreement,
             cast_recall,
+            surface_agreement,
+            surface_recall,
             split,
             grids,
         });
@@ -268,6 +291,8 @@ pub fn held_back(
         cast_agreement: mean(|f| f.cast_agreement),
         cast_recall: mean(|f| f.cast_recall),
         warp_recall: mean(|f| f.warp_recall),
+        surface_agreement: mean(|f| f.surface_agreement),
+        surface_recall: mean(|f| f.surface_recall),
         frames: out,
     })
 }

@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 
 use semcell_core::glam::DVec3;
 use semcell_core::Aabb;
-use semcell_live::{FrameCost, InstanceState, LiveConfig, LiveMap};
+use semcell_live::{FrameCost, InstanceState, LiveConfig, LiveError, LiveMap};
 use semcell_recon::Perceiver;
 use semcell_synth::{EventKind, Sequence};
 use serde::Serialize;
@@ -125,22 +125,35 @@ pub struct Figures {
     pub person_leaves: usize,
 }
 
-/// Runs the live map over `seq` with `perceiver` on every whole frame and measures the
-/// figures.
-pub fn run_sequence(seq: &Sequence, perceiver: &dyn Perceiver) -> Figures {
-    run_with(seq, perceiver, false).0
+/// Runs a live map of `config` over `seq` with `perceiver` on every whole frame and
+/// measures the figures; an error when `config` is not valid.
+pub fn run_sequence(
+    seq: &Sequence,
+    perceiver: &dyn Perceiver,
+    config: &LiveConfig,
+) -> Result<Figures, LiveError> {
+    Ok(run_with(seq, perceiver, config, false)?.0)
 }
 
 /// [`run_sequence`] with gated perception ([`LiveMap::step`]): also each frame's cost.
-pub fn run_sequence_gated(seq: &Sequence, perceiver: &dyn Perceiver) -> (Figures, Vec<FrameCost>) {
-    run_with(seq, perceiver, true)
+pub fn run_sequence_gated(
+    seq: &Sequence,
+    perceiver: &dyn Perceiver,
+    config: &LiveConfig,
+) -> Result<(Figures, Vec<FrameCost>), LiveError> {
+    run_with(seq, perceiver, config, true)
 }
 
-fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures, Vec<FrameCost>) {
+fn run_with(
+    seq: &Sequence,
+    perceiver: &dyn Perceiver,
+    config: &LiveConfig,
+    gated: bool,
+) -> Result<(Figures, Vec<FrameCost>), LiveError> {
     let seed = seq.config.cell.seed;
     let mut costs = Vec::new();
     let labels = perceiver.labels();
-    let mut map = LiveMap::new(LiveConfig::default()).unwrap();
+    let mut map = LiveMap::new(config.clone())?;
     let n = seq.cell.frames.len();
     let ev = |k| seq.event(k).unwrap().clone();
     let (removed, moved, added, hidden, person) = (
@@ -388,5 +401,5 @@ fn run_with(seq: &Sequence, perceiver: &dyn Perceiver, gated: bool) -> (Figures,
         })
         .count();
     tracing::info!(seed, gated, ?fig, "live sequence figures");
-    (fig, costs)
+    Ok((fig, costs))
 }

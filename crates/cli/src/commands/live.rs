@@ -98,6 +98,65 @@ pub struct Args {
     where_is: Option<String>,
 }
 
+/// The live map's config: `path`'s JSON laid over the default (every `LiveConfig`
+/// field optional, in nested objects too) or the default, with its `poses_up` from `world_up` (`auto`: the file's when it sets one,
+/// else estimated from `dataset`); also the line saying which up was used.
+pub(crate) fn live_config(
+    path: Option<&std::path::Path>,
+    world_up: &str,
+    dataset: Option<&semcell_io::Dataset>,
+) -> anyhow::Result<(LiveConfig, String)> {
+    let (mut config, sets_up) = match path {
+        None => (LiveConfig::default(), false),
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .map_err(|e| anyhow::anyhow!("reading live config {p:?}: {e}"))
+                .bad_input()?;
+            // Laid over the default field by field, nested objects too: `{"fusion":
+            // {"veil_angle_deg": 3}}` keeps the live map's other fusion settings
+            // (its cloud stride 2, not `FusionConfig`'s own default 1).
+            let patch: serde_json::Value = serde_json::from_str(&text)
+                .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
+                .bad_input()?;
+            let mut merged = serde_json::to_value(LiveConfig::default())?;
+            overlay(&mut merged, patch);
+            let config: LiveConfig = serde_json::from_value(merged)
+                .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
+                .bad_input()?;
+            config
+                .validate()
+                .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
+                .bad_input()?;
+            let sets_up = serde_json::from_str::<serde_json::Value>(&text)
+                .is_ok_and(|v| v.get("poses_up").is_some());
+            (config, sets_up)
+        }
+    };
+    if sets_up && world_up == "auto" {
+        return Ok((config, "up: the live config's poses_up".into()));
+    }
+    let (up, line) = crate::world_up::up_of(world_up, dataset)?;
+    config.poses_up = up.to_array();
+    Ok((config, line))
+}
+
+/// `patch` laid over `base`: objects key by key (recursively), anything else replaced.
+fn overlay(base: &mut serde_json::Value, patch: serde_json::Value) {
+    match (base, patch) {
+        (serde_json::Value::Object(b), serde_json::Value::Object(p)) => {
+            for (k, v) in p {
+                match b.get_mut(&k) {
+                    Some(slot) => overlay(slot, v),
+                    None => {
+                        b.insert(k, v);
+                    }
+                }
+            }
+        }
+        (b, p) => *b = p,
+    }
+}
+
 /// Runs `semcell live`.
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let Some(name) = &args.where_is {
@@ -119,27 +178,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let mut map = if args.resume {
         LiveMap::load(&out).bad_input()?
     } else {
-        let (mut config, sets_up) = match &args.live_config {
-            None => (LiveConfig::default(), false),
-            Some(p) => {
-                let text = std::fs::read_to_string(p)
-                    .map_err(|e| anyhow::anyhow!("reading live config {p:?}: {e}"))
-                    .bad_input()?;
-                let config: LiveConfig = serde_json::from_str(&text)
-                    .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
-                    .bad_input()?;
-                let sets_up = serde_json::from_str::<serde_json::Value>(&text)
-                    .is_ok_and(|v| v.get("poses_up").is_some());
-                (config, sets_up)
-            }
-        };
-        if sets_up && args.world_up == "auto" {
-            up_line = "up: the live config's poses_up".into();
-        } else {
-            let (up, line) = crate::world_up::up_of(&args.world_up, source.dataset())?;
-            config.poses_up = up.to_array();
-            up_line = line;
-        }
+        let (mut config, line) = live_config(
+            args.live_config.as_deref(),
+            &args.world_up,
+            source.dataset(),
+        )?;
+        up_line = line;
         if let Some(r) = args.resolution {
             config.resolution_m = r;
         }
@@ -315,4 +359,36 @@ fn progress_bar(frames: usize) -> ProgressBar {
         bar.set_style(style);
     }
     bar
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_live_config_file_is_laid_over_the_default_nested_objects_too() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("veil.json");
+        std::fs::write(
+            &p,
+            r#"{"fusion": {"veil_angle_deg": 3}, "confirm_frames": 4}"#,
+        )
+        .unwrap();
+        let (config, _) = live_config(Some(&p), "0,0,1", None).unwrap();
+        let default = LiveConfig::default();
+        assert_eq!(config.fusion.veil_angle_deg, 3.0);
+        assert_eq!(config.confirm_frames, 4);
+        // The live map's own fusion defaults stay (its cloud stride is 2, where
+        // `FusionConfig::default()` has 1).
+        assert_eq!(config.fusion.cloud, default.fusion.cloud);
+        assert_eq!(config.fusion.cloud.stride, 2);
+        assert_eq!(
+            LiveConfig {
+                fusion: default.fusion.clone(),
+                confirm_frames: default.confirm_frames,
+                ..config
+            },
+            default
+        );
+    }
 }

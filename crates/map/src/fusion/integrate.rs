@@ -11,6 +11,7 @@ use semcell_core::{Image, LabelImage, PointCloud, RgbdFrame, LABEL_NONE};
 use serde::{Deserialize, Serialize};
 
 use super::see_through::{may_be_seen_through, see_through, SeeThroughRays};
+use super::veil_mask;
 use super::FusedOctree;
 use crate::cloud::{for_each_point, CloudConfig, CloudError};
 use crate::integrate::{insert_world_points_watched, posed_points, InsertConfig, InsertStats};
@@ -39,6 +40,13 @@ pub struct FusionConfig {
     /// noise of a Kinect-like sensor (3 sigma = 1.8 cm at 2 m, Nguyen et al. 2012),
     /// so a surface's own leaves are not seen through.
     pub see_through_margin_m: f32,
+    /// Eq. F.0 ([`super::veil_mask`]): depth pixels at a jump whose surface to a
+    /// neighbour within `veil_radius_px` makes an angle under this with the ray are
+    /// dropped, degrees; 0 = off, the default (3 suits a stereo camera's bleeding
+    /// edges: ARCHITECTURE.md, "Veil pixels").
+    pub veil_angle_deg: f32,
+    /// How far from a jump Eq. F.0 drops pixels, pixels (Chebyshev).
+    pub veil_radius_px: u32,
 }
 
 impl Default for FusionConfig {
@@ -54,13 +62,16 @@ impl Default for FusionConfig {
             min_score: 0.3,
             see_through_every: 16,
             see_through_margin_m: 0.06,
+            veil_angle_deg: 0.0,
+            veil_radius_px: 2,
         }
     }
 }
 
 /// The points one labelled frame puts into the map, in the camera frame: every kept
-/// depth pixel (truncation and stride of `config.cloud`) that is not an excluded pixel
-/// or within `exclusion_margin_px` of one, with its label (scores below `min_score`
+/// depth pixel (truncation and stride of `config.cloud`) that is not dropped
+/// ([`dropped_pixels`]: an excluded pixel or within `exclusion_margin_px` of one, or a
+/// veil pixel), with its label (scores below `min_score`
 /// count as unlabelled) and, with `scores`, one weight per point (its score).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LabelledCloud {
@@ -88,7 +99,7 @@ pub fn labelled_cloud(
             height: h,
         });
     }
-    let excluded = exclusion_mask(labels, &config.excluded_classes, config.exclusion_margin_px);
+    let excluded = dropped_pixels(frame, labels, config);
     let excluded = excluded.pixels();
     let scores = scores.filter(|s| s.size() == (w, h)).map(|s| s.pixels());
     let (labels, colors) = (labels.pixels(), frame.color.pixels());
@@ -177,6 +188,23 @@ pub fn integrate_labelled_frame(
         see_through(tree, &missed, &rays);
     }
     Ok(stats)
+}
+
+/// The pixels of `frame` the fusion drops: those of the excluded classes in `labels`
+/// grown by `exclusion_margin_px` ([`exclusion_mask`]) and the veil pixels (Eq. F.0,
+/// [`super::veil_mask`]).
+pub fn dropped_pixels(
+    frame: &RgbdFrame,
+    labels: &LabelImage,
+    config: &FusionConfig,
+) -> Image<bool> {
+    let mut dropped = exclusion_mask(labels, &config.excluded_classes, config.exclusion_margin_px);
+    if let Some(veil) = veil_mask(frame, config.veil_angle_deg, config.veil_radius_px) {
+        for (d, &v) in dropped.pixels_mut().iter_mut().zip(veil.pixels()) {
+            *d |= v;
+        }
+    }
+    dropped
 }
 
 /// Pixels of `classes` grown by `margin` pixels (a square neighbourhood): the pixels

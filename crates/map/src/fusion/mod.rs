@@ -34,14 +34,17 @@ mod integrate;
 mod render;
 mod see_through;
 mod store;
+mod veil;
 
 pub use evidence::{ClassEvidence, EvidenceRule, BACKGROUND_LEAD, CLAMP, STEP, TOP_K};
 pub use integrate::{
-    exclusion_mask, integrate_labelled_frame, labelled_cloud, FusionConfig, LabelledCloud,
+    dropped_pixels, exclusion_mask, integrate_labelled_frame, labelled_cloud, FusionConfig,
+    LabelledCloud,
 };
 pub use render::{render_expected, ExpectedView};
 pub use see_through::{may_be_seen_through, see_through, SeeThroughRays};
 pub use store::{decode, encode, load, save, FusionError, MAP_FORMAT_VERSION, MAP_MAGIC};
+pub use veil::veil_mask;
 
 use semcell_core::LABEL_NONE;
 

@@ -1,6 +1,6 @@
-//! The two predictions of a held-back frame's labels besides the splatted map: the
-//! previous frame warped in (Eq. H.1) and the map ray cast (Eq. H.3); see the parent
-//! module's docs.
+//! The predictions of a held-back frame's labels besides the splatted map: the
+//! previous frame warped in (Eq. H.1), the map ray cast (Eq. H.3) and the map at the
+//! frame's measured surface (Eq. H.4); see the parent module's docs.
 //!
 //! # Coordinate system
 //! Camera frames posed by `world_from_camera`; grid cell `(i, j)` samples pixel
@@ -91,6 +91,61 @@ pub(super) fn ray_cast(
             }
             z += step;
         }
+    }
+    out
+}
+
+/// Eq. H.4: the winning class of the map's leaf at each of `cells`' measured points
+/// (grid cell `c` is pixel `((c % gw) s, (c / gw) s)`, posed by `pose`): the leaf
+/// holding the point when it is occupied, else the occupied one of its 26 neighbours
+/// whose centre lies nearest the point, else none.
+pub(super) fn at_surface(
+    tree: &FusedOctree,
+    frame: &RgbdFrame,
+    pose: &Pose,
+    cells: &[usize],
+    gw: u32,
+    stride: u32,
+) -> Vec<u16> {
+    let mut out = vec![LABEL_NONE; (gw * frame.intrinsics.height.div_ceil(stride)) as usize];
+    let (coder, params) = (tree.coder(), tree.params());
+    let r = tree.resolution();
+    let occupied_label = |p: [f64; 3]| {
+        coder
+            .key_checked(p)
+            .and_then(|key| tree.search_key(key).map(|(leaf, _)| (key, leaf)))
+            .filter(|(_, leaf)| params.is_occupied(leaf.log_odds))
+            .map(|(key, leaf)| (coder.center(key), leaf.label().unwrap_or(LABEL_NONE)))
+    };
+    for &c in cells {
+        let (x, y) = ((c as u32 % gw) * stride, (c as u32 / gw) * stride);
+        let Some(z) = frame.depth_m(x, y) else {
+            continue;
+        };
+        let p = (*pose
+            * frame
+                .intrinsics
+                .unproject(f64::from(x), f64::from(y), f64::from(z)))
+        .to_array();
+        if let Some((_, label)) = occupied_label(p) {
+            out[c] = label;
+            continue;
+        }
+        let mut best: Option<(f64, u16)> = None;
+        for dx in [-1.0, 0.0, 1.0] {
+            for dy in [-1.0, 0.0, 1.0] {
+                for dz in [-1.0, 0.0, 1.0] {
+                    let q = [p[0] + dx * r, p[1] + dy * r, p[2] + dz * r];
+                    if let Some((centre, label)) = occupied_label(q) {
+                        let d2: f64 = (0..3).map(|i| (centre[i] - p[i]).powi(2)).sum();
+                        if best.is_none_or(|(b, _)| d2 < b) {
+                            best = Some((d2, label));
+                        }
+                    }
+                }
+            }
+        }
+        out[c] = best.map_or(LABEL_NONE, |(_, label)| label);
     }
     out
 }

@@ -15,6 +15,7 @@ use semcell_recon::{ModelPerceiver, OraclePerceiver, Perceiver};
 use semcell_synth::{Sequence, SequenceConfig};
 use serde::Serialize;
 
+use super::super::live::live_config;
 use super::super::offline::PerceptionArgs;
 use crate::exit::{bad_input, ResultExt};
 use crate::frame_args::FrameArgs;
@@ -34,6 +35,9 @@ Examples:
   semcell bench live --seeds none --hold-every 10
   # the issue's bounds as the exit code (1 when one breaks), one oracle sequence
   semcell bench live --real none --seeds 1 --oracle --check
+  # an ablation: the live map with Eq. F.0's veil pixels dropped (any LiveConfig field)
+  echo '{\"fusion\": {\"veil_angle_deg\": 3}}' > veil.json
+  semcell bench live --live-config veil.json
   # the same with perception gated (keyframes, changed regions, tentative instances)
   semcell bench live --real none --seeds 1 --oracle --gated --check";
 
@@ -76,6 +80,11 @@ pub struct Args {
     /// that up is +z (`LiveConfig::poses_up`).
     #[arg(long, value_name = "auto|X,Y,Z", default_value = "auto")]
     world_up: String,
+    /// A JSON file with LiveConfig fields (every field optional), as `semcell live
+    /// --live-config` reads it: the live map of every run (the synthetic sequences keep
+    /// z up).
+    #[arg(long, value_name = "FILE")]
+    live_config: Option<PathBuf>,
     /// Print JSON instead of lines.
     #[arg(long)]
     json: bool,
@@ -171,12 +180,16 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             perceiver.as_ref(),
         )
         .bad_input()?;
-        let (up, up_line) = crate::world_up::up_of(&args.world_up, source.dataset())?;
-        let mut config = RealFiguresConfig {
+        let (live, up_line) = live_config(
+            args.live_config.as_deref(),
+            &args.world_up,
+            source.dataset(),
+        )?;
+        let config = RealFiguresConfig {
             hold_every: args.hold_every,
+            live,
             ..RealFiguresConfig::default()
         };
-        config.live.poses_up = up.to_array();
         let fig = real_figures(&frames, &config).bad_input()?;
         let s = &fig.stability;
         if s.worst_jitter_voxels.is_some_and(|j| j > 1.0) {
@@ -188,8 +201,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         if s.count_range.1 - s.count_range.0 > 1 {
             failures.push(format!("real: live instances {:?}", s.count_range));
         }
-        if fig.held_back.map_agreement < fig.held_back.warp_agreement {
-            failures.push("real: held-back map agreement below the warped frame's".into());
+        // The map's labels at the held-back frame's measured surface (Eq. H.4); the
+        // renders from the map's own surfaces (Eq. H.3, the splat) are reported too.
+        if fig.held_back.surface_agreement < fig.held_back.warp_agreement {
+            failures.push(
+                "real: held-back map agreement at the measured surface below the warped frame's"
+                    .into(),
+            );
         }
         real = Some((format!("{} ({up_line})", source.describe()), fig));
     }
@@ -199,6 +217,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         (Some(dir), false) => Some(model_dir_perceiver(&args, dir)?),
         _ => None,
     };
+    // The synthetic sequences are z-up.
+    let (live, _) = live_config(args.live_config.as_deref(), "0,0,1", None)?;
     for &seed in &seeds {
         let mut config = SequenceConfig::with_seed(seed);
         if let Some(w) = args.width {
@@ -214,9 +234,11 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         };
         described_synthetic = perceiver.describe();
         let fig = if args.gated {
-            sequence::run_sequence_gated(&seq, perceiver.as_ref()).0
+            sequence::run_sequence_gated(&seq, perceiver.as_ref(), &live)
+                .bad_input()?
+                .0
         } else {
-            sequence::run_sequence(&seq, perceiver.as_ref())
+            sequence::run_sequence(&seq, perceiver.as_ref(), &live).bad_input()?
         };
         failures.extend(
             sequence::failures(&fig, 1.0)
@@ -273,13 +295,15 @@ fn print_lines(r: &Report) {
             );
         }
         println!(
-            "  held back every {} ({} frames): map agreement {:.3} recall {:.3} (ray cast: {:.3} recall {:.3}) | previous warped agreement {:.3} recall {:.3}",
+            "  held back every {} ({} frames): map agreement {:.3} recall {:.3} (ray cast: {:.3} recall {:.3}; at the measured surface: {:.3} recall {:.3}) | previous warped agreement {:.3} recall {:.3}",
             h.every,
             h.frames.len(),
             h.map_agreement,
             h.map_recall,
             h.cast_agreement,
             h.cast_recall,
+            h.surface_agreement,
+            h.surface_recall,
             h.warp_agreement,
             h.warp_recall
         );
