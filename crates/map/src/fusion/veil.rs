@@ -19,12 +19,12 @@
 use semcell_core::{Image, RgbdFrame};
 
 /// Eq. F.0: the veil pixels of `frame` (module docs); `None` when `angle_deg` is 0
-/// (off) or `radius_px` is 0.
+/// (off), `radius_px` is 0 or the frame is empty.
 pub fn veil_mask(frame: &RgbdFrame, angle_deg: f32, radius_px: u32) -> Option<Image<bool>> {
-    if angle_deg <= 0.0 || radius_px == 0 {
+    let (w, h) = frame.depth.size();
+    if angle_deg <= 0.0 || radius_px == 0 || w == 0 || h == 0 {
         return None;
     }
-    let (w, h) = frame.depth.size();
     let k = &frame.intrinsics;
     let f = 0.5 * (k.fx + k.fy);
     let c = (1.0 / f64::from(angle_deg).to_radians().tan() / f) as f32;
@@ -44,33 +44,45 @@ pub fn veil_mask(frame: &RgbdFrame, angle_deg: f32, radius_px: u32) -> Option<Im
         let min = window(&low, w as usize, h as usize, d, u16::min);
         let max = window(&high, w as usize, h as usize, d, u16::max);
         let bound = d as f32 * c;
-        for (i, &z) in depth.iter().enumerate() {
-            if !valid(z) || veil[i] {
-                continue;
-            }
-            let (z, t) = (f32::from(z), bound * f32::from(z));
-            veil[i] = z - f32::from(min[i]) > t || f32::from(max[i]) - z > t;
+        // Branch-free, so that it vectorises: an invalid pixel is never a veil, and its
+        // window's `u16::MAX` minimum and 0 maximum never make a valid one a veil.
+        for (((v, &z), &lo), &hi) in veil.iter_mut().zip(depth).zip(&min).zip(&max) {
+            let (zf, t) = (f32::from(z), bound * f32::from(z));
+            *v |= valid(z) & ((zf - f32::from(lo) > t) | (f32::from(hi) - zf > t));
         }
     }
     Some(Image::from_vec(w, h, veil).expect("one flag per depth pixel"))
 }
 
 /// `op` over the `(2 r + 1)^2` window around each pixel (clipped at the borders) of a
-/// row-major `w` x `h` image: rows, then columns.
-fn window(v: &[u16], w: usize, h: usize, r: usize, op: fn(u16, u16) -> u16) -> Vec<u16> {
-    let mut rows = vec![0u16; v.len()];
-    for y in 0..h {
-        let row = &v[y * w..(y + 1) * w];
-        for x in 0..w {
-            let (a, b) = (x.saturating_sub(r), (x + r).min(w - 1));
-            rows[y * w + x] = row[a..=b].iter().copied().reduce(op).unwrap_or(row[x]);
+/// row-major `w` x `h` image: rows, then columns (whole rows at a time).
+fn window(
+    v: &[u16],
+    w: usize,
+    h: usize,
+    r: usize,
+    op: impl Fn(u16, u16) -> u16 + Copy,
+) -> Vec<u16> {
+    // Along each row: the row shifted by 1..=r pixels either way, pixel by pixel.
+    let mut rows = v.to_vec();
+    for (src, dst) in v.chunks_exact(w).zip(rows.chunks_exact_mut(w)) {
+        for k in 1..=r.min(w - 1) {
+            for (d, &q) in dst[..w - k].iter_mut().zip(&src[k..]) {
+                *d = op(*d, q);
+            }
+            for (d, &q) in dst[k..].iter_mut().zip(&src[..w - k]) {
+                *d = op(*d, q);
+            }
         }
     }
-    let mut out = rows.clone();
-    for y in 0..h {
+    let mut out = vec![0u16; v.len()];
+    for (y, dst) in out.chunks_exact_mut(w).enumerate() {
         let (a, b) = (y.saturating_sub(r), (y + r).min(h - 1));
-        for x in 0..w {
-            out[y * w + x] = (a..=b).map(|yy| rows[yy * w + x]).reduce(op).unwrap_or(0);
+        dst.copy_from_slice(&rows[a * w..(a + 1) * w]);
+        for src in rows[(a + 1) * w..(b + 1) * w].chunks_exact(w) {
+            for (d, &q) in dst.iter_mut().zip(src) {
+                *d = op(*d, q);
+            }
         }
     }
     out

@@ -32,6 +32,16 @@ fn both_sides_of_a_jump_are_dropped_within_the_radius() {
     for y in 0..5 {
         assert_eq!(row(&m, y), expect, "row {y}");
     }
+    // At the image's border the windows are clipped: a jump between columns 0 and 1
+    // and between rows 3 and 4.
+    let g = frame(9, 5, |x, _| if x < 1 { 1000 } else { 1500 });
+    let m = veil_mask(&g, angle(), 2).unwrap();
+    let expect = [true, true, true, false, false, false, false, false, false];
+    assert_eq!(row(&m, 0), expect);
+    let g = frame(3, 5, |_, y| if y < 4 { 1000 } else { 1500 });
+    let m = veil_mask(&g, angle(), 2).unwrap();
+    let column: Vec<bool> = (0..5).map(|y| m.get(1, y)).collect();
+    assert_eq!(column, [false, false, true, true, true]);
     // Radius 1: only the pixels next to the jump.
     let m = veil_mask(&f, angle(), 1).unwrap();
     let expect = [false, false, false, true, true, false, false, false, false];
