@@ -10,7 +10,7 @@ use semcell_recon::Perceiver;
 use serde::Serialize;
 
 use super::gate::{
-    changes, covered_mask, covered_px, grid_box, grow_to, merge_boxes, regions, unexplained_mask,
+    changes, covered_px, grid_box, grow_to, merge_boxes, regions, unexplained_mask, Changes,
 };
 use super::live_map::{FrameReport, LiveMap};
 use super::observe::Perceived;
@@ -64,14 +64,21 @@ pub struct GatePlan {
     pub path: PerceptionPath,
     /// The regions (empty unless [`PerceptionPath::Regions`]).
     pub regions: Vec<BBox>,
-    /// Changed samples before the cleanup.
-    pub changed_samples: usize,
-    /// Samples with a measured depth.
-    pub measured_samples: usize,
-    /// Grid columns and rows of [`GatePlan::changed_before_cleanup`].
-    pub grid: (u32, u32),
-    /// Per grid sample, changed before the cleanup (empty on keyframes).
-    pub changed_before_cleanup: Vec<bool>,
+    /// The frame compared with the map ([`crate::gate::changes`]; `None` on keyframes
+    /// and the first frame, which are not compared).
+    pub changes: Option<Changes>,
+}
+
+impl GatePlan {
+    /// Grid samples whose depth disagreed with the map (Eq. L.1, before the cleanup).
+    pub fn changed_samples(&self) -> usize {
+        self.changes.as_ref().map_or(0, |c| c.changed_raw)
+    }
+
+    /// Grid samples with a measured depth (0 when not compared).
+    pub fn measured_samples(&self) -> usize {
+        self.changes.as_ref().map_or(0, |c| c.measured)
+    }
 }
 
 impl LiveMap {
@@ -92,16 +99,12 @@ impl LiveMap {
         min_window_side: u32,
     ) -> GatePlan {
         let gate = &self.config.gate;
-        let full = GatePlan {
-            path: PerceptionPath::Whole,
-            regions: Vec::new(),
-            changed_samples: 0,
-            measured_samples: 0,
-            grid: (0, 0),
-            changed_before_cleanup: Vec::new(),
-        };
         if self.frames.is_multiple_of(gate.keyframe_every as usize) || self.tree.is_empty() {
-            return full;
+            return GatePlan {
+                path: PerceptionPath::Whole,
+                regions: Vec::new(),
+                changes: None,
+            };
         }
         let c = changes(
             &self.tree,
@@ -154,26 +157,17 @@ impl LiveMap {
             boxes = vec![boxes.iter().skip(1).fold(boxes[0], |a, b| a.union(b))];
         }
         let covered = covered_px(&boxes, w, h) as f64 / (w as f64 * h as f64).max(1.0);
-        if covered > gate.max_region_fraction {
-            return GatePlan {
-                changed_samples: c.changed_raw,
-                measured_samples: c.measured,
-                grid: c.grid,
-                changed_before_cleanup: c.changed_before_cleanup,
-                ..full
-            };
-        }
+        let (path, regions) = if covered > gate.max_region_fraction {
+            (PerceptionPath::Whole, Vec::new())
+        } else if boxes.is_empty() {
+            (PerceptionPath::GeometryOnly, boxes)
+        } else {
+            (PerceptionPath::Regions, boxes)
+        };
         GatePlan {
-            path: if boxes.is_empty() {
-                PerceptionPath::GeometryOnly
-            } else {
-                PerceptionPath::Regions
-            },
-            regions: boxes,
-            changed_samples: c.changed_raw,
-            measured_samples: c.measured,
-            grid: c.grid,
-            changed_before_cleanup: c.changed_before_cleanup,
+            path,
+            regions,
+            changes: Some(c),
         }
     }
 
@@ -194,39 +188,39 @@ impl LiveMap {
         let gate_ms = t0.elapsed().as_secs_f64() * 1e3;
         let (w, h) = frame.depth.size();
         let t1 = Instant::now();
-        let (objects, perceived_px) = match plan.path {
-            PerceptionPath::Whole => {
-                let p = perceiver.perceive(frame, classes, None)?;
-                (p.objects, (w * h) as usize)
-            }
+        // The pixels the perceiver examined (its `Perception::examined`: the regions'
+        // windows), empty unless regions were perceived.
+        let (objects, examined) = match plan.path {
+            PerceptionPath::Whole => (perceiver.perceive(frame, classes, None)?.objects, None),
             PerceptionPath::Regions => {
                 let p = perceiver.perceive(frame, classes, Some(&plan.regions))?;
-                (p.objects, covered_px(&plan.regions, w, h))
+                (p.objects, Some(p.examined))
             }
-            PerceptionPath::GeometryOnly => (Vec::new(), 0),
+            PerceptionPath::GeometryOnly => (Vec::new(), None),
         };
         let perception_ms = t1.elapsed().as_secs_f64() * 1e3;
         let t2 = Instant::now();
-        let covered = match plan.path {
-            PerceptionPath::Regions => covered_mask(&plan.regions, w, h),
-            _ => Vec::new(),
+        let covered: &[bool] = examined.as_ref().map_or(&[], |m| m.pixels());
+        let perceived_px = match plan.path {
+            PerceptionPath::Whole => (w * h) as usize,
+            _ => covered.iter().filter(|&&p| p).count(),
         };
         let perceived = match plan.path {
             PerceptionPath::Whole => Perceived::Whole,
-            PerceptionPath::Regions => Perceived::Pixels(&covered),
+            PerceptionPath::Regions => Perceived::Pixels(covered),
             PerceptionPath::GeometryOnly => Perceived::Nowhere,
         };
         // What changed outside the perceived pixels waits to be perceived.
-        let deferred = match plan.path {
-            PerceptionPath::Whole => Vec::new(),
-            PerceptionPath::Regions | PerceptionPath::GeometryOnly => unexplained_mask(
-                &plan.changed_before_cleanup,
-                plan.grid,
+        let deferred = match (plan.path, &plan.changes) {
+            (PerceptionPath::Regions | PerceptionPath::GeometryOnly, Some(c)) => unexplained_mask(
+                &c.changed_before_cleanup,
+                c.grid,
                 self.config.gate.stride,
-                (!covered.is_empty()).then_some(covered.as_slice()),
+                (!covered.is_empty()).then_some(covered),
                 w,
                 h,
             ),
+            _ => Vec::new(),
         };
         let report = self.fuse(&posed, &objects, perceived, &deferred)?;
         let fusion_ms = t2.elapsed().as_secs_f64() * 1e3;
@@ -236,8 +230,8 @@ impl LiveMap {
             perceived_px,
             frame_px: (w * h) as usize,
             regions: plan.regions.len(),
-            changed_samples: plan.changed_samples,
-            measured_samples: plan.measured_samples,
+            changed_samples: plan.changed_samples(),
+            measured_samples: plan.measured_samples(),
             gate_ms,
             perception_ms,
             fusion_ms,
