@@ -140,6 +140,14 @@ fn usable(labels: &LabelImage, scores: &Image<f32>, min_score: f32, people: &[u1
         .collect()
 }
 
+/// `labels` with the classes of `people` unlabelled (a prediction of people is none).
+fn without_people(labels: impl IntoIterator<Item = u16>, people: &[u16]) -> Vec<u16> {
+    labels
+        .into_iter()
+        .map(|l| if people.contains(&l) { LABEL_NONE } else { l })
+        .collect()
+}
+
 /// Eq. H.2 over `cells`: `(agreement, recall)`.
 fn agreement(own: &[u16], predicted: &[u16], cells: &[usize]) -> (f64, f64) {
     let (mut both, mut either, mut labelled) = (0usize, 0usize, 0usize);
@@ -204,11 +212,7 @@ pub fn held_back(
                 }
             }
         }
-        let map_labels: Vec<u16> = view
-            .labels
-            .iter()
-            .map(|&l| if people.contains(&l) { LABEL_NONE } else { l })
-            .collect();
+        let map_labels = without_people(view.labels.iter().copied(), &people);
         let (map_agreement, map_recall) = agreement(&own, &map_labels, &cells);
         let leaves = ray_cast(
             map.tree(),
@@ -219,25 +223,19 @@ pub fn held_back(
             stride,
             max_depth,
         );
-        let cast: Vec<u16> = leaves
-            .iter()
-            .map(|leaf| {
-                let l = leaf
-                    .and_then(|leaf| leaf.payload.label())
-                    .unwrap_or(LABEL_NONE);
-                if people.contains(&l) {
-                    LABEL_NONE
-                } else {
-                    l
-                }
-            })
-            .collect();
+        let cast = without_people(
+            leaves.iter().map(|leaf| {
+                leaf.and_then(|leaf| leaf.payload.label())
+                    .unwrap_or(LABEL_NONE)
+            }),
+            &people,
+        );
         let (cast_agreement, cast_recall) = agreement(&own, &cast, &cells);
         let (warp_agreement, warp_recall) = agreement(&own, &warped, &cells);
-        let surface: Vec<u16> = at_surface(map.tree(), frame, &pose, &cells, view.width, stride)
-            .into_iter()
-            .map(|l| if people.contains(&l) { LABEL_NONE } else { l })
-            .collect();
+        let surface = without_people(
+            at_surface(map.tree(), frame, &pose, &cells, view.width, stride),
+            &people,
+        );
         let (surface_agreement, surface_recall) = agreement(&own, &surface, &cells);
         let mut split = HeldBackSplit::default();
         for &c in &cells {

@@ -98,40 +98,56 @@ pub struct Args {
     where_is: Option<String>,
 }
 
-/// The live map's config: `path`'s JSON laid over the default (every `LiveConfig`
-/// field optional, in nested objects too) or the default, with its `poses_up` from `world_up` (`auto`: the file's when it sets one,
-/// else estimated from `dataset`); also the line saying which up was used.
+/// The live map's config: [`read_live_config`] with its `poses_up` from `world_up`
+/// ([`with_up`]); also the line saying which up was used.
 pub(crate) fn live_config(
     path: Option<&std::path::Path>,
     world_up: &str,
     dataset: Option<&semcell_io::Dataset>,
 ) -> anyhow::Result<(LiveConfig, String)> {
-    let (mut config, sets_up) = match path {
-        None => (LiveConfig::default(), false),
-        Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .map_err(|e| anyhow::anyhow!("reading live config {p:?}: {e}"))
-                .bad_input()?;
-            // Laid over the default field by field, nested objects too: `{"fusion":
-            // {"veil_angle_deg": 3}}` keeps the live map's other fusion settings
-            // (its cloud stride 2, not `FusionConfig`'s own default 1).
-            let patch: serde_json::Value = serde_json::from_str(&text)
-                .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
-                .bad_input()?;
-            let mut merged = serde_json::to_value(LiveConfig::default())?;
-            overlay(&mut merged, patch);
-            let config: LiveConfig = serde_json::from_value(merged)
-                .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
-                .bad_input()?;
-            config
-                .validate()
-                .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
-                .bad_input()?;
-            let sets_up = serde_json::from_str::<serde_json::Value>(&text)
-                .is_ok_and(|v| v.get("poses_up").is_some());
-            (config, sets_up)
-        }
+    let (config, sets_up) = read_live_config(path)?;
+    with_up(config, sets_up, world_up, dataset)
+}
+
+/// `path`'s JSON laid over the default (every `LiveConfig` field optional, in nested
+/// objects too), checked, or the default without a path; also whether the file sets
+/// `poses_up`.
+pub(crate) fn read_live_config(
+    path: Option<&std::path::Path>,
+) -> anyhow::Result<(LiveConfig, bool)> {
+    let Some(p) = path else {
+        return Ok((LiveConfig::default(), false));
     };
+    let text = std::fs::read_to_string(p)
+        .map_err(|e| anyhow::anyhow!("reading live config {p:?}: {e}"))
+        .bad_input()?;
+    // Laid over the default field by field, nested objects too: `{"fusion":
+    // {"veil_angle_deg": 3}}` keeps the live map's other fusion settings (its cloud
+    // stride 2, not `FusionConfig`'s own default 1).
+    let patch: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
+        .bad_input()?;
+    let sets_up = patch.get("poses_up").is_some();
+    let mut merged = serde_json::to_value(LiveConfig::default())?;
+    overlay(&mut merged, patch);
+    let config: LiveConfig = serde_json::from_value(merged)
+        .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
+        .bad_input()?;
+    config
+        .validate()
+        .map_err(|e| anyhow::anyhow!("live config {p:?}: {e}"))
+        .bad_input()?;
+    Ok((config, sets_up))
+}
+
+/// `config` with its `poses_up` from `world_up` (`auto`: the config file's when
+/// `sets_up`, else estimated from `dataset`), and the line saying which was used.
+pub(crate) fn with_up(
+    mut config: LiveConfig,
+    sets_up: bool,
+    world_up: &str,
+    dataset: Option<&semcell_io::Dataset>,
+) -> anyhow::Result<(LiveConfig, String)> {
     if sets_up && world_up == "auto" {
         return Ok((config, "up: the live config's poses_up".into()));
     }

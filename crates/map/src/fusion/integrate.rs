@@ -99,20 +99,20 @@ pub fn labelled_cloud(
             height: h,
         });
     }
-    let excluded = dropped_pixels(frame, labels, config);
-    let excluded = excluded.pixels();
+    let dropped = dropped_pixels(frame, labels, config);
+    let dropped = dropped.pixels();
     let scores = scores.filter(|s| s.size() == (w, h)).map(|s| s.pixels());
     let (labels, colors) = (labels.pixels(), frame.color.pixels());
     let n_max = (w as usize).div_ceil(config.cloud.stride.max(1) as usize)
         * (h as usize).div_ceil(config.cloud.stride.max(1) as usize);
     let mut cloud = PointCloud::with_capacity(n_max, true, true);
     let mut weights = Vec::with_capacity(if scores.is_some() { n_max } else { 0 });
-    // One pass over the kept pixels (excluded ones have no point, as if their depth
+    // One pass over the kept pixels (dropped ones have no point, as if their depth
     // were 0): position, colour, the label (unlabelled below `min_score`) and the
     // score, quantised to 1 / 65534 (the resolution of the first implementation,
     // which carried scores as a second 16-bit label image).
     for_each_point(frame, &config.cloud, |i, p| {
-        if excluded[i] {
+        if dropped[i] {
             return;
         }
         cloud.positions.push(p);

@@ -7,7 +7,8 @@
 //! `(i s, j s)`.
 
 use semcell_core::{Pose, RgbdFrame, LABEL_NONE};
-use semcell_map::fusion::FusedOctree;
+use semcell_map::fusion::{FusedOctree, FusedPayload};
+use semcell_map::octree::OcTreeKey;
 
 use super::split::CastLeaf;
 
@@ -69,7 +70,6 @@ pub(super) fn ray_cast(
     max_depth_m: f64,
 ) -> Vec<Option<CastLeaf>> {
     let mut out = vec![None; (gw * frame.intrinsics.height.div_ceil(stride)) as usize];
-    let (coder, params) = (tree.coder(), tree.params());
     let step = 0.5 * tree.resolution();
     let k = &frame.intrinsics;
     for &c in cells {
@@ -77,11 +77,7 @@ pub(super) fn ray_cast(
         let mut z = step;
         while z < max_depth_m {
             let p = *pose * k.unproject(f64::from(x), f64::from(y), z);
-            let leaf = coder
-                .key_checked(p.to_array())
-                .and_then(|key| tree.search_key(key))
-                .filter(|(leaf, _)| params.is_occupied(leaf.log_odds));
-            if let Some((leaf, _)) = leaf {
+            if let Some((_, leaf)) = occupied_leaf(tree, p.to_array()) {
                 let measured = frame.depth_m(x, y).map_or(z, f64::from);
                 out[c] = Some(CastLeaf {
                     payload: *leaf,
@@ -108,14 +104,10 @@ pub(super) fn at_surface(
     stride: u32,
 ) -> Vec<u16> {
     let mut out = vec![LABEL_NONE; (gw * frame.intrinsics.height.div_ceil(stride)) as usize];
-    let (coder, params) = (tree.coder(), tree.params());
     let r = tree.resolution();
     let occupied_label = |p: [f64; 3]| {
-        coder
-            .key_checked(p)
-            .and_then(|key| tree.search_key(key).map(|(leaf, _)| (key, leaf)))
-            .filter(|(_, leaf)| params.is_occupied(leaf.log_odds))
-            .map(|(key, leaf)| (coder.center(key), leaf.label().unwrap_or(LABEL_NONE)))
+        occupied_leaf(tree, p)
+            .map(|(key, leaf)| (tree.coder().center(key), leaf.label().unwrap_or(LABEL_NONE)))
     };
     for &c in cells {
         let (x, y) = ((c as u32 % gw) * stride, (c as u32 / gw) * stride);
@@ -148,4 +140,14 @@ pub(super) fn at_surface(
         out[c] = best.map_or(LABEL_NONE, |(_, label)| label);
     }
     out
+}
+
+/// The occupied leaf of `tree` holding `p` (metres, map frame) and its key; `None` in
+/// free or unknown space or outside the tree.
+fn occupied_leaf(tree: &FusedOctree, p: [f64; 3]) -> Option<(OcTreeKey, &FusedPayload)> {
+    let key = tree.coder().key_checked(p)?;
+    let (leaf, _) = tree.search_key(key)?;
+    tree.params()
+        .is_occupied(leaf.log_odds)
+        .then_some((key, leaf))
 }

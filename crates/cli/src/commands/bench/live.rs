@@ -9,13 +9,13 @@ use std::sync::Arc;
 
 use anyhow::Context;
 use semcell_bench::live::{perceive_all, real_figures, sequence, RealFigures, RealFiguresConfig};
-use semcell_live::LiveError;
+use semcell_live::{LiveConfig, LiveError};
 use semcell_perception::{ModelDirs, Task};
 use semcell_recon::{ModelPerceiver, OraclePerceiver, Perceiver};
 use semcell_synth::{Sequence, SequenceConfig};
 use serde::Serialize;
 
-use super::super::live::live_config;
+use super::super::live::{read_live_config, with_up};
 use super::super::offline::PerceptionArgs;
 use crate::exit::{bad_input, ResultExt};
 use crate::frame_args::FrameArgs;
@@ -153,6 +153,8 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .collect::<Result<_, _>>()
             .map_err(|e| bad_input(anyhow::anyhow!("--seeds {:?}: {e}", args.seeds)))?
     };
+    // The config file, read once: the real sequence's maps and the synthetic ones.
+    let (file_config, sets_up) = read_live_config(args.live_config.as_deref())?;
     let mut failures = Vec::new();
     let mut real = None;
     let mut described = String::new();
@@ -180,8 +182,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             perceiver.as_ref(),
         )
         .bad_input()?;
-        let (live, up_line) = live_config(
-            args.live_config.as_deref(),
+        let (live, up_line) = with_up(
+            file_config.clone(),
+            sets_up,
             &args.world_up,
             source.dataset(),
         )?;
@@ -218,7 +221,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         _ => None,
     };
     // The synthetic sequences are z-up.
-    let (live, _) = live_config(args.live_config.as_deref(), "0,0,1", None)?;
+    let live = LiveConfig {
+        poses_up: [0.0, 0.0, 1.0],
+        ..file_config
+    };
     for &seed in &seeds {
         let mut config = SequenceConfig::with_seed(seed);
         if let Some(w) = args.width {
