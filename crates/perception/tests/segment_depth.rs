@@ -282,6 +282,51 @@ fn holes_without_depth_inside_the_object_are_filled() {
     assert_eq!(filled.mask.count(), open.mask.count() + 25);
 }
 
+/// Registered depth (a depth camera's image warped to the colour camera, as apc_shelf's
+/// RealSense-like frames: 63 % of their pixels have no depth) leaves single missing
+/// pixels all over a surface. The box scene with 60 % of its pixels knocked out at
+/// random (a fixed hash): with the gaps bridged (Eq. B.2, the default `max_gap_px`) the
+/// box comes out whole; with direct neighbours only it falls apart into specks.
+#[test]
+fn scattered_missing_depth_is_bridged() {
+    let scene = box_on_floor_scene(true);
+    let (mut depth, truth) = render(&scene, DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.5, 0.1));
+    let mut missing = 0usize;
+    for y in 0..H {
+        for x in 0..W {
+            // A splitmix-style hash of the pixel: knocked out when below 0.6.
+            let mut h = (y as u64) << 32 | x as u64;
+            h = (h ^ (h >> 30)).wrapping_mul(0xbf58476d1ce4e5b9);
+            h = (h ^ (h >> 27)).wrapping_mul(0x94d049bb133111eb);
+            h ^= h >> 31;
+            if ((h >> 11) as f64) < 0.6 * (1u64 << 53) as f64 {
+                depth.set(x, y, 0);
+                missing += 1;
+            }
+        }
+    }
+    assert!(missing > (W * H) as usize / 2);
+    let k = kinect();
+    let view = DepthView {
+        depth: &depth,
+        depth_scale: 1000.0,
+        intrinsics: &k,
+    };
+    let bbox = mask_box(&truth);
+    let bridged = segment_box(&view, &bbox, &DepthSegConfig::default()).unwrap();
+    let direct = DepthSegConfig {
+        max_gap_px: 0,
+        ..Default::default()
+    };
+    let specks = segment_box(&view, &bbox, &direct).unwrap();
+    let (iou, iou_direct) = (bridged.mask.iou(&truth), specks.mask.iou(&truth));
+    eprintln!(
+        "scattered missing depth: IoU {iou:.3} bridged, {iou_direct:.3} direct neighbours only"
+    );
+    assert!(iou > 0.9, "bridged IoU {iou}");
+    assert!(iou_direct < 0.1, "direct IoU {iou_direct}");
+}
+
 #[test]
 fn empty_depth_gives_no_segment() {
     let depth = Image::filled(W, H, 0u16);

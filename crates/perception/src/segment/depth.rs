@@ -15,9 +15,11 @@
 //!    tops of other things at its height fail one test or another and are kept;
 //! 3. the remaining pixels of the box are split into connected regions, 4-connected
 //!    where neighbouring depths differ by at most `max_step_frac * z` (so background
-//!    beyond a depth gap is a separate region); the object is the region with the
-//!    greatest area weighted towards the box centre (Eq. D.1 in `grid.rs`);
-//! 4. holes of missing depth enclosed by the object are filled.
+//!    beyond a depth gap is a separate region), and across up to `max_gap_px` pixels
+//!    without depth on a row or column (Eq. B.2 in `grid.rs`); the object is the
+//!    region with the greatest area weighted towards the box centre (Eq. B.1);
+//! 4. the bridged gaps and the holes of missing depth enclosed by the object are
+//!    filled.
 //!
 //! No step assumes the object covers the box centre: a box twice as wide as a
 //! keyboard, its centre on the desk beside it, still gives the keyboard
@@ -39,7 +41,7 @@ use crate::plane::{Plane, RansacConfig};
 mod grid;
 mod support;
 
-use grid::{fill_missing_depth_holes, pick_region, WindowDepth};
+use grid::{fill_depth_gaps, fill_missing_depth_holes, pick_region, WindowDepth};
 use support::support_planes;
 
 /// Parameters of depth-based box segmentation. The defaults suit Kinect-class depth of
@@ -77,6 +79,11 @@ pub struct DepthSegConfig {
     /// Neighbouring pixels are connected when their depths differ by at most this
     /// fraction of the depth (0.02: 2 cm at 1 m).
     pub max_step_frac: f32,
+    /// Neighbours on a row or column may also be up to this many pixels without depth
+    /// apart (the step bound grows with the distance, Eq. B.2); the gaps join the
+    /// mask. Registered depth (RealSense, Kinect warped to colour) leaves single
+    /// missing pixels all over its surfaces. 0: only direct neighbours.
+    pub max_gap_px: usize,
     /// Fill holes of missing depth that the object encloses.
     pub fill_holes: bool,
 }
@@ -95,6 +102,7 @@ impl Default for DepthSegConfig {
             min_front_frac: 0.1,
             max_behind_frac: 0.05,
             max_step_frac: 0.02,
+            max_gap_px: 3,
             fill_holes: true,
         }
     }
@@ -161,9 +169,10 @@ pub fn segment_box(view: &DepthView, bbox: &BBox, config: &DepthSegConfig) -> Op
             grid.points[i].is_some_and(|p| removed.iter().all(|pl| pl.signed_distance(p) > tau))
         })
         .collect();
-    let regions = grid.regions(&candidate, config.max_step_frac);
+    let regions = grid.regions(&candidate, config.max_step_frac, config.max_gap_px);
     let object = pick_region(&regions, &grid, bbox)?;
     let mut local: Vec<bool> = regions.iter().map(|&r| r == Some(object)).collect();
+    fill_depth_gaps(&mut local, &grid, config.max_gap_px);
     if config.fill_holes {
         fill_missing_depth_holes(&mut local, &grid);
     }

@@ -46,9 +46,19 @@ impl WindowDepth {
         )
     }
 
-    /// Connected regions of the candidate pixels (4-connected, depth steps of at most
-    /// `max_step_frac * z`): region index per pixel, `None` for non-candidates.
-    pub(super) fn regions(&self, candidate: &[bool], max_step_frac: f32) -> Vec<Option<usize>> {
+    /// Connected regions of the candidate pixels: region index per pixel, `None` for
+    /// non-candidates. Two candidates are connected when they are 4-neighbours, or on
+    /// one row or column with only pixels without depth between them (at most
+    /// `max_gap` of them), and their depths differ by at most `max_step_frac * z` per
+    /// pixel of distance (Eq. B.2). Registered depth (a depth camera's image warped to
+    /// the colour camera) scatters single missing pixels over every surface; without
+    /// the gaps, a surface falls apart into specks.
+    pub(super) fn regions(
+        &self,
+        candidate: &[bool],
+        max_step_frac: f32,
+        max_gap: usize,
+    ) -> Vec<Option<usize>> {
         let (w, h) = (self.window.width as usize, self.window.height as usize);
         let mut label = vec![None; self.len()];
         let mut queue = VecDeque::new();
@@ -61,19 +71,26 @@ impl WindowDepth {
             queue.push_back(start);
             while let Some(i) = queue.pop_front() {
                 let (x, y) = (i % w, i / w);
-                let neighbours = [
-                    (x > 0).then(|| i - 1),
-                    (x + 1 < w).then(|| i + 1),
-                    (y > 0).then(|| i - w),
-                    (y + 1 < h).then(|| i + w),
-                ];
-                for j in neighbours.into_iter().flatten() {
-                    if candidate[j]
-                        && label[j].is_none()
-                        && (self.z[i] - self.z[j]).abs() <= max_step_frac * self.z[i].min(self.z[j])
-                    {
-                        label[j] = Some(next);
-                        queue.push_back(j);
+                for (dx, dy) in [(-1isize, 0isize), (1, 0), (0, -1), (0, 1)] {
+                    for k in 1..=max_gap + 1 {
+                        let (nx, ny) = (x as isize + dx * k as isize, y as isize + dy * k as isize);
+                        if nx < 0 || ny < 0 || nx >= w as isize || ny >= h as isize {
+                            break;
+                        }
+                        let j = ny as usize * w + nx as usize;
+                        if self.points[j].is_none() {
+                            continue;
+                        }
+                        // Eq. B.2: |z_i - z_j| <= s * k * min(z_i, z_j).
+                        if candidate[j]
+                            && label[j].is_none()
+                            && (self.z[i] - self.z[j]).abs()
+                                <= max_step_frac * k as f32 * self.z[i].min(self.z[j])
+                        {
+                            label[j] = Some(next);
+                            queue.push_back(j);
+                        }
+                        break;
                     }
                 }
             }
@@ -83,9 +100,40 @@ impl WindowDepth {
     }
 }
 
+/// Adds to `mask` the runs of at most `max_gap` pixels without depth that lie between
+/// two mask pixels on one row or column (the gaps [`WindowDepth::regions`] bridged).
+pub(super) fn fill_depth_gaps(mask: &mut [bool], grid: &WindowDepth, max_gap: usize) {
+    if max_gap == 0 {
+        return;
+    }
+    let (w, h) = (grid.window.width as usize, grid.window.height as usize);
+    let before = mask.to_vec();
+    // Lines of the window: (first index, step, length), rows then columns.
+    let rows = (0..h).map(|y| (y * w, 1, w));
+    let cols = (0..w).map(|x| (x, w, h));
+    for (first, step, len) in rows.chain(cols) {
+        let mut last_in: Option<usize> = None;
+        for k in 0..len {
+            let i = first + k * step;
+            if before[i] {
+                if let Some(l) = last_in {
+                    let gap = k - l - 1;
+                    let all_missing = (l + 1..k).all(|m| grid.points[first + m * step].is_none());
+                    if gap > 0 && gap <= max_gap && all_missing {
+                        for m in l + 1..k {
+                            mask[first + m * step] = true;
+                        }
+                    }
+                }
+                last_in = Some(k);
+            }
+        }
+    }
+}
+
 /// The region with the greatest centre-weighted area: each of its pixels counts
 /// `w(x) * w(y)`, where `w` falls linearly from 1 at the box centre to 0 at the box's
-/// edges (Eq. D.1 below). The detector centres its box on the object, so the object
+/// edges (Eq. B.1 below). The detector centres its box on the object, so the object
 /// outweighs the bits of neighbours and clutter near the edges, yet a large object off
 /// the centre (a box twice as wide as a keyboard) still beats a small fragment at the
 /// centre. Ties go to the lower region index (the first in scan order). `None` when
@@ -98,7 +146,7 @@ pub(super) fn pick_region(
     let count = regions.iter().flatten().max()? + 1;
     let [cx, cy] = bbox.center();
     let (hw, hh) = (bbox.width() / 2.0, bbox.height() / 2.0);
-    // Eq. D.1: w(x) = max(0, 1 - |x + 0.5 - cx| / (W / 2)), at the pixel centre.
+    // Eq. B.1: w(x) = max(0, 1 - |x + 0.5 - cx| / (W / 2)), at the pixel centre.
     let tent = |d: f32, half: f32| {
         if half > 0.0 {
             (1.0 - d.abs() / half).max(0.0)
