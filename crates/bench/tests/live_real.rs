@@ -152,7 +152,8 @@ fn apc_shelf_with_the_default_detector() {
     assert_eq!(h.frames.len(), (ds.len() - 1) / config.hold_every);
     // The issue: the map's labels, at the held-back frames' measured surfaces (Eq.
     // H.4), agree with their own perception at least as well as the previous frame
-    // warped in (YOLOX-nano: 0.645 against 0.642 at stop 24).
+    // warped in (YOLOX-nano: 0.645 against 0.642 at stop 24; 0.707 against 0.639 since
+    // depth-based masks bridge missing pixels, Eq. B.2).
     if std::env::var_os("SEMCELL_LIVE_DETECTOR").is_none() {
         assert!(
             h.surface_agreement >= h.warp_agreement,
