@@ -14,7 +14,7 @@ use std::borrow::Cow;
 
 use semcell_core::glam::{DQuat, DVec3};
 use semcell_core::{ClassTable, Pose, RgbdFrame, SegmentedObject};
-use semcell_map::fusion::{integrate_labelled_frame, FusedOctree, FusionConfig};
+use semcell_map::fusion::{integrate_labelled_frame_skipping, FusedOctree, FusionConfig};
 use semcell_map::integrate::InsertStats;
 use serde::Serialize;
 
@@ -212,13 +212,18 @@ impl LiveMap {
             ..self.config.fusion.clone()
         };
         let (labels, scores) = with_background(&perception.labels, &perception.scores, perceived);
-        let integrated = without_deferred(frame, deferred);
-        report.insert =
-            integrate_labelled_frame(&mut self.tree, &integrated, &labels, Some(&scores), &fusion)
-                .map_err(|e| LiveError::Frame {
-                    frame: frame.name.clone(),
-                    message: e.to_string(),
-                })?;
+        report.insert = integrate_labelled_frame_skipping(
+            &mut self.tree,
+            frame,
+            &labels,
+            Some(&scores),
+            &fusion,
+            deferred,
+        )
+        .map_err(|e| LiveError::Frame {
+            frame: frame.name.clone(),
+            message: e.to_string(),
+        })?;
 
         let mut seen = vec![false; self.instances.len()];
         for (o, obs) in perception.observations.iter().enumerate() {
@@ -343,19 +348,4 @@ fn world_from_poses(up: [f64; 3]) -> Pose {
         return Pose::IDENTITY;
     }
     Pose::from_quat_translation(DQuat::from_rotation_arc(up, DVec3::Z), DVec3::ZERO)
-}
-
-/// `frame` with the depth of the `deferred` pixels (row-major; empty or none set:
-/// `frame` itself) missing.
-fn without_deferred<'a>(frame: &'a RgbdFrame, deferred: &[bool]) -> Cow<'a, RgbdFrame> {
-    if !deferred.contains(&true) {
-        return Cow::Borrowed(frame);
-    }
-    let mut f = frame.clone();
-    for (d, &skip) in f.depth.pixels_mut().iter_mut().zip(deferred) {
-        if skip {
-            *d = 0;
-        }
-    }
-    Cow::Owned(f)
 }

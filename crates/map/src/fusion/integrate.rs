@@ -88,6 +88,18 @@ pub fn labelled_cloud(
     scores: Option<&Image<f32>>,
     config: &FusionConfig,
 ) -> Result<LabelledCloud, CloudError> {
+    labelled_cloud_skipping(frame, labels, scores, config, &[])
+}
+
+/// [`labelled_cloud`] without the pixels set in `skip` (row-major; empty: none), as if
+/// their depth were 0.
+fn labelled_cloud_skipping(
+    frame: &RgbdFrame,
+    labels: &LabelImage,
+    scores: Option<&Image<f32>>,
+    config: &FusionConfig,
+    skip: &[bool],
+) -> Result<LabelledCloud, CloudError> {
     config.cloud.validate()?;
     let (w, h) = frame.depth.size();
     if labels.size() != (w, h) {
@@ -112,7 +124,7 @@ pub fn labelled_cloud(
     // score, quantised to 1 / 65534 (the resolution of the first implementation,
     // which carried scores as a second 16-bit label image).
     for_each_point(frame, &config.cloud, |i, p| {
-        if dropped[i] {
+        if dropped[i] || skip.get(i) == Some(&true) {
             return;
         }
         cloud.positions.push(p);
@@ -155,7 +167,22 @@ pub fn integrate_labelled_frame(
     scores: Option<&Image<f32>>,
     config: &FusionConfig,
 ) -> Result<InsertStats, CloudError> {
-    let LabelledCloud { cloud, weights } = labelled_cloud(frame, labels, scores, config)?;
+    integrate_labelled_frame_skipping(tree, frame, labels, scores, config, &[])
+}
+
+/// [`integrate_labelled_frame`] without the pixels set in `skip` (row-major; empty:
+/// none): they add neither occupancy nor free space, as if their depth were 0 (the
+/// live map's deferred pixels, which changed and were not perceived).
+pub fn integrate_labelled_frame_skipping(
+    tree: &mut FusedOctree,
+    frame: &RgbdFrame,
+    labels: &LabelImage,
+    scores: Option<&Image<f32>>,
+    config: &FusionConfig,
+    skip: &[bool],
+) -> Result<InsertStats, CloudError> {
+    let LabelledCloud { cloud, weights } =
+        labelled_cloud_skipping(frame, labels, scores, config, skip)?;
     let pose = frame.world_from_camera.unwrap_or_default();
     let points = posed_points(&cloud, &pose);
     let origin = pose.translation.as_vec3().to_array();

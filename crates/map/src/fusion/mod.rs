@@ -38,8 +38,8 @@ mod veil;
 
 pub use evidence::{ClassEvidence, EvidenceRule, BACKGROUND_LEAD, CLAMP, STEP, TOP_K};
 pub use integrate::{
-    dropped_pixels, exclusion_mask, integrate_labelled_frame, labelled_cloud, FusionConfig,
-    LabelledCloud,
+    dropped_pixels, exclusion_mask, integrate_labelled_frame, integrate_labelled_frame_skipping,
+    labelled_cloud, FusionConfig, LabelledCloud,
 };
 pub use render::{render_expected, ExpectedView};
 pub use see_through::{may_be_seen_through, see_through, SeeThroughRays};
