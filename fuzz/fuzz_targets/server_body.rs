@@ -4,7 +4,8 @@
 //!
 //! Input: one byte choosing the content type (bits 0-1: JSON, none, multipart with
 //! boundary `semcellfuzz`, or the text before the first NUL) and whether `object` is
-//! allowed (bit 2), then the body. Paths resolve against a scratch cell folder with
+//! allowed (bit 2), then the body (`semcell_server::api::body::FuzzJob::decode`, which
+//! the corpus replay test in `crates/server/tests/api_security.rs` shares). Paths resolve against a scratch cell folder with
 //! `rgb.png`, `depth.png` and `k.json` in it. The service behind the app is a stub: body
 //! parsing never calls it.
 #![no_main]
@@ -14,6 +15,7 @@ use axum::body::Body;
 use axum::http::header::CONTENT_TYPE;
 use libfuzzer_sys::fuzz_target;
 use semcell_ontology::Relation;
+use semcell_server::api::body::FuzzJob;
 use semcell_server::dto::{CellInfo, FrameOption, Labels, OnlineResult, SurveyResult};
 use semcell_server::{App, CellService, FrameSource, Progress, ServerConfig, ServiceError};
 
@@ -86,38 +88,25 @@ fn setup() -> &'static Setup {
 }
 
 fuzz_target!(|data: &[u8]| {
-    let Some((&mode, rest)) = data.split_first() else {
+    let Some(job) = FuzzJob::decode(data) else {
         return;
-    };
-    let (content_type, body) = match mode & 3 {
-        0 => (Some("application/json".to_string()), rest),
-        1 => (None, rest),
-        2 => (
-            Some("multipart/form-data; boundary=semcellfuzz".to_string()),
-            rest,
-        ),
-        _ => {
-            let mut parts = rest.splitn(2, |&b| b == 0);
-            let ct = String::from_utf8_lossy(parts.next().unwrap_or_default()).into_owned();
-            (Some(ct), parts.next().unwrap_or_default())
-        }
     };
     let mut req = axum::http::Request::builder()
         .method("POST")
         .uri("/api/survey");
-    if let Some(ct) = &content_type {
+    if let Some(ct) = &job.content_type {
         if axum::http::HeaderValue::from_str(ct).is_err() {
             return;
         }
         req = req.header(CONTENT_TYPE, ct);
     }
-    let Ok(req) = req.body(Body::from(body.to_vec())) else {
+    let Ok(req) = req.body(Body::from(job.body.to_vec())) else {
         return;
     };
     let s = setup();
     let _ = s.runtime.block_on(semcell_server::api::body::read_job(
         &s.app,
         req,
-        mode & 4 != 0,
+        job.with_object,
     ));
 });

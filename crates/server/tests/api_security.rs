@@ -223,12 +223,13 @@ fn hostile_requests_are_refused_and_nothing_is_written() {
 /// The fuzz target `server_body`'s committed corpus (`fuzz/corpus/server_body`), which
 /// `.ci/run` no longer fuzzes (its instrumented build of the HTTP and ONNX stacks was
 /// 271 of the fuzz build's 441 s): every input, as a JSON body and as a multipart body
-/// (the target's boundary), with and without `object` allowed, is read or refused by
-/// `read_job`, and none panics.
+/// (the target's boundary), with `object` allowed as its mode byte says (the target's
+/// own decoding, `FuzzJob::decode`), is read or refused by `read_job`, and none panics.
 #[test]
 fn the_server_body_fuzz_corpus_is_read_or_refused() {
     use axum::body::Body;
     use axum::http::header::CONTENT_TYPE;
+    use semcell_server::api::body::{FuzzJob, FUZZ_BOUNDARY};
     use semcell_server::{App, ServerConfig};
 
     let tmp = tempfile::tempdir().unwrap();
@@ -251,37 +252,30 @@ fn the_server_body_fuzz_corpus_is_read_or_refused() {
     let (mut inputs, mut read, mut refused) = (0, 0, 0);
     for entry in std::fs::read_dir(&dir).unwrap() {
         let data = std::fs::read(entry.unwrap().path()).unwrap();
-        // The target's input: one byte (bits 0-1 the content type, bit 2 `object`
-        // allowed), then the body; with bits 0-1 = 3 the body starts with a content
-        // type ended by a NUL. Each body is replayed as the target sent it and as the
-        // other two content types.
-        let Some((&mode, rest)) = data.split_first() else {
+        // The target's input, read as the target reads it; each body is replayed as
+        // the target sent it and as the other two content types.
+        let Some(job) = FuzzJob::decode(&data) else {
             continue;
         };
-        let (own_type, body) = match rest.iter().position(|&b| b == 0) {
-            Some(nul) if mode & 3 == 3 => (
-                String::from_utf8_lossy(&rest[..nul]).into_owned(),
-                &rest[nul + 1..],
-            ),
-            _ => (String::new(), rest),
-        };
+        let multipart = format!("multipart/form-data; boundary={FUZZ_BOUNDARY}");
         let types = [
-            own_type.as_str(),
-            "application/json",
-            "multipart/form-data; boundary=semcellfuzz",
+            job.content_type.as_deref(),
+            Some("application/json"),
+            Some(multipart.as_str()),
         ];
         for content_type in types {
-            let Ok(value) = axum::http::HeaderValue::from_str(content_type) else {
-                continue;
-            };
-            let req = axum::http::Request::builder()
+            let mut req = axum::http::Request::builder()
                 .method("POST")
-                .uri("/api/survey")
-                .header(CONTENT_TYPE, value)
-                .body(Body::from(body.to_vec()))
-                .unwrap();
-            let job = semcell_server::api::body::read_job(&app, req, mode & 4 != 0);
-            match runtime.block_on(job) {
+                .uri("/api/survey");
+            if let Some(ct) = content_type {
+                let Ok(value) = axum::http::HeaderValue::from_str(ct) else {
+                    continue;
+                };
+                req = req.header(CONTENT_TYPE, value);
+            }
+            let req = req.body(Body::from(job.body.to_vec())).unwrap();
+            let reading = semcell_server::api::body::read_job(&app, req, job.with_object);
+            match runtime.block_on(reading) {
                 Ok(_) => read += 1,
                 Err(_) => refused += 1,
             }

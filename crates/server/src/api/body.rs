@@ -233,3 +233,48 @@ async fn read_multipart(req: Request, limit: usize) -> Result<JobBody, ApiError>
         object: object.filter(|o| !o.trim().is_empty()),
     })
 }
+
+/// The boundary of the multipart bodies of the fuzz target `server_body`.
+pub const FUZZ_BOUNDARY: &str = "semcellfuzz";
+
+/// One input of the fuzz target `server_body` (`fuzz/fuzz_targets/server_body.rs`),
+/// decoded: the one reading of its format, shared by the target and the test that
+/// replays its corpus.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FuzzJob<'a> {
+    /// The request's `Content-Type`, `None` for no header.
+    pub content_type: Option<String>,
+    /// The request body.
+    pub body: &'a [u8],
+    /// Whether `object` is allowed ([`read_job`]'s `with_object`).
+    pub with_object: bool,
+}
+
+impl<'a> FuzzJob<'a> {
+    /// Decodes `data`: one mode byte, then the body. Bits 0-1 of the mode choose the
+    /// content type: 0 JSON, 1 none, 2 multipart with boundary [`FUZZ_BOUNDARY`], 3 the
+    /// text before the body's first NUL (the body is what follows it; without a NUL,
+    /// all of it is the type and the body is empty). Bit 2 allows `object`. `None` for
+    /// empty input.
+    pub fn decode(data: &'a [u8]) -> Option<Self> {
+        let (&mode, rest) = data.split_first()?;
+        let (content_type, body) = match mode & 3 {
+            0 => (Some("application/json".to_string()), rest),
+            1 => (None, rest),
+            2 => (
+                Some(format!("multipart/form-data; boundary={FUZZ_BOUNDARY}")),
+                rest,
+            ),
+            _ => {
+                let mut parts = rest.splitn(2, |&b| b == 0);
+                let ct = String::from_utf8_lossy(parts.next().unwrap_or_default()).into_owned();
+                (Some(ct), parts.next().unwrap_or_default())
+            }
+        };
+        Some(Self {
+            content_type,
+            body,
+            with_object: mode & 4 != 0,
+        })
+    }
+}
