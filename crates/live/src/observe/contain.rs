@@ -1,18 +1,23 @@
-//! Containers: an object of an instance class whose mask holds two or more other
-//! objects is a container or a group the detector boxed as one (apc_shelf, yolov12n:
+//! Containers: an object of an instance class whose box holds two or more other
+//! objects' boxes is a container or a group the detector boxed as one (apc_shelf, yolov12n:
 //! the whole shelf bin, its contents included, as a "book" over 55-75 % of the view
 //! in 7 of 50 frames), not one object. Left as it is, it joins the instance of any
 //! object of its class inside it (mask overlap is measured on the smaller mask), that
 //! instance takes the bin's leaves and its centroid jumps by 15 cm (jitter 3.4 leaves
 //! RMS), and painted by score it covers its higher-or-lower-scored contents.
 //!
+//! The test is on the boxes, not the masks: a depth-based mask of a box around a bin is
+//! one connected surface of its contents (Eq. B.2), which need not hold the masks of
+//! the objects in it (their own boxes' surfaces, a DeepLabV3 mask), while the
+//! detector's boxes of the bin and of the objects in it nest whatever the masks.
+//! Tested on masks, apc_shelf with yolov12n changed label on up to 18.2 % of its
+//! labelled leaves in a frame, on boxes 3.8 %.
+//!
 //! # Units
 //! Pixel counts; fractions in `[0, 1]`.
 
 use semcell_core::glam::DVec3;
 use semcell_core::{Mask, RgbdFrame, SegmentedObject};
-
-use crate::project::overlap;
 
 /// The span of the points under `mask` (world frame, measured depth below
 /// `max_depth_m`, [`mask_points_world`]): [`spread_of`] them; `None` without points or
@@ -64,16 +69,16 @@ pub fn spread_of(points: &[DVec3]) -> Option<f64> {
     Some(sum.sqrt())
 }
 
-/// Share of an object's mask that must lie inside another's for it to be inside.
+/// Share of an object's box that must lie inside another's for it to be inside.
 pub const INSIDE_FRACTION: f64 = 0.8;
-/// Objects a mask must hold to be a container.
+/// Objects a box must hold to be a container.
 pub const CONTAINER_MIN_OBJECTS: usize = 2;
 
 /// Per object, true when it is a container: its class is an instance class
-/// (`is_instance_class`) and its mask holds at least [`CONTAINER_MIN_OBJECTS`] other
-/// objects of instance classes, each at most half its size with at least
-/// [`INSIDE_FRACTION`] of its pixels inside it. Masks not of `size` are never
-/// containers nor contents.
+/// (`is_instance_class`) and its box holds at least [`CONTAINER_MIN_OBJECTS`] other
+/// objects of instance classes, each box at most half the size of its own with at
+/// least [`INSIDE_FRACTION`] of its area inside it. Objects whose masks are not of
+/// `size` are never containers nor contents.
 pub fn containers(
     objects: &[SegmentedObject],
     size: (u32, u32),
@@ -83,19 +88,21 @@ pub fn containers(
         .iter()
         .map(|o| o.mask.size() == size && is_instance_class(&o.detection.label))
         .collect();
-    let counts: Vec<usize> = objects
-        .iter()
-        .zip(&usable)
-        .map(|(o, &u)| if u { o.mask.count() } else { 0 })
-        .collect();
+    let areas: Vec<f32> = objects.iter().map(|o| o.detection.bbox.area()).collect();
+    let inside = |a: usize, b: usize| {
+        let shared = objects[a]
+            .detection
+            .bbox
+            .intersection(&objects[b].detection.bbox);
+        shared.area() as f64 >= INSIDE_FRACTION * areas[b] as f64
+    };
     (0..objects.len())
         .map(|a| {
             usable[a]
                 && (0..objects.len())
-                    .filter(|&b| b != a && usable[b] && counts[b] > 0)
-                    .filter(|&b| 2 * counts[b] <= counts[a])
-                    // b is the smaller: its share inside a.
-                    .filter(|&b| overlap(&objects[a].mask, &objects[b].mask) >= INSIDE_FRACTION)
+                    .filter(|&b| b != a && usable[b] && areas[b] > 0.0)
+                    // b is the smaller, and its box lies inside a's.
+                    .filter(|&b| 2.0 * areas[b] <= areas[a] && inside(a, b))
                     .count()
                     >= CONTAINER_MIN_OBJECTS
         })
@@ -139,7 +146,7 @@ mod tests {
     /// 6x6 book at (12..18): 36 px, 16 of them (12..16)^2 inside = 0.44 < 0.8, so one
     /// object only; a second 4x4 inside makes it a container. People never count.
     #[test]
-    fn a_mask_holding_two_objects_is_a_container() {
+    fn a_box_holding_two_objects_is_a_container() {
         let instance = |c: &str| c != "person";
         let bin = object("book", 0, 16);
         let one = [bin.clone(), object("bottle", 2, 6), object("book", 12, 18)];
@@ -152,5 +159,11 @@ mod tests {
             object("cup", 8, 12),
         ];
         assert_eq!(containers(&people, (20, 20), instance), [false; 3]);
+        // The bin's mask a strip along its bottom (a depth-based surface), its contents'
+        // masks above it: their boxes still nest, so it is a container.
+        let mut strip = bin.clone();
+        strip.mask = Mask::from_fn(20, 20, |x, y| x < 16 && (14..16).contains(&y));
+        let two = [strip, object("bottle", 2, 6), object("cup", 8, 12)];
+        assert_eq!(containers(&two, (20, 20), instance), [true, false, false]);
     }
 }
