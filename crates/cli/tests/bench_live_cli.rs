@@ -81,3 +81,26 @@ fn bench_live_runs_the_live_config_it_is_given_and_refuses_a_bad_one() {
     let out = semcell(&[&args[..], &["zero.json"]].concat(), tmp.path());
     assert_bad_input(&out, &["zero.json", "resolution_m"]);
 }
+
+/// `--segment-config` (the models' segmentation settings, on every command with
+/// perception flags): a value SegmentConfig refuses is one line naming the file and
+/// its line, exit code 2.
+#[test]
+fn bench_live_refuses_a_bad_segment_config() {
+    let tmp = tempfile::tempdir().unwrap();
+    std::fs::write(tmp.path().join("seg.toml"), "[depth]\nmax_gap_px = -1\n").unwrap();
+    let out = semcell(
+        &[
+            "bench",
+            "live",
+            "--real",
+            "none",
+            "--seeds",
+            "1",
+            "--segment-config",
+            "seg.toml",
+        ],
+        tmp.path(),
+    );
+    assert_bad_input(&out, &["seg.toml", "line 2", "-1"]);
+}

@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use anyhow::Context;
 use semcell_core::{Image, Intrinsics, RgbdFrame};
+use semcell_perception::segment::SegmentConfig;
 use semcell_recon::config::StageConfig;
 use semcell_recon::perceiver::Perceiver;
 use semcell_recon::perception::{load_perception, SegmenterChoice};
@@ -81,6 +82,11 @@ pub struct PerceptionArgs {
     /// --dataset (written by `semcell synth`) instead of running models.
     #[arg(long)]
     pub oracle: bool,
+    /// Segmentation settings of the models' perception: TOML with the fields of
+    /// SegmentConfig, as `semcell segment --config` reads it (e.g. `[depth]
+    /// max_gap_px = 0`) [default: SegmentConfig's defaults].
+    #[arg(long, value_name = "FILE")]
+    pub segment_config: Option<PathBuf>,
     #[command(flatten)]
     pub models: ModelArgs,
 }
@@ -199,6 +205,7 @@ impl PerceptionArgs {
             let oracle = OraclePerceiver::from_dir(dir).map_err(recon_error)?;
             return Ok(Arc::new(oracle));
         }
+        let config = p.segment_config()?;
         let dirs = p.models.dirs();
         let detector = super::models::detector_or_default(p.detector.as_deref(), &dirs);
         let loaded = load_perception(
@@ -209,7 +216,15 @@ impl PerceptionArgs {
         )
         .map_err(recon_error)
         .context("loading the perception models")?;
-        Ok(Arc::new(loaded.perceiver))
+        Ok(Arc::new(loaded.perceiver.with_config(config)))
+    }
+
+    /// The segmentation settings of `--segment-config`, else the defaults.
+    pub fn segment_config(&self) -> anyhow::Result<SegmentConfig> {
+        match &self.segment_config {
+            Some(path) => SegmentConfig::from_file(path).bad_input(),
+            None => Ok(SegmentConfig::default()),
+        }
     }
 }
 

@@ -120,7 +120,8 @@ fn model_dir_perceiver(args: &Args, dir: &Path) -> anyhow::Result<Arc<dyn Percei
         )));
     };
     let backend = args.perception.models.backend_options();
-    let p = ModelPerceiver::load(&dirs, name, None, &backend, Default::default())
+    let config = args.perception.segment_config()?;
+    let p = ModelPerceiver::load(&dirs, name, None, &backend, config)
         .with_context(|| format!("--synthetic-models {}", dir.display()))
         .bad_input()?;
     Ok(Arc::new(p))
