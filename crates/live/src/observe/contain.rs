@@ -14,7 +14,7 @@
 //! labelled leaves in a frame, on boxes 3.8 %.
 //!
 //! # Units
-//! Pixel counts; fractions in `[0, 1]`.
+//! Box areas in square pixels; fractions in `[0, 1]`.
 
 use semcell_core::glam::DVec3;
 use semcell_core::{Mask, RgbdFrame, SegmentedObject};
