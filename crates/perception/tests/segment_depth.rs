@@ -13,6 +13,15 @@ fn kinect() -> Intrinsics {
     Intrinsics::new(525.0, 525.0, 319.5, 239.5, W, H)
 }
 
+/// `depth` (raw units, `scale` of them per metre) seen through `k`.
+fn view_of<'a>(depth: &'a DepthImage, scale: f64, k: &'a Intrinsics) -> DepthView<'a> {
+    DepthView {
+        depth,
+        depth_scale: scale,
+        intrinsics: k,
+    }
+}
+
 /// An axis-aligned box `[lo, hi]` in world coordinates.
 struct Cuboid {
     lo: DVec3,
@@ -113,11 +122,7 @@ fn box_on_a_floor_in_front_of_a_wall() {
     let scene = box_on_floor_scene(true);
     let (depth, truth) = render(&scene, DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.5, 0.1));
     let k = kinect();
-    let view = DepthView {
-        depth: &depth,
-        depth_scale: 1000.0,
-        intrinsics: &k,
-    };
+    let view = view_of(&depth, 1000.0, &k);
     let bbox = mask_box(&truth);
     // The default removes the support only (the wall lies beyond a 30 cm depth gap);
     // with two planes the wall goes as well. Both give the box.
@@ -177,11 +182,7 @@ fn box_without_wall_and_seen_from_the_side() {
     let scene = box_on_floor_scene(false);
     let (depth, truth) = render(&scene, DVec3::new(0.9, 0.3, 0.8), DVec3::new(0.0, 1.5, 0.1));
     let k = kinect();
-    let view = DepthView {
-        depth: &depth,
-        depth_scale: 1000.0,
-        intrinsics: &k,
-    };
+    let view = view_of(&depth, 1000.0, &k);
     let seg = segment_box(&view, &mask_box(&truth), &DepthSegConfig::default()).unwrap();
     let iou = seg.mask.iou(&truth);
     eprintln!("depth segmentation IoU with truth: {iou:.4}");
@@ -196,11 +197,7 @@ fn wide_box_centred_on_the_floor_beside_the_object() {
     let scene = box_on_floor_scene(true);
     let (depth, truth) = render(&scene, DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.5, 0.1));
     let k = kinect();
-    let view = DepthView {
-        depth: &depth,
-        depth_scale: 1000.0,
-        intrinsics: &k,
-    };
+    let view = view_of(&depth, 1000.0, &k);
     let tight = mask_box(&truth);
     for (side, wide) in [
         (
@@ -239,11 +236,7 @@ fn depth_gap_separates_a_floating_box_from_the_wall_behind() {
     };
     let (depth, truth) = render(&scene, DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.6, 1.0));
     let k = kinect();
-    let view = DepthView {
-        depth: &depth,
-        depth_scale: 1000.0,
-        intrinsics: &k,
-    };
+    let view = view_of(&depth, 1000.0, &k);
     let config = DepthSegConfig {
         max_planes: 0,
         ..Default::default()
@@ -266,11 +259,7 @@ fn holes_without_depth_inside_the_object_are_filled() {
         }
     }
     let k = kinect();
-    let view = DepthView {
-        depth: &depth,
-        depth_scale: 1000.0,
-        intrinsics: &k,
-    };
+    let view = view_of(&depth, 1000.0, &k);
     let filled = segment_box(&view, &mask_box(&truth), &DepthSegConfig::default()).unwrap();
     assert!(filled.mask.get(cx as u32, cy as u32));
     let config = DepthSegConfig {
@@ -307,11 +296,7 @@ fn scattered_missing_depth_is_bridged() {
     }
     assert!(missing > (W * H) as usize / 2);
     let k = kinect();
-    let view = DepthView {
-        depth: &depth,
-        depth_scale: 1000.0,
-        intrinsics: &k,
-    };
+    let view = view_of(&depth, 1000.0, &k);
     let bbox = mask_box(&truth);
     let bridged = segment_box(&view, &bbox, &DepthSegConfig::default()).unwrap();
     let direct = DepthSegConfig {
@@ -331,11 +316,7 @@ fn scattered_missing_depth_is_bridged() {
 fn empty_depth_gives_no_segment() {
     let depth = Image::filled(W, H, 0u16);
     let k = kinect();
-    let view = DepthView {
-        depth: &depth,
-        depth_scale: 1000.0,
-        intrinsics: &k,
-    };
+    let view = view_of(&depth, 1000.0, &k);
     let b = BBox::new(100.0, 100.0, 200.0, 200.0);
     assert!(segment_box(&view, &b, &DepthSegConfig::default()).is_none());
 }
@@ -361,11 +342,7 @@ fn real_tum_frame_keyboard_mouse_monitor() {
         return;
     };
     let k = kinect();
-    let view = DepthView {
-        depth: &depth,
-        depth_scale: 5000.0,
-        intrinsics: &k,
-    };
+    let view = view_of(&depth, 5000.0, &k);
     // (label, box, fill fraction range, largest depth span in metres). Fill bounds: the
     // object covers much of its box but not its corners (the desk shows there). Depth
     // spans: a keyboard seen obliquely ~0.25 m, a mouse under 0.1 m, the monitor and
@@ -437,11 +414,7 @@ fn wide_box_centred_on_the_desk_still_gives_the_keyboard() {
         return;
     };
     let k = kinect();
-    let view = DepthView {
-        depth: &depth,
-        depth_scale: 5000.0,
-        intrinsics: &k,
-    };
+    let view = view_of(&depth, 5000.0, &k);
     let config = DepthSegConfig::default();
     // yolov12n's box on the full frame.
     let tight = BBox::new(0.2, 299.6, 136.7, 477.0);

@@ -134,7 +134,13 @@ pub fn run_demo(
         DemoSource::Real { dataset, detector } => {
             let ds = semcell_io::Dataset::open(dataset)?;
             let frame = ds.frame(0)?;
-            let loaded = load_perception(dirs, detector, &SegmenterChoice::Default, backend)?;
+            let loaded = load_perception(
+                dirs,
+                detector,
+                &SegmenterChoice::Default,
+                backend,
+                Default::default(),
+            )?;
             perception = Some(loaded.describe());
             let model = Arc::new(loaded.perceiver);
             let engine = Engine::open(&cell, model.clone(), model, Default::default())?;

@@ -98,13 +98,6 @@ impl ModelPerceiver {
         }
     }
 
-    /// The same perceiver with the segmentation settings `config` (e.g. a
-    /// [`SegmentConfig::from_file`]).
-    pub fn with_config(mut self, config: SegmentConfig) -> Self {
-        self.config = config;
-        self
-    }
-
     /// The same perceiver, with its stage times sent to `observer`.
     pub fn with_observer(mut self, observer: Arc<dyn StageObserver>) -> Self {
         self.observer = Some(observer);

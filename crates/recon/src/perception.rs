@@ -87,21 +87,17 @@ impl LoadedPerception {
 }
 
 /// Loads the detector `detector` (a spec name or file) and the segmenter `segmenter`
-/// chooses, from the models search path `dirs`, with the default segmentation config.
+/// chooses, from the models search path `dirs`, with the segmentation config `config`.
 pub fn load_perception(
     dirs: &ModelDirs,
     detector: &str,
     segmenter: &SegmenterChoice,
     backend: &BackendOptions,
+    config: SegmentConfig,
 ) -> Result<LoadedPerception> {
     let segmenter_name = segmenter.resolve(dirs);
-    let perceiver = ModelPerceiver::load(
-        dirs,
-        detector,
-        segmenter_name.as_deref(),
-        backend,
-        SegmentConfig::default(),
-    )?;
+    let perceiver =
+        ModelPerceiver::load(dirs, detector, segmenter_name.as_deref(), backend, config)?;
     let loaded = LoadedPerception {
         perceiver,
         detector: detector.to_string(),
@@ -118,7 +114,13 @@ pub fn load_perception(
 /// detector is on the models path.
 pub fn default_perception(dirs: &ModelDirs, backend: &BackendOptions) -> Result<LoadedPerception> {
     let detector = ModelPerceiver::default_detector(dirs).unwrap_or(DEFAULT_DETECTOR);
-    load_perception(dirs, detector, &SegmenterChoice::Default, backend)
+    load_perception(
+        dirs,
+        detector,
+        &SegmenterChoice::Default,
+        backend,
+        SegmentConfig::default(),
+    )
 }
 
 impl ModelPerceiver {

@@ -295,7 +295,7 @@ fn perception(
             segmenter,
             backend,
         } => {
-            let loaded = load_perception(dirs, detector, segmenter, backend)?;
+            let loaded = load_perception(dirs, detector, segmenter, backend, Default::default())?;
             let (model, modes) = model_modes(loaded.perceiver);
             Ok((modes, Some(model), Some(*backend)))
         }

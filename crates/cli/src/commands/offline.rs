@@ -213,10 +213,11 @@ impl PerceptionArgs {
             &detector,
             &SegmenterChoice::from_arg(p.segmenter.as_deref()),
             &p.models.backend_options(),
+            config,
         )
         .map_err(recon_error)
         .context("loading the perception models")?;
-        Ok(Arc::new(loaded.perceiver.with_config(config)))
+        Ok(Arc::new(loaded.perceiver))
     }
 
     /// The segmentation settings of `--segment-config`, else the defaults.

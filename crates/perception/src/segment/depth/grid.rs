@@ -118,8 +118,8 @@ pub(super) fn fill_depth_gaps(mask: &mut [bool], grid: &WindowDepth, max_gap: us
             if before[i] {
                 if let Some(l) = last_in {
                     let gap = k - l - 1;
-                    let all_missing = (l + 1..k).all(|m| grid.points[first + m * step].is_none());
-                    if gap > 0 && gap <= max_gap && all_missing {
+                    let missing = |m: usize| grid.points[first + m * step].is_none();
+                    if gap > 0 && gap <= max_gap && (l + 1..k).all(missing) {
                         for m in l + 1..k {
                             mask[first + m * step] = true;
                         }
